@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.16)
+project(Topological_signatures_3 VERSION 1.0.0 LANGUAGES CXX
+        DESCRIPTION "Stable topological signatures for points on 3D shapes, on CGAL")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# One CGAL translation unit takes about a minute: cache what can be cached.
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(TOPOSIG_BUILD_TESTS "Build the tests" ON)
+option(TOPOSIG_BUILD_EXAMPLES "Build the examples" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+find_package(Boost 1.70 REQUIRED)
+
+# The package itself: header-only, like CGAL.
+add_library(Topological_signatures_3 INTERFACE)
+add_library(CGAL::Topological_signatures_3 ALIAS Topological_signatures_3)
+target_include_directories(Topological_signatures_3 INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(Topological_signatures_3 INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::boost)
+target_compile_features(Topological_signatures_3 INTERFACE cxx_std_17)
+
+set(TOPOSIG_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/Topological_signatures_3")
+set(TOPOSIG_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Topological_signatures_3")
+
+add_subdirectory(src)
+if(TOPOSIG_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(TOPOSIG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+# Installation: headers, the tool, the default mesh, and a CMake package so
+# that `find_package(Topological_signatures_3)` works from another project.
+install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES examples/data/hand.off DESTINATION ${TOPOSIG_DATA_INSTALL_DIR})
+install(TARGETS Topological_signatures_3 EXPORT Topological_signatures_3Targets)
+install(EXPORT Topological_signatures_3Targets NAMESPACE CGAL:: DESTINATION ${TOPOSIG_CMAKE_INSTALL_DIR})
+configure_package_config_file(cmake/Topological_signatures_3Config.cmake.in
+  ${PROJECT_BINARY_DIR}/Topological_signatures_3Config.cmake
+  INSTALL_DESTINATION ${TOPOSIG_CMAKE_INSTALL_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/Topological_signatures_3ConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/Topological_signatures_3Config.cmake
+              ${PROJECT_BINARY_DIR}/Topological_signatures_3ConfigVersion.cmake
+        DESTINATION ${TOPOSIG_CMAKE_INSTALL_DIR})

@@ -1,0 +1,54 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_PERSISTENCE_DIAGRAM_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_PERSISTENCE_DIAGRAM_H
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_signatures_3 {
+
+/// \ingroup PkgTopologicalSignatures3Ref
+/// A point of a 0-dimensional persistence diagram, in the convention of the
+/// geodesic balls (SPEC section 2): the hole appears at radius `birth` (the value
+/// at the saddle vertex) and is filled at radius `death` (the value at the peak
+/// vertex), so `birth <= death`.  The essential point of a component has
+/// `death == +infinity`, `birth` the maximum of the function on the component,
+/// and no saddle.
+struct Persistence_point
+{
+  /// Value of an index that names no vertex (the saddle of an essential point).
+  static constexpr std::size_t no_vertex = std::numeric_limits<std::size_t>::max();
+
+  double birth = 0;
+  double death = 0;
+  /// Index (in the vertex index map) of the vertex where the component died.
+  std::size_t saddle = no_vertex;
+  /// Index of the highest vertex of the component (its representative).
+  std::size_t peak = no_vertex;
+
+  bool is_essential() const { return death == std::numeric_limits<double>::infinity(); }
+  /// The l-infinity distance to the diagonal, `(death - birth) / 2`; `+infinity` when essential.
+  double distance_to_diagonal() const { return (death - birth) / 2; }
+};
+
+inline bool operator==(const Persistence_point& a, const Persistence_point& b)
+{
+  return a.birth == b.birth && a.death == b.death && a.saddle == b.saddle && a.peak == b.peak;
+}
+inline bool operator!=(const Persistence_point& a, const Persistence_point& b) { return !(a == b); }
+
+/// \ingroup PkgTopologicalSignatures3Ref
+/// A persistence diagram: its points in the order in which the filtration
+/// creates them (finite points by increasing saddle position, then the essential
+/// points).  Every function of the package that reads a diagram depends only on
+/// the multiset of its points.
+typedef std::vector<Persistence_point> Persistence_diagram;
+
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_PERSISTENCE_DIAGRAM_H

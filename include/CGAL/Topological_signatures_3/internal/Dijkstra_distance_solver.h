@@ -1,0 +1,114 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_DIJKSTRA_DISTANCE_SOLVER_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_DIJKSTRA_DISTANCE_SOLVER_H
+
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_signatures_3 {
+namespace internal {
+
+/// The Euclidean edge lengths of a graph, computed once into a dynamic edge property.
+template <typename Graph, typename VertexPointMap>
+typename boost::property_map<Graph, CGAL::dynamic_edge_property_t<double> >::const_type
+euclidean_edge_lengths(const Graph& g, VertexPointMap vpm)
+{
+  auto lengths = get(CGAL::dynamic_edge_property_t<double>(), g);
+  for (auto e : make_range(edges(g))) {
+    const auto& p = get(vpm, source(e, g));
+    const auto& q = get(vpm, target(e, g));
+    double s = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = CGAL::to_double(p[c]) - CGAL::to_double(q[c]);
+      s += d * d;
+    }
+    put(lengths, e, std::sqrt(s));
+  }
+  return lengths;
+}
+
+/// Records the vertices in the order in which Dijkstra settles them
+/// (increasing distance), so that the filtration order needs no sort.
+template <typename VertexIndexMap>
+struct Settle_order_recorder : boost::default_dijkstra_visitor
+{
+  VertexIndexMap vim;
+  std::vector<std::size_t>* order;
+  template <typename Vertex, typename Graph>
+  void finish_vertex(Vertex v, const Graph&) { order->push_back(static_cast<std::size_t>(get(vim, v))); }
+};
+
+/// Single-source shortest paths on the 1-skeleton through Boost.Graph.
+template <typename Graph, typename VertexIndexMap, typename EdgeWeightMap>
+class Dijkstra_distance_solver
+{
+  typedef typename boost::graph_traits<Graph>::vertex_descriptor vertex_descriptor;
+
+  const Graph& m_graph;
+  VertexIndexMap m_vim;
+  EdgeWeightMap m_weights;
+  std::vector<vertex_descriptor> m_vertex_of;
+
+public:
+  Dijkstra_distance_solver(const Graph& g, VertexIndexMap vim, EdgeWeightMap weights)
+    : m_graph(g), m_vim(vim), m_weights(weights), m_vertex_of(num_vertices(g))
+  {
+    for (vertex_descriptor v : make_range(vertices(g))) m_vertex_of[get(vim, v)] = v;
+    std::size_t e_index = 0;
+    for (auto e : make_range(edges(g))) {
+      const double w = static_cast<double>(get(weights, e));
+      if (!(w >= 0) || !std::isfinite(w)) {
+        std::ostringstream message;
+        message << "edge " << e_index << " (vertices " << get(vim, source(e, g)) << " and "
+                << get(vim, target(e, g)) << ") has weight " << w
+                << ": edge weights must be finite and non-negative";
+        throw std::invalid_argument(message.str());
+      }
+      ++e_index;
+    }
+  }
+
+  std::size_t number_of_vertices() const { return m_vertex_of.size(); }
+
+  /// Distances by vertex index from vertex `source` (an index), `+infinity` where
+  /// unreachable.  When `settled` is given, it receives the reached vertices by
+  /// increasing distance.
+  void operator()(std::size_t source, std::vector<double>& distances,
+                  std::vector<std::size_t>* settled = nullptr) const
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    distances.assign(m_vertex_of.size(), inf);
+    auto distance_map = boost::make_iterator_property_map(distances.begin(), m_vim);
+    std::vector<std::size_t> ignored;
+    Settle_order_recorder<VertexIndexMap> recorder;
+    recorder.vim = m_vim;
+    recorder.order = settled ? settled : &ignored;
+    recorder.order->clear();
+    boost::dijkstra_shortest_paths(m_graph, m_vertex_of[source],
+                                   boost::weight_map(m_weights)
+                                       .vertex_index_map(m_vim)
+                                       .distance_map(distance_map)
+                                       .distance_inf(inf)
+                                       .visitor(recorder));
+  }
+};
+
+} // namespace internal
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_DIJKSTRA_DISTANCE_SOLVER_H

@@ -1,0 +1,83 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_HEAT_METHOD_DISTANCE_SOLVER_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_HEAT_METHOD_DISTANCE_SOLVER_H
+
+#include <CGAL/Topological_signatures_3/internal/connected_components.h>
+#include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
+
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_signatures_3 {
+namespace internal {
+
+/// Heat-method distances from a vertex, through
+/// `CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3`, whose factorizations
+/// are made once, in the constructor, and reused for every source.  The heat
+/// method knows nothing of connected components: values outside the component
+/// of the source are replaced by `+infinity`.  Not thread-safe.
+template <typename TriangleMesh, typename Mode, typename VertexPointMap, typename VertexIndexMap>
+class Heat_method_distance_solver
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<TriangleMesh, Mode, VertexPointMap> Heat_method;
+
+  const TriangleMesh& m_mesh;
+  VertexIndexMap m_vim;
+  std::vector<vertex_descriptor> m_vertex_of;
+  std::vector<std::size_t> m_component;
+  std::unique_ptr<Heat_method> m_heat_method;
+
+public:
+  Heat_method_distance_solver(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim)
+    : m_mesh(tm), m_vim(vim), m_vertex_of(num_vertices(tm))
+  {
+    check_nondegenerate_triangle_mesh(tm, vpm, "the heat method backend");
+    for (vertex_descriptor v : make_range(vertices(tm))) {
+      m_vertex_of[get(vim, v)] = v;
+      if (halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
+        throw std::invalid_argument("the heat method backend needs every vertex on a face, and vertex " +
+                                    std::to_string(get(vim, v)) +
+                                    " is isolated (use the Dijkstra or exact backend, or remove it)");
+    }
+    connected_component_labels(tm, vim, m_component);
+    if (num_faces(tm) > 0) m_heat_method.reset(new Heat_method(tm, vpm));
+  }
+
+  std::size_t number_of_vertices() const { return m_vertex_of.size(); }
+
+  void operator()(std::size_t source, std::vector<double>& distances, std::vector<std::size_t>* = nullptr)
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    distances.assign(m_vertex_of.size(), inf);
+    m_heat_method->clear_sources();
+    m_heat_method->add_source(m_vertex_of[source]);
+    m_heat_method->estimate_geodesic_distances(boost::make_iterator_property_map(distances.begin(), m_vim));
+    for (std::size_t i = 0; i < distances.size(); ++i) {
+      if (m_component[i] != m_component[source])
+        distances[i] = inf;
+      else if (!std::isfinite(distances[i]))
+        throw std::runtime_error("the heat method gave a non-finite distance at vertex " + std::to_string(i));
+      else if (distances[i] < 0)
+        distances[i] = 0; // the method's small undershoot near the source
+    }
+    distances[source] = 0;
+  }
+};
+
+} // namespace internal
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_HEAT_METHOD_DISTANCE_SOLVER_H

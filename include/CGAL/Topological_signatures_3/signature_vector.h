@@ -1,0 +1,166 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_SIGNATURE_VECTOR_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_SIGNATURE_VECTOR_H
+
+#include <CGAL/Topological_signatures_3/Persistence_diagram.h>
+#include <CGAL/Topological_signatures_3/parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_signatures_3 {
+
+/// \ingroup PkgTopologicalSignatures3Ref
+/// Default number of components of a signature: `5 * 4 / 2 = 10` pairwise terms,
+/// the paper's choice for shapes with about five prominent bumps (Section 3.3).
+constexpr std::size_t default_signature_dimension = 10;
+
+namespace internal {
+
+inline double birth_of(const Persistence_point& p) { return p.birth; }
+inline double death_of(const Persistence_point& p) { return p.death; }
+template <typename T> double birth_of(const std::pair<T, T>& p) { return static_cast<double>(p.first); }
+template <typename T> double death_of(const std::pair<T, T>& p) { return static_cast<double>(p.second); }
+
+inline double log_scale(double t) { return t == std::numeric_limits<double>::infinity() ? t : std::log1p(t); }
+
+struct Scaled_point
+{
+  double birth, death, to_diagonal;
+};
+
+/// `m(p, q) = min(|p - q|_inf, d(p), d(q))` (SPEC section 4).  Two essential
+/// points lie on the same line at infinity: their distance is that of their births.
+inline double pairwise_term(const Scaled_point& p, const Scaled_point& q)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  double dist;
+  if (p.death == inf && q.death == inf)
+    dist = std::abs(p.birth - q.birth);
+  else if (p.death == inf || q.death == inf)
+    dist = inf;
+  else
+    dist = (std::max)(std::abs(p.birth - q.birth), std::abs(p.death - q.death));
+  return (std::min)(dist, (std::min)(p.to_diagonal, q.to_diagonal));
+}
+
+/// The `k` largest pairwise terms of `points`, in decreasing order, padded with
+/// zeros to `k` values.  Exact, and far below the quadratic number of pairs:
+/// with the points sorted by decreasing distance to the diagonal, the term of a
+/// pair never exceeds the smaller distance, so the scan stops as soon as that
+/// bound cannot beat the k-th best term found so far.
+inline void largest_pairwise_terms(std::vector<Scaled_point>& points, std::size_t k,
+                                   std::vector<double>& result)
+{
+  result.clear();
+  if (k == 0) return;
+  std::sort(points.begin(), points.end(),
+            [](const Scaled_point& a, const Scaled_point& b) { return a.to_diagonal > b.to_diagonal; });
+  // `best` is a min-heap of the k largest terms so far.
+  std::vector<double> best;
+  best.reserve(k);
+  auto offer = [&](double m) {
+    if (best.size() < k) {
+      best.push_back(m);
+      std::push_heap(best.begin(), best.end(), std::greater<double>());
+    } else if (m > best.front()) {
+      std::pop_heap(best.begin(), best.end(), std::greater<double>());
+      best.back() = m;
+      std::push_heap(best.begin(), best.end(), std::greater<double>());
+    }
+  };
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (best.size() == k && points[i + 1].to_diagonal <= best.front()) break;
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (best.size() == k && points[j].to_diagonal <= best.front()) break;
+      offer(pairwise_term(points[i], points[j]));
+    }
+  }
+  std::sort(best.begin(), best.end(), std::greater<double>());
+  result.assign(best.begin(), best.end());
+  result.resize(k, 0.);
+}
+
+} // namespace internal
+
+/// \ingroup PkgTopologicalSignatures3Ref
+/// Computes the vector signature of a persistence diagram (SPEC section 4, the
+/// paper's Section 3.3): every coordinate mapped by `t -> log(1 + t)` (unless
+/// `use_log_scaling(false)`), then the terms `m(p, q) = min(|p - q|_inf, d(p), d(q))`
+/// of all unordered pairs of points, essential points included, sorted in
+/// decreasing order, truncated to `D` values and padded with zeros.  It depends
+/// only on the multiset of points, and it is stable: for two diagrams,
+/// `|X - Y|_inf <= 2 d_bottleneck` (Theorem 3.2).
+///
+/// \tparam PointRange a range of `Persistence_point` or of `std::pair<T, T>`
+///         (birth, death), the death `+infinity` for an essential point.
+/// \tparam OutputIterator an output iterator accepting `double`.
+///
+/// \param points the diagram.  A NaN coordinate, or a point below the diagonal,
+///        throws `std::invalid_argument`.
+/// \param out receives exactly `D` values.
+/// \param np optional named parameters:
+///   - `signature_dimension(D)`: number of components, default `default_signature_dimension` (10);
+///   - `use_log_scaling(bool)`: default `true`;
+///   - `add_eccentricity_term(bool)`: default `false`; when `true` the first
+///     component is the (scaled) eccentricity, the largest birth of an essential
+///     point (0 when there is none), and it counts in `D`.
+template <typename PointRange, typename OutputIterator, typename CGAL_NP_TEMPLATE_PARAMETERS>
+OutputIterator signature_vector(const PointRange& points, OutputIterator out,
+                                const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const std::size_t dimension = static_cast<std::size_t>(
+      choose_parameter(get_parameter(np, internal_np::signature_dimension), default_signature_dimension));
+  const bool use_log = choose_parameter(get_parameter(np, internal_np::use_log_scaling), true);
+  const bool with_eccentricity = choose_parameter(get_parameter(np, internal_np::eccentricity_term), false);
+
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<internal::Scaled_point> scaled;
+  double eccentricity = 0;
+  for (const auto& p : points) {
+    double b = internal::birth_of(p), d = internal::death_of(p);
+    if (std::isnan(b) || std::isnan(d))
+      throw std::invalid_argument("signature_vector: a diagram point has a NaN coordinate");
+    if (d < b)
+      throw std::invalid_argument("signature_vector: a diagram point lies below the diagonal "
+                                  "(death < birth); the package's convention is (saddle value, peak value)");
+    if (b == inf)
+      throw std::invalid_argument("signature_vector: a diagram point has an infinite birth");
+    if (use_log) {
+      if (b <= -1)
+        throw std::invalid_argument("signature_vector: log(1 + t) scaling needs coordinates above -1; "
+                                    "use use_log_scaling(false) for such functions");
+      b = internal::log_scale(b);
+      d = internal::log_scale(d);
+    }
+    if (d == inf) eccentricity = (std::max)(eccentricity, b);
+    scaled.push_back({b, d, d == inf ? inf : (d - b) / 2});
+  }
+
+  std::size_t pairwise = dimension;
+  if (with_eccentricity && dimension > 0) {
+    *out++ = eccentricity;
+    --pairwise;
+  }
+  std::vector<double> terms;
+  internal::largest_pairwise_terms(scaled, pairwise, terms);
+  for (double t : terms) *out++ = t;
+  return out;
+}
+
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_SIGNATURE_VECTOR_H

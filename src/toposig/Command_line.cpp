@@ -1,0 +1,106 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "Command_line.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <limits>
+
+namespace toposig {
+
+Command_line::Command_line(const std::vector<std::string>& args, const std::set<std::string>& with_value,
+                           const std::set<std::string>& flags)
+{
+  bool only_positional = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (only_positional || a.size() < 2 || a[0] != '-' || a == "-") {
+      m_positional.push_back(a);
+      continue;
+    }
+    if (a == "--") {
+      only_positional = true;
+      continue;
+    }
+    std::string name = a, value;
+    bool has_value = false;
+    const std::size_t eq = a.find('=');
+    if (eq != std::string::npos) {
+      name = a.substr(0, eq);
+      value = a.substr(eq + 1);
+      has_value = true;
+    }
+    if (flags.count(name)) {
+      if (has_value) throw Usage_error("option " + name + " takes no value");
+      m_flags_set.insert(name);
+    } else if (with_value.count(name)) {
+      if (!has_value) {
+        if (i + 1 >= args.size()) throw Usage_error("option " + name + " needs a value");
+        value = args[++i];
+      }
+      if (m_values.count(name)) throw Usage_error("option " + name + " given twice");
+      m_values[name] = value;
+    } else {
+      throw Usage_error("unknown option " + name + " (see --help)");
+    }
+  }
+}
+
+std::string Command_line::value(const std::string& name, const std::string& fallback) const
+{
+  auto it = m_values.find(name);
+  return it == m_values.end() ? fallback : it->second;
+}
+
+long long parse_integer(const std::string& text, const std::string& what)
+{
+  if (text.empty()) throw Usage_error(what + " is empty, a whole number was expected");
+  errno = 0;
+  char* end = nullptr;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (errno == ERANGE || end == text.c_str() || *end != '\0')
+    throw Usage_error(what + " must be a whole number, not \"" + text + "\"");
+  return v;
+}
+
+long long Command_line::integer(const std::string& name, long long fallback, long long low, long long high) const
+{
+  auto it = m_values.find(name);
+  if (it == m_values.end()) return fallback;
+  const long long v = parse_integer(it->second, "option " + name);
+  if (v < low || v > high)
+    throw Usage_error("option " + name + " must be between " + std::to_string(low) + " and " +
+                      std::to_string(high) + ", not " + it->second);
+  return v;
+}
+
+std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t limit, const std::string& what)
+{
+  std::vector<std::size_t> result;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    if (comma == std::string::npos) comma = text.size();
+    const std::string item = text.substr(start, comma - start);
+    const std::size_t dash = item.find('-', 1);
+    long long first, last;
+    if (dash != std::string::npos) {
+      first = parse_integer(item.substr(0, dash), what);
+      last = parse_integer(item.substr(dash + 1), what);
+    } else {
+      first = last = parse_integer(item, what);
+    }
+    if (first < 0 || last < first)
+      throw Usage_error(what + ": \"" + item + "\" is not a vertex index or an increasing range");
+    if (static_cast<unsigned long long>(last) >= limit)
+      throw Usage_error(what + ": vertex index " + std::to_string(last) + " is out of range (the mesh has " +
+                        std::to_string(limit) + " vertices, indices 0 to " +
+                        (limit ? std::to_string(limit - 1) : std::string("none")) + ")");
+    for (long long v = first; v <= last; ++v) result.push_back(static_cast<std::size_t>(v));
+    start = comma + 1;
+  }
+  return result;
+}
+
+} // namespace toposig

@@ -1,0 +1,51 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef TOPOSIG_COMMAND_LINE_H
+#define TOPOSIG_COMMAND_LINE_H
+
+// A small command-line parser: `--name value`, `--name=value`, boolean flags and
+// positional arguments; every option must be declared, so that a typo is an
+// error rather than silently ignored.
+
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace toposig {
+
+/// An error in the user's command line or input: printed as is, exit code 2.
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+class Command_line
+{
+  std::map<std::string, std::string> m_values;
+  std::set<std::string> m_flags_set;
+  std::vector<std::string> m_positional;
+
+public:
+  /// `with_value`: options that take a value; `flags`: options that do not.
+  Command_line(const std::vector<std::string>& args, const std::set<std::string>& with_value,
+               const std::set<std::string>& flags);
+
+  bool has(const std::string& name) const { return m_values.count(name) || m_flags_set.count(name); }
+  std::string value(const std::string& name, const std::string& fallback) const;
+  /// A whole number in [low, high], or `fallback` when absent.
+  long long integer(const std::string& name, long long fallback, long long low, long long high) const;
+  const std::vector<std::string>& positional() const { return m_positional; }
+};
+
+/// Parses "3,7,10-12" into indices; each must be < `limit`.
+std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t limit, const std::string& what);
+
+/// Parses a whole number, with a message naming `what` when it is not one.
+long long parse_integer(const std::string& text, const std::string& what);
+
+} // namespace toposig
+
+#endif // TOPOSIG_COMMAND_LINE_H

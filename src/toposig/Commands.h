@@ -1,0 +1,18 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef TOPOSIG_COMMANDS_H
+#define TOPOSIG_COMMANDS_H
+
+#include <string>
+#include <vector>
+
+namespace toposig {
+
+// Each subcommand takes the arguments after its name and returns the exit code.
+int run_signatures(const std::vector<std::string>& args);
+int run_diagrams(const std::vector<std::string>& args);
+
+} // namespace toposig
+
+#endif // TOPOSIG_COMMANDS_H

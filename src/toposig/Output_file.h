@@ -1,0 +1,30 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef TOPOSIG_OUTPUT_FILE_H
+#define TOPOSIG_OUTPUT_FILE_H
+
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace toposig {
+
+/// Standard output, or a file written under a temporary name and renamed into
+/// place by `commit()`: an interrupted run never leaves a half-written result.
+class Output_file
+{
+  std::string m_path, m_temporary;
+  std::ofstream m_file;
+  bool m_committed = false;
+
+public:
+  explicit Output_file(const std::string& path); // "" or "-": standard output
+  ~Output_file();
+  std::ostream& stream() { return m_path.empty() ? std::cout : m_file; }
+  void commit();
+};
+
+} // namespace toposig
+
+#endif // TOPOSIG_OUTPUT_FILE_H

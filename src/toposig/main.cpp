@@ -1,0 +1,64 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// toposig: stable topological signatures for points on 3D shapes, from the command line.
+
+#include "Command_line.h"
+#include "Commands.h"
+
+#include <exception>
+#include <iostream>
+#include <map>
+#include <new>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* general_help =
+    "usage: toposig COMMAND [ARGS]   (toposig COMMAND --help for each)\n"
+    "\n"
+    "Stable topological signatures for points on 3D shapes (Carriere, Oudot,\n"
+    "Ovsjanikov, SGP 2015), on the CGAL package Topological_signatures_3.\n"
+    "\n"
+    "commands:\n"
+    "  signatures   the vector signature of each base vertex, as CSV\n"
+    "  diagrams     the persistence diagram of each base vertex\n"
+    "\n"
+    "With no mesh argument, a command runs on the mesh carried with the package.\n";
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << general_help;
+    return args.empty() ? 2 : 0;
+  }
+  const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
+      {"signatures", toposig::run_signatures},
+      {"diagrams", toposig::run_diagrams},
+  };
+  auto command = commands.find(args[0]);
+  if (command == commands.end()) {
+    std::cerr << "toposig: unknown command \"" << args[0] << "\" (see toposig --help)\n";
+    return 2;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  try {
+    return command->second(rest);
+  } catch (const toposig::Usage_error& e) {
+    std::cerr << "toposig " << args[0] << ": " << e.what() << '\n';
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "toposig " << args[0] << ": invalid input: " << e.what() << '\n';
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "toposig " << args[0] << ": out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "toposig " << args[0] << ": error: " << e.what() << '\n';
+    return 1;
+  }
+}
