@@ -1,1 +1,9 @@
-
+foreach(example signatures_on_mesh persistence_on_graph)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE CGAL::Topological_signatures_3)
+endforeach()
+if(TOPOSIG_BUILD_TESTS)
+  add_test(NAME example_signatures_on_mesh COMMAND signatures_on_mesh ${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off)
+  add_test(NAME example_persistence_on_graph COMMAND persistence_on_graph)
+  set_tests_properties(example_persistence_on_graph PROPERTIES PASS_REGULAR_EXPRESSION "\\(1, 4\\).*signature: 1.5 0 0")
+endif()

@@ -1,0 +1,449 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// The package on CGAL meshes: invariances (rigid motion, vertex permutation),
+// genericity (Surface_mesh and Polyhedron_3), the distance backends against
+// closed forms, the property-map drivers, and every degenerate input.
+
+#define BOOST_TEST_MODULE mesh_signatures
+#include <boost/test/included/unit_test.hpp>
+
+#include <CGAL/Topological_signatures_3.h>
+
+#include <CGAL/Aff_transformation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace TS = CGAL::Topological_signatures_3;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef Mesh::Vertex_index Vertex;
+typedef CGAL::Polyhedron_3<K> Polyhedron;
+const double inf = std::numeric_limits<double>::infinity();
+
+Mesh read(const std::string& path)
+{
+  Mesh m;
+  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, m), "cannot read " << path);
+  return m;
+}
+const std::string hand = std::string(TOPOSIG_EXAMPLE_DATA) + "/hand.off";
+std::string data(const std::string& name) { return std::string(TOPOSIG_TEST_DATA) + "/" + name; }
+
+std::vector<double> signature(const Mesh& m, Vertex v)
+{
+  std::vector<double> s;
+  TS::vertex_signature(m, v, std::back_inserter(s));
+  return s;
+}
+
+std::vector<std::pair<double, double> > points_of(const TS::Persistence_diagram& d)
+{
+  std::vector<std::pair<double, double> > p;
+  for (const auto& q : d) p.emplace_back(q.birth, q.death);
+  std::sort(p.begin(), p.end());
+  return p;
+}
+
+// The sorted points of a diagram as one list of numbers: birth, death, birth, ...
+std::vector<double> flat_points(const TS::Persistence_diagram& d)
+{
+  std::vector<double> f;
+  for (const auto& p : points_of(d)) {
+    f.push_back(p.first);
+    f.push_back(p.second);
+  }
+  return f;
+}
+
+bool relatively_close(double a, double b, double tolerance)
+{
+  if (a == b) return true;
+  return std::abs(a - b) <= tolerance * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
+template <typename Range>
+void check_close(const Range& a, const Range& b, double tolerance)
+{
+  BOOST_REQUIRE_EQUAL(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    BOOST_REQUIRE_MESSAGE(relatively_close(a[i], b[i], tolerance), "component " << i << ": " << a[i] << " vs " << b[i]);
+}
+
+// Unit icosphere: the icosahedron with each triangle split in four, `levels` times.
+Mesh icosphere(int levels)
+{
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  std::vector<std::array<double, 3> > p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                           {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<std::size_t, 3> > f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
+                                                {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                                {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
+                                                {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> middle;
+    auto mid = [&](std::size_t a, std::size_t b) {
+      auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = middle.find(key);
+      if (it != middle.end()) return it->second;
+      p.push_back({(p[a][0] + p[b][0]) / 2, (p[a][1] + p[b][1]) / 2, (p[a][2] + p[b][2]) / 2});
+      return middle[key] = p.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3> > g;
+    for (auto& tri : f) {
+      std::size_t a = mid(tri[0], tri[1]), b = mid(tri[1], tri[2]), c = mid(tri[2], tri[0]);
+      g.push_back({tri[0], a, c});
+      g.push_back({tri[1], b, a});
+      g.push_back({tri[2], c, b});
+      g.push_back({a, b, c});
+    }
+    f.swap(g);
+  }
+  Mesh m;
+  for (auto& q : p) {
+    const double r = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    m.add_vertex(Point(q[0] / r, q[1] / r, q[2] / r));
+  }
+  for (auto& tri : f) m.add_face(Vertex(tri[0]), Vertex(tri[1]), Vertex(tri[2]));
+  return m;
+}
+
+// A flat n x n grid of unit square [0,1]^2, each cell split along a diagonal.
+Mesh flat_square(int n)
+{
+  Mesh m;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) m.add_vertex(Point(double(i) / n, double(j) / n, 0));
+  auto v = [n](int i, int j) { return Vertex(i * (n + 1) + j); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if ((i + j) % 2) {
+        m.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1));
+        m.add_face(v(i, j), v(i + 1, j + 1), v(i, j + 1));
+      } else {
+        m.add_face(v(i, j), v(i + 1, j), v(i, j + 1));
+        m.add_face(v(i + 1, j), v(i + 1, j + 1), v(i, j + 1));
+      }
+    }
+  return m;
+}
+
+std::vector<double> distances(const Mesh& m, Vertex s, int backend)
+{
+  std::vector<double> d(m.number_of_vertices());
+  auto map = boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, m));
+  if (backend == 0) TS::geodesic_distances(m, s, map);
+  if (backend == 1) TS::geodesic_distances(m, s, map, TS::parameters::distance_backend(TS::Exact_geodesic_distance()));
+  if (backend == 2) TS::geodesic_distances(m, s, map, TS::parameters::distance_backend(TS::Heat_method_distance<>()));
+  return d;
+}
+
+BOOST_AUTO_TEST_SUITE(invariances)
+
+BOOST_AUTO_TEST_CASE(rigid_motion_leaves_signatures_unchanged)
+{
+  for (const std::string& path : {hand, data("knot.off")}) {
+    Mesh m = read(path), moved = read(path);
+    // A rotation about a generic axis, then a translation.
+    const double a = 0.7, c = std::cos(a), s = std::sin(a);
+    const double ux = 0.48, uy = 0.6, uz = 0.64; // unit axis
+    CGAL::Aff_transformation_3<K> motion(
+        c + ux * ux * (1 - c), ux * uy * (1 - c) - uz * s, ux * uz * (1 - c) + uy * s, 3.5,
+        uy * ux * (1 - c) + uz * s, c + uy * uy * (1 - c), uy * uz * (1 - c) - ux * s, -2.25,
+        uz * ux * (1 - c) - uy * s, uz * uy * (1 - c) + ux * s, c + uz * uz * (1 - c), 10.0);
+    for (Vertex v : moved.vertices()) moved.point(v) = motion(moved.point(v));
+    auto sig = get(CGAL::dynamic_vertex_property_t<std::vector<double> >(), m);
+    auto sig_moved = get(CGAL::dynamic_vertex_property_t<std::vector<double> >(), moved);
+    TS::compute_vertex_signatures(m, sig, TS::parameters::add_eccentricity_term(true));
+    TS::compute_vertex_signatures(moved, sig_moved, TS::parameters::add_eccentricity_term(true));
+    for (Vertex v : m.vertices()) check_close(get(sig, v), get(sig_moved, v), 1e-9);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(vertex_permutation_permutes_diagrams_and_signatures)
+{
+  Mesh m = read(hand);
+  const std::size_t n = m.number_of_vertices();
+  std::vector<std::size_t> perm(n); // old index -> new index
+  std::iota(perm.begin(), perm.end(), 0);
+  std::mt19937 rng(5);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  std::vector<std::size_t> inverse(n);
+  for (std::size_t i = 0; i < n; ++i) inverse[perm[i]] = i;
+  Mesh p;
+  for (std::size_t k = 0; k < n; ++k) p.add_vertex(m.point(Vertex(inverse[k])));
+  std::vector<Mesh::Face_index> faces(m.faces().begin(), m.faces().end());
+  std::shuffle(faces.begin(), faces.end(), rng);
+  for (auto f : faces) {
+    std::vector<Vertex> vs;
+    for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) vs.push_back(Vertex(perm[v]));
+    BOOST_REQUIRE(p.add_face(vs) != Mesh::null_face());
+  }
+  for (std::size_t trial = 0; trial < 60; ++trial) {
+    const Vertex v(rng() % n), pv(perm[v]);
+    auto d = TS::vertex_persistence_diagram(m, v), dp = TS::vertex_persistence_diagram(p, pv);
+    auto a = points_of(d), b = points_of(dp);
+    BOOST_REQUIRE_EQUAL(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      BOOST_REQUIRE(relatively_close(a[i].first, b[i].first, 1e-12));
+      BOOST_REQUIRE(relatively_close(a[i].second, b[i].second, 1e-12));
+    }
+    // Saddles and peaks are the same vertices, renamed.
+    std::vector<std::pair<std::size_t, std::size_t> > ids, pids;
+    for (const auto& q : d) ids.emplace_back(q.saddle == q.no_vertex ? q.no_vertex : perm[q.saddle], perm[q.peak]);
+    for (const auto& q : dp) pids.emplace_back(q.saddle, q.peak);
+    std::sort(ids.begin(), ids.end());
+    std::sort(pids.begin(), pids.end());
+    BOOST_TEST(ids == pids);
+    check_close(signature(m, v), signature(p, pv), 1e-12);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(genericity)
+
+BOOST_AUTO_TEST_CASE(polyhedron_gives_the_surface_mesh_results)
+{
+  Mesh m = read(hand);
+  Polyhedron poly;
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(hand, poly)); // the file's vertex order, as in m
+  std::vector<Polyhedron::Vertex_handle> pv;
+  for (auto v : vertices(poly)) pv.push_back(v);
+  for (std::size_t i : {0u, 17u, 600u, 1196u}) {
+    check_close(signature(m, Vertex(i)), [&] {
+      std::vector<double> s;
+      TS::vertex_signature(poly, pv[i], std::back_inserter(s));
+      return s;
+    }(), 1e-12);
+  }
+  // The other backends work on a Polyhedron_3 too.
+  auto np_exact = TS::parameters::distance_backend(TS::Exact_geodesic_distance());
+  auto np_heat = TS::parameters::distance_backend(TS::Heat_method_distance<CGAL::Heat_method_3::Direct>());
+  check_close(flat_points(TS::vertex_persistence_diagram(poly, pv[5], np_exact)),
+              flat_points(TS::vertex_persistence_diagram(m, Vertex(5), np_exact)), 1e-12);
+  BOOST_TEST(!TS::vertex_persistence_diagram(poly, pv[5], np_heat).empty());
+}
+
+BOOST_AUTO_TEST_CASE(drivers_fill_property_maps)
+{
+  Mesh m = read(hand);
+  std::vector<Vertex> base = {Vertex(3), Vertex(100), Vertex(999)};
+  auto diagrams = m.add_property_map<Vertex, TS::Persistence_diagram>("v:diagram").first;
+  auto signatures = m.add_property_map<Vertex, std::vector<double> >("v:signature").first;
+  TS::compute_vertex_persistence_diagrams(m, diagrams, TS::parameters::base_vertices(base));
+  TS::compute_vertex_signatures(m, signatures, TS::parameters::base_vertices(base).signature_dimension(7));
+  for (Vertex v : m.vertices()) {
+    const bool is_base = std::find(base.begin(), base.end(), v) != base.end();
+    BOOST_TEST(get(diagrams, v).empty() == !is_base);
+    BOOST_TEST(get(signatures, v).empty() == !is_base);
+    if (!is_base) continue;
+    BOOST_TEST((get(diagrams, v) == TS::vertex_persistence_diagram(m, v)));
+    std::vector<double> s;
+    TS::signature_vector(get(diagrams, v), std::back_inserter(s), TS::parameters::signature_dimension(7));
+    BOOST_TEST(get(signatures, v) == s, boost::test_tools::per_element());
+    // Exactly one essential point, at the eccentricity of v.
+    std::vector<double> d = distances(m, v, 0);
+    std::size_t essential = 0;
+    for (const auto& p : get(diagrams, v))
+      if (p.is_essential()) {
+        ++essential;
+        BOOST_TEST(p.birth == *std::max_element(d.begin(), d.end()));
+      }
+    BOOST_TEST(essential == 1u);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(edge_weight_map_is_used)
+{
+  Mesh m = read(hand);
+  auto unit = boost::make_static_property_map<Mesh::Edge_index>(1.0);
+  auto d = TS::vertex_persistence_diagram(m, Vertex(0), TS::parameters::edge_weight_map(unit));
+  for (const auto& p : d) { // hop counts
+    BOOST_TEST(p.birth == std::floor(p.birth));
+    if (!p.is_essential()) BOOST_TEST(p.death == std::floor(p.death));
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(backends)
+
+BOOST_AUTO_TEST_CASE(exact_is_euclidean_on_a_flat_square)
+{
+  Mesh m = flat_square(12);
+  for (Vertex s : {Vertex(0), Vertex(50), Vertex(84)}) {
+    auto d = distances(m, s, 1);
+    for (Vertex v : m.vertices())
+      BOOST_TEST(d[v] == std::sqrt(CGAL::squared_distance(m.point(s), m.point(v))), boost::test_tools::tolerance(1e-9));
+    // Dijkstra never underestimates; the heat method, on this coarse grid, stays
+    // within 10 % of the diameter (its largest errors are at the boundary).
+    auto dj = distances(m, s, 0), h = distances(m, s, 2);
+    for (Vertex v : m.vertices()) {
+      BOOST_TEST(dj[v] >= d[v] - 1e-12);
+      BOOST_TEST(std::abs(h[v] - d[v]) <= 0.1 * std::sqrt(2.0));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(backends_against_great_circles_on_a_fine_sphere)
+{
+  Mesh m = icosphere(4); // 2,562 vertices
+  BOOST_REQUIRE_EQUAL(m.number_of_vertices(), 2562u);
+  const Vertex s(0);
+  auto dj = distances(m, s, 0), ex = distances(m, s, 1), ht = distances(m, s, 2);
+  double dijkstra_max = 0, exact_max = 0, heat_max = 0, heat_mean = 0;
+  for (Vertex v : m.vertices()) {
+    const Point &p = m.point(s), &q = m.point(v);
+    const double g = std::acos(std::max(-1.0, std::min(1.0, p.x() * q.x() + p.y() * q.y() + p.z() * q.z())));
+    BOOST_TEST(dj[v] >= ex[v] - 1e-12); // the 1-skeleton only adds detours
+    dijkstra_max = std::max(dijkstra_max, dj[v] - g);
+    exact_max = std::max(exact_max, std::abs(ex[v] - g));
+    heat_max = std::max(heat_max, std::abs(ht[v] - g));
+    heat_mean += std::abs(ht[v] - g) / m.number_of_vertices();
+  }
+  BOOST_TEST_MESSAGE("sphere, errors against the great circle: Dijkstra " << dijkstra_max << ", exact " << exact_max
+                                                                      << ", heat max " << heat_max << " mean " << heat_mean);
+  // Stated tolerances (radius 1, great-circle distances up to pi):
+  BOOST_TEST(dijkstra_max > 0.02);   // graph paths zigzag: a visible overestimate
+  BOOST_TEST(exact_max < 0.005);     // the polyhedron is inscribed: chordal error only
+  BOOST_TEST(heat_max < 0.05);
+  BOOST_TEST(heat_mean < 0.02);
+}
+
+BOOST_AUTO_TEST_CASE(backends_give_close_diagrams)
+{
+  Mesh m = read(hand);
+  auto exact = TS::vertex_persistence_diagram(m, Vertex(10), TS::parameters::distance_backend(TS::Exact_geodesic_distance()));
+  auto dijkstra = TS::vertex_persistence_diagram(m, Vertex(10));
+  double e_exact = 0, e_dijkstra = 0;
+  for (const auto& p : exact) if (p.is_essential()) e_exact = p.birth;
+  for (const auto& p : dijkstra) if (p.is_essential()) e_dijkstra = p.birth;
+  BOOST_TEST(e_dijkstra >= e_exact);
+  BOOST_TEST(e_dijkstra <= 1.15 * e_exact);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(degenerate_input)
+
+BOOST_AUTO_TEST_CASE(empty_mesh)
+{
+  Mesh m;
+  auto sig = get(CGAL::dynamic_vertex_property_t<std::vector<double> >(), m);
+  TS::compute_vertex_signatures(m, sig); // nothing to do, no error
+  BOOST_CHECK_THROW(TS::vertex_persistence_diagram(m, Vertex(0)), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(isolated_vertices_and_several_components)
+{
+  Mesh m = read(data("tetrahedron.off"));
+  Mesh second = read(data("tetrahedron.off"));
+  for (Vertex v : second.vertices()) second.point(v) = second.point(v) + K::Vector_3(5, 0, 0);
+  CGAL::copy_face_graph(second, m); // vertices 4..7
+  const Vertex isolated = m.add_vertex(Point(9, 9, 9)); // vertex 8
+  for (int backend : {0, 1}) {
+    auto np = TS::parameters::vertex_index_map(get(boost::vertex_index, m));
+    auto d = backend == 0 ? TS::vertex_persistence_diagram(m, Vertex(5), np)
+                          : TS::vertex_persistence_diagram(m, Vertex(5), np.distance_backend(TS::Exact_geodesic_distance()));
+    std::size_t essential = 0;
+    for (const auto& p : d) {
+      essential += p.is_essential();
+      BOOST_TEST(p.peak >= 4u); // only the component of the base vertex
+      BOOST_TEST(p.peak <= 7u);
+    }
+    BOOST_TEST(essential == 1u);
+    auto alone = backend == 0 ? TS::vertex_persistence_diagram(m, isolated)
+                              : TS::vertex_persistence_diagram(m, isolated, np.distance_backend(TS::Exact_geodesic_distance()));
+    BOOST_REQUIRE_EQUAL(alone.size(), 1u);
+    BOOST_TEST(alone[0].birth == 0.0);
+    BOOST_TEST(alone[0].is_essential());
+    auto dist = distances(m, Vertex(5), backend);
+    BOOST_TEST(dist[0] == inf);
+    BOOST_TEST(dist[8] == inf);
+  }
+  // The heat method needs every vertex on a face.
+  BOOST_CHECK_THROW(distances(m, Vertex(5), 2), std::invalid_argument);
+  m.remove_vertex(isolated);
+  m.collect_garbage();
+  auto heat = distances(m, Vertex(5), 2);
+  BOOST_TEST(heat[0] == inf);
+  BOOST_TEST(heat[5] == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(polygonal_faces)
+{
+  Mesh m = read(data("torus_quad.off"));
+  BOOST_REQUIRE(!CGAL::is_triangle_mesh(m));
+  BOOST_TEST(TS::vertex_persistence_diagram(m, Vertex(0)).size() >= 1u); // Dijkstra takes any polygon
+  try {
+    distances(m, Vertex(0), 1);
+    BOOST_FAIL("the exact backend took quads");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST(std::string(e.what()).find("triangle") != std::string::npos);
+  }
+  BOOST_CHECK_THROW(distances(m, Vertex(0), 2), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(zero_length_edges)
+{
+  // Two triangles sharing an edge, and a third whose two vertices coincide.
+  Mesh m;
+  Vertex a = m.add_vertex(Point(0, 0, 0)), b = m.add_vertex(Point(1, 0, 0)), c = m.add_vertex(Point(0, 1, 0)),
+         d = m.add_vertex(Point(1, 1, 0)), e = m.add_vertex(Point(1, 1, 0));
+  m.add_face(a, b, c);
+  m.add_face(b, d, c);
+  m.add_face(d, e, c);
+  auto dj = distances(m, a, 0);
+  BOOST_TEST(dj[d] == dj[e]);
+  auto diagram = TS::vertex_persistence_diagram(m, a);
+  for (const auto& p : diagram) BOOST_TEST((p.is_essential() || p.birth < p.death));
+  try {
+    distances(m, a, 1);
+    BOOST_FAIL("the exact backend took a zero-area face");
+  } catch (const std::invalid_argument& ex) {
+    BOOST_TEST(std::string(ex.what()).find("zero area") != std::string::npos);
+  }
+  BOOST_CHECK_THROW(distances(m, a, 2), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(non_finite_coordinates_are_refused)
+{
+  for (double bad : {std::nan(""), inf, -inf}) {
+    Mesh m = read(data("tetrahedron.off"));
+    m.point(Vertex(2)) = Point(0, bad, 0);
+    for (int backend : {0, 1, 2}) {
+      try {
+        distances(m, Vertex(0), backend);
+        BOOST_FAIL("a non-finite coordinate was accepted");
+      } catch (const std::invalid_argument& e) {
+        BOOST_TEST(std::string(e.what()).find("vertex 2") != std::string::npos);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_edge_weights_and_bad_base_vertices)
+{
+  Mesh m = read(data("tetrahedron.off"));
+  for (double w : {-1.0, std::nan(""), inf}) {
+    auto weights = boost::make_static_property_map<Mesh::Edge_index>(w);
+    BOOST_CHECK_THROW(TS::vertex_persistence_diagram(m, Vertex(0), TS::parameters::edge_weight_map(weights)),
+                      std::invalid_argument);
+  }
+  BOOST_CHECK_THROW(TS::vertex_persistence_diagram(m, Vertex(4)), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
