@@ -24,6 +24,9 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 find_package(Boost 1.70 REQUIRED)
+# TBB runs the base vertices in parallel (CGAL::Parallel_tag); optional.
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
 
 # The package itself: header-only, like CGAL.
 add_library(Topological_signatures_3 INTERFACE)
@@ -33,6 +36,13 @@ target_include_directories(Topological_signatures_3 INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(Topological_signatures_3 INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::boost)
 target_compile_features(Topological_signatures_3 INTERFACE cxx_std_17)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(Topological_signatures_3 INTERFACE CGAL::TBB_support)
+  set(TOPOSIG_WITH_TBB ON)
+else()
+  set(TOPOSIG_WITH_TBB OFF)
+  message(STATUS "TBB not found: the base vertices run on one thread (Debian: libtbb-dev)")
+endif()
 
 set(TOPOSIG_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/Topological_signatures_3")
 set(TOPOSIG_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Topological_signatures_3")

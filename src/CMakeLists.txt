@@ -3,7 +3,9 @@ add_executable(toposig
   toposig/Command_line.cpp
   toposig/Output_file.cpp
   toposig/Mesh_io.cpp
-  toposig/Signature_commands.cpp)
+  toposig/Diagram_io.cpp
+  toposig/Signature_commands.cpp
+  toposig/Stability_commands.cpp)
 target_link_libraries(toposig PRIVATE CGAL::Topological_signatures_3)
 target_compile_definitions(toposig PRIVATE
   TOPOSIG_DEFAULT_MESH="${PROJECT_SOURCE_DIR}/examples/data/hand.off")

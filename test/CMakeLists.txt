@@ -7,15 +7,15 @@ find_package(Boost 1.70 REQUIRED COMPONENTS unit_test_framework)
 set(TOPOSIG_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(TOPOSIG_EXAMPLE_DATA ${PROJECT_SOURCE_DIR}/examples/data)
 
-function(toposig_add_test_executable name source)
-  add_executable(${name} ${source})
+function(toposig_add_test_executable name)
+  add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE CGAL::Topological_signatures_3)
   target_compile_definitions(${name} PRIVATE
     TOPOSIG_TEST_DATA="${TOPOSIG_TEST_DATA}" TOPOSIG_EXAMPLE_DATA="${TOPOSIG_EXAMPLE_DATA}")
   add_test(NAME ${name} COMMAND ${name} --log_level=message)
 endfunction()
 
-toposig_add_test_executable(test_persistence persistence/test_persistence.cpp)
+toposig_add_test_executable(test_persistence persistence/test_persistence.cpp persistence/test_bottleneck.cpp)
 toposig_add_test_executable(test_mesh_signatures meshes/test_mesh_signatures.cpp)
 
 add_subdirectory(cli)

@@ -9,6 +9,7 @@
 /// (Carriere, Oudot, Ovsjanikov, SGP 2015).
 
 #include <CGAL/Topological_signatures_3/Persistence_diagram.h>
+#include <CGAL/Topological_signatures_3/bottleneck_distance.h>
 #include <CGAL/Topological_signatures_3/compute_vertex_signatures.h>
 #include <CGAL/Topological_signatures_3/distance_backends.h>
 #include <CGAL/Topological_signatures_3/geodesic_distances.h>

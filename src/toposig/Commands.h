@@ -12,6 +12,8 @@ namespace toposig {
 // Each subcommand takes the arguments after its name and returns the exit code.
 int run_signatures(const std::vector<std::string>& args);
 int run_diagrams(const std::vector<std::string>& args);
+int run_bottleneck(const std::vector<std::string>& args);
+int run_stability(const std::vector<std::string>& args);
 
 } // namespace toposig
 

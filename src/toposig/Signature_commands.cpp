@@ -5,6 +5,7 @@
 
 #include "Command_line.h"
 #include "Commands.h"
+#include "Diagram_io.h"
 #include "Mesh_io.h"
 #include "Output_file.h"
 
@@ -22,7 +23,7 @@ namespace {
 
 const char* signatures_help =
     "usage: toposig signatures [MESH] [--dim D] [--vertices I,J,...] [--no-log] [--ecc]\n"
-    "                          [--distance dijkstra|exact|heat] [-o FILE]\n"
+    "                          [--distance dijkstra|exact|heat|boost-dijkstra] [--threads N] [-o FILE]\n"
     "\n"
     "Writes the topological signature of each base vertex as CSV: a header\n"
     "`vertex,s0,...,s<D-1>`, then one row per base vertex (0-based index in the\n"
@@ -34,11 +35,16 @@ const char* signatures_help =
     "  --no-log        raw distances instead of the log(1 + t) scaling\n"
     "  --ecc           first component: the (scaled) eccentricity; counts in D\n"
     "  --distance B    dijkstra (graph distance, default), exact (polyhedral\n"
-    "                  geodesics, slow) or heat (heat method, intrinsic Delaunay)\n"
+    "                  geodesics, slow), heat (heat method, intrinsic Delaunay), or\n"
+    "                  boost-dijkstra (the graph distance through Boost.Graph: the\n"
+    "                  reference, same values as dijkstra, slower)\n"
+    "  --threads N     number of threads (default 0: all cores); the output does\n"
+    "                  not depend on it\n"
     "  -o FILE         output file (default: standard output)\n";
 
 const char* diagrams_help =
-    "usage: toposig diagrams [MESH] [--vertices I,J,...] [--distance dijkstra|exact|heat] [-o FILE]\n"
+    "usage: toposig diagrams [MESH] [--vertices I,J,...] [--distance dijkstra|exact|heat|boost-dijkstra]\n"
+    "                        [--threads N] [-o FILE]\n"
     "\n"
     "Writes the persistence diagram of each base vertex, one line per point:\n"
     "`vertex birth death`, in raw distance units (no scaling), 17 significant\n"
@@ -46,7 +52,8 @@ const char* diagrams_help =
     "\n"
     "  MESH            OFF, OBJ, PLY or STL file (default: the mesh carried with the package)\n"
     "  --vertices L    base vertices, e.g. 0,5,10-20 (default: all)\n"
-    "  --distance B    dijkstra (default), exact or heat\n"
+    "  --distance B    dijkstra (default), exact, heat or boost-dijkstra\n"
+    "  --threads N     number of threads (default 0: all cores)\n"
     "  -o FILE         output file (default: standard output)\n";
 
 struct Job
@@ -54,6 +61,7 @@ struct Job
   Mesh mesh;
   std::vector<Mesh::Vertex_index> base_vertices;
   std::string distance = "dijkstra";
+  std::size_t threads = 0;
   std::string output;
 };
 
@@ -65,8 +73,10 @@ Job prepare(const Command_line& cl)
   job.mesh = read_mesh(path);
   if (job.mesh.number_of_vertices() == 0) throw Usage_error("the mesh " + path + " has no vertex");
   job.distance = cl.value("--distance", "dijkstra");
-  if (job.distance != "dijkstra" && job.distance != "exact" && job.distance != "heat")
-    throw Usage_error("--distance must be dijkstra, exact or heat, not \"" + job.distance + "\"");
+  if (job.distance != "dijkstra" && job.distance != "exact" && job.distance != "heat" &&
+      job.distance != "boost-dijkstra")
+    throw Usage_error("--distance must be dijkstra, exact, heat or boost-dijkstra, not \"" + job.distance + "\"");
+  job.threads = static_cast<std::size_t>(cl.integer("--threads", 0, 0, 1024));
   if (cl.has("--vertices")) {
     for (std::size_t i : parse_index_list(cl.value("--vertices", ""), job.mesh.number_of_vertices(), "--vertices"))
       job.base_vertices.push_back(Mesh::Vertex_index(static_cast<Mesh::size_type>(i)));
@@ -81,8 +91,10 @@ Job prepare(const Command_line& cl)
 template <typename Run>
 void with_backend(const Job& job, Run run)
 {
-  auto np = TS::parameters::base_vertices(job.base_vertices);
-  if (job.distance == "exact")
+  auto np = TS::parameters::base_vertices(job.base_vertices).number_of_threads(job.threads);
+  if (job.distance == "boost-dijkstra")
+    run(np.distance_backend(TS::Boost_dijkstra_distance()));
+  else if (job.distance == "exact")
     run(np.distance_backend(TS::Exact_geodesic_distance()));
   else if (job.distance == "heat")
     run(np.distance_backend(TS::Heat_method_distance<>()));
@@ -90,22 +102,12 @@ void with_backend(const Job& job, Run run)
     run(np.distance_backend(TS::Dijkstra_distance()));
 }
 
-void write_number(std::ostream& out, double x)
-{
-  if (x == std::numeric_limits<double>::infinity()) {
-    out << "inf";
-    return;
-  }
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", x);
-  out << buffer;
-}
-
 } // namespace
 
 int run_signatures(const std::vector<std::string>& args)
 {
-  Command_line cl(args, {"--dim", "--vertices", "--distance", "-o"}, {"--no-log", "--ecc", "--help", "-h"});
+  Command_line cl(args, {"--dim", "--vertices", "--distance", "--threads", "-o"},
+                  {"--no-log", "--ecc", "--help", "-h"});
   if (cl.has("--help") || cl.has("-h")) {
     std::cout << signatures_help;
     return 0;
@@ -115,52 +117,58 @@ int run_signatures(const std::vector<std::string>& args)
   const bool ecc = cl.has("--ecc");
   Job job = prepare(cl);
 
+  // All signatures are computed (in parallel) before any is written: the output
+  // is in the order of the base vertices whatever the threads do.
+  std::vector<std::vector<double> > signatures(job.mesh.number_of_vertices());
+  auto signature_map = boost::make_iterator_property_map(signatures.begin(), get(boost::vertex_index, job.mesh));
+  with_backend(job, [&](const auto& np) {
+    TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(job.mesh, signature_map,
+                                                      np.signature_dimension(static_cast<std::size_t>(dim))
+                                                          .use_log_scaling(use_log)
+                                                          .add_eccentricity_term(ecc));
+  });
+
   Output_file output(job.output);
   std::ostream& out = output.stream();
   out << "vertex";
   for (long long k = 0; k < dim; ++k) out << ",s" << k;
   out << '\n';
-  with_backend(job, [&](const auto& np) {
-    std::vector<double> signature;
-    TS::visit_vertex_persistence_diagrams(job.mesh, [&](Mesh::Vertex_index v, const TS::Persistence_diagram& d) {
-      signature.clear();
-      TS::signature_vector(d, std::back_inserter(signature),
-                           TS::parameters::signature_dimension(static_cast<std::size_t>(dim))
-                               .use_log_scaling(use_log)
-                               .add_eccentricity_term(ecc));
-      out << static_cast<std::size_t>(v);
-      for (double s : signature) {
-        out << ',';
-        write_number(out, s);
-      }
-      out << '\n';
-    }, np);
-  });
+  for (Mesh::Vertex_index v : job.base_vertices) {
+    out << static_cast<std::size_t>(v);
+    for (double x : signatures[v]) {
+      out << ',';
+      out << format_number(x);
+    }
+    out << '\n';
+  }
   output.commit();
   return 0;
 }
 
 int run_diagrams(const std::vector<std::string>& args)
 {
-  Command_line cl(args, {"--vertices", "--distance", "-o"}, {"--help", "-h"});
+  Command_line cl(args, {"--vertices", "--distance", "--threads", "-o"}, {"--help", "-h"});
   if (cl.has("--help") || cl.has("-h")) {
     std::cout << diagrams_help;
     return 0;
   }
   Job job = prepare(cl);
+  std::vector<TS::Persistence_diagram> diagrams(job.mesh.number_of_vertices());
+  auto diagram_map = boost::make_iterator_property_map(diagrams.begin(), get(boost::vertex_index, job.mesh));
+  with_backend(job, [&](const auto& np) {
+    TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(job.mesh, diagram_map, np);
+  });
+
   Output_file output(job.output);
   std::ostream& out = output.stream();
-  with_backend(job, [&](const auto& np) {
-    TS::visit_vertex_persistence_diagrams(job.mesh, [&](Mesh::Vertex_index v, const TS::Persistence_diagram& d) {
-      for (const TS::Persistence_point& p : d) {
-        out << static_cast<std::size_t>(v) << ' ';
-        write_number(out, p.birth);
-        out << ' ';
-        write_number(out, p.death);
-        out << '\n';
-      }
-    }, np);
-  });
+  for (Mesh::Vertex_index v : job.base_vertices)
+    for (const TS::Persistence_point& p : diagrams[v]) {
+      out << static_cast<std::size_t>(v) << ' ';
+      out << format_number(p.birth);
+      out << ' ';
+      out << format_number(p.death);
+      out << '\n';
+    }
   output.commit();
   return 0;
 }

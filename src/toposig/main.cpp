@@ -24,6 +24,8 @@ const char* general_help =
     "commands:\n"
     "  signatures   the vector signature of each base vertex, as CSV\n"
     "  diagrams     the persistence diagram of each base vertex\n"
+    "  bottleneck   the exact bottleneck distance between two diagram files\n"
+    "  stability    checks the stability theorems on a mesh and a perturbed copy\n"
     "\n"
     "With no mesh argument, a command runs on the mesh carried with the package.\n";
 
@@ -39,6 +41,8 @@ int main(int argc, char** argv)
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"signatures", toposig::run_signatures},
       {"diagrams", toposig::run_diagrams},
+      {"bottleneck", toposig::run_bottleneck},
+      {"stability", toposig::run_stability},
   };
   auto command = commands.find(args[0]);
   if (command == commands.end()) {

@@ -323,6 +323,55 @@ BOOST_AUTO_TEST_CASE(backends_against_great_circles_on_a_fine_sphere)
   BOOST_TEST(heat_mean < 0.02);
 }
 
+BOOST_AUTO_TEST_CASE(compact_dijkstra_equals_boost_graph_dijkstra_bit_for_bit)
+{
+  for (const std::string& path : {hand, data("knot.off"), data("torus_quad.off")}) {
+    Mesh m = read(path);
+    for (std::size_t k = 0; k < 25; ++k) {
+      const Vertex s(static_cast<Mesh::size_type>(k * m.number_of_vertices() / 25));
+      std::vector<double> fast(m.number_of_vertices()), reference(m.number_of_vertices());
+      auto vim = get(boost::vertex_index, m);
+      TS::geodesic_distances(m, s, boost::make_iterator_property_map(fast.begin(), vim));
+      TS::geodesic_distances(m, s, boost::make_iterator_property_map(reference.begin(), vim),
+                             TS::parameters::distance_backend(TS::Boost_dijkstra_distance()));
+      BOOST_REQUIRE(fast == reference); // the same doubles
+      BOOST_REQUIRE((TS::vertex_persistence_diagram(m, s) ==
+                     TS::vertex_persistence_diagram(m, s, TS::parameters::distance_backend(TS::Boost_dijkstra_distance()))));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_number_of_threads)
+{
+  Mesh m = read(data("elephant.off"));
+  const std::size_t n = m.number_of_vertices();
+  auto vim = get(boost::vertex_index, m);
+  std::vector<std::vector<double> > sequential(n), parallel(n), two(n);
+  TS::compute_vertex_signatures(m, boost::make_iterator_property_map(sequential.begin(), vim));
+  TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(m, boost::make_iterator_property_map(parallel.begin(), vim));
+  TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(m, boost::make_iterator_property_map(two.begin(), vim),
+                                                    TS::parameters::number_of_threads(2));
+  BOOST_TEST((sequential == parallel));
+  BOOST_TEST((sequential == two));
+  // The exact and heat backends run in parallel too, one solver per thread.
+  std::vector<Vertex> base;
+  for (std::size_t k = 0; k < 12; ++k) base.push_back(Vertex(static_cast<Mesh::size_type>(k * 97)));
+  for (int backend : {1, 2}) {
+    std::vector<TS::Persistence_diagram> a(n), b(n);
+    auto run = [&](auto tag, std::vector<TS::Persistence_diagram>& out) {
+      auto np = TS::parameters::base_vertices(base);
+      auto map = boost::make_iterator_property_map(out.begin(), vim);
+      if (backend == 1)
+        TS::compute_vertex_persistence_diagrams<decltype(tag)>(m, map, np.distance_backend(TS::Exact_geodesic_distance()));
+      else
+        TS::compute_vertex_persistence_diagrams<decltype(tag)>(m, map, np.distance_backend(TS::Heat_method_distance<>()));
+    };
+    run(CGAL::Sequential_tag(), a);
+    run(CGAL::Parallel_if_available_tag(), b);
+    BOOST_TEST((a == b));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(backends_give_close_diagrams)
 {
   Mesh m = read(hand);

@@ -5,79 +5,82 @@
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_COMPUTE_VERTEX_SIGNATURES_H
 
 #include <CGAL/Topological_signatures_3/Persistence_diagram.h>
-#include <CGAL/Topological_signatures_3/internal/Base_vertex_pipeline.h>
+#include <CGAL/Topological_signatures_3/internal/for_each_base_vertex.h>
 #include <CGAL/Topological_signatures_3/parameters.h>
 #include <CGAL/Topological_signatures_3/signature_vector.h>
 
-#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/tags.h>
 
 #include <iterator>
 #include <vector>
 
 namespace CGAL {
 namespace Topological_signatures_3 {
+
 /// \ingroup PkgTopologicalSignatures3Ref
 /// Streams the persistence diagrams of the base vertices: calls
 /// `visitor(v, diagram)` for each base vertex `v` chosen by the `base_vertices`
-/// named parameter (all vertices by default), in that range's order, with one
-/// distance backend, adjacency and set of work arrays for all of them.  Memory
-/// is O(vertices + edges), whatever the number of base vertices; `diagram` is
-/// only valid during the call.
+/// named parameter (all vertices by default), with one distance backend,
+/// adjacency and set of work arrays per thread.  Memory is O(vertices + edges)
+/// per thread, whatever the number of base vertices; `diagram` is only valid
+/// during the call.
 ///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default): the visitor is called
+///         in the order of the base vertices.  `CGAL::Parallel_tag` (needs TBB):
+///         it is called concurrently from several threads, in no given order.
 /// \tparam Visitor callable as `visitor(vertex_descriptor, const Persistence_diagram&)`.
-/// \param np optional named parameters: those of `geodesic_distances()`, and
-///        `base_vertices`: a range of vertex descriptors.
-template <typename Graph, typename Visitor, typename CGAL_NP_TEMPLATE_PARAMETERS>
+/// \param np optional named parameters: those of `geodesic_distances()`;
+///        `base_vertices`, a range of vertex descriptors; `number_of_threads`
+///        (`Parallel_tag` only; 0, the default, for all cores).
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Graph, typename Visitor,
+          typename CGAL_NP_TEMPLATE_PARAMETERS>
 void visit_vertex_persistence_diagrams(const Graph& g, Visitor visitor,
                                        const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  typedef CGAL_NP_CLASS NamedParameters;
-  internal::Base_vertex_pipeline<Graph, NamedParameters> pipeline(g, np);
-  Persistence_diagram diagram;
-  auto run = [&](typename boost::graph_traits<Graph>::vertex_descriptor v) {
-    diagram.clear();
-    pipeline.diagram(pipeline.index_of(v), std::back_inserter(diagram));
-    visitor(v, static_cast<const Persistence_diagram&>(diagram));
-  };
-  if constexpr (parameters::is_default_parameter<NamedParameters, internal_np::base_vertices_t>::value) {
-    for (auto v : make_range(vertices(g))) run(v);
-  } else {
-    for (auto v : parameters::get_parameter_reference(np, internal_np::base_vertices)) run(v);
-  }
+  typedef internal::Base_vertex_pipeline<Graph, CGAL_NP_CLASS> Pipeline;
+  internal::for_each_base_vertex<ConcurrencyTag>(g, np, [&visitor](Pipeline& pipeline, std::size_t, auto v) {
+    visitor(v, pipeline.diagram(pipeline.index_of(v)));
+  });
 }
 
 /// \ingroup PkgTopologicalSignatures3Ref
 /// Fills a vertex property map with the persistence diagram of each base vertex
 /// (see `vertex_persistence_diagram()`), building the distance backend once.
 ///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default) or `CGAL::Parallel_tag`
+///         (needs TBB; the map must accept concurrent writes to different keys,
+///         as CGAL's vertex property maps do).  The results do not depend on it.
 /// \tparam VertexDiagramMap a `WritablePropertyMap` from vertices to `Persistence_diagram`,
 ///         for instance `get(CGAL::dynamic_vertex_property_t<Persistence_diagram>(), g)`.
-/// \param np optional named parameters: those of `geodesic_distances()`, and
-///        `base_vertices`: a range of vertex descriptors, all vertices by default.
-///        Only the base vertices' entries are written.
-template <typename Graph, typename VertexDiagramMap, typename CGAL_NP_TEMPLATE_PARAMETERS>
+/// \param np optional named parameters: those of `geodesic_distances()`,
+///        `base_vertices` (all vertices by default; only their entries are
+///        written) and `number_of_threads`.
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Graph, typename VertexDiagramMap,
+          typename CGAL_NP_TEMPLATE_PARAMETERS>
 void compute_vertex_persistence_diagrams(const Graph& g, VertexDiagramMap diagrams,
                                          const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  visit_vertex_persistence_diagrams(g, [&](auto v, const Persistence_diagram& d) { put(diagrams, v, d); }, np);
+  visit_vertex_persistence_diagrams<ConcurrencyTag>(
+      g, [&](auto v, const Persistence_diagram& d) { put(diagrams, v, d); }, np);
 }
 
 /// \ingroup PkgTopologicalSignatures3Ref
 /// Fills a vertex property map with the vector signature of each base vertex
-/// (see `signature_vector()`), streaming one base vertex at a time.
+/// (see `signature_vector()`), streaming one base vertex at a time per thread.
 ///
+/// \tparam ConcurrencyTag as for `compute_vertex_persistence_diagrams()`.
 /// \tparam VertexSignatureMap a `WritablePropertyMap` from vertices to `std::vector<double>`.
 /// \param np optional named parameters: those of `geodesic_distances()`, of
-///        `signature_vector()`, and `base_vertices`.
-template <typename Graph, typename VertexSignatureMap, typename CGAL_NP_TEMPLATE_PARAMETERS>
+///        `signature_vector()`, `base_vertices` and `number_of_threads`.
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Graph, typename VertexSignatureMap,
+          typename CGAL_NP_TEMPLATE_PARAMETERS>
 void compute_vertex_signatures(const Graph& g, VertexSignatureMap signatures,
                                const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  std::vector<double> signature;
-  visit_vertex_persistence_diagrams(
+  visit_vertex_persistence_diagrams<ConcurrencyTag>(
       g,
       [&](auto v, const Persistence_diagram& d) {
-        signature.clear();
+        std::vector<double> signature;
         signature_vector(d, std::back_inserter(signature), np);
         put(signatures, v, signature);
       },

@@ -6,6 +6,7 @@
 
 #include <CGAL/Topological_signatures_3/Persistence_diagram.h>
 #include <CGAL/Topological_signatures_3/parameters.h>
+#include <CGAL/Topological_signatures_3/internal/diagram_point_access.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -25,11 +27,6 @@ namespace Topological_signatures_3 {
 constexpr std::size_t default_signature_dimension = 10;
 
 namespace internal {
-
-inline double birth_of(const Persistence_point& p) { return p.birth; }
-inline double death_of(const Persistence_point& p) { return p.death; }
-template <typename T> double birth_of(const std::pair<T, T>& p) { return static_cast<double>(p.first); }
-template <typename T> double death_of(const std::pair<T, T>& p) { return static_cast<double>(p.second); }
 
 inline double log_scale(double t) { return t == std::numeric_limits<double>::infinity() ? t : std::log1p(t); }
 
@@ -121,14 +118,17 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  const std::size_t dimension = static_cast<std::size_t>(
-      choose_parameter(get_parameter(np, internal_np::signature_dimension), default_signature_dimension));
+  const auto requested = choose_parameter(get_parameter(np, internal_np::signature_dimension), default_signature_dimension);
+  if constexpr (std::is_signed<decltype(requested)>::value) {
+    if (requested < 0) throw std::invalid_argument("signature_vector: the signature dimension is negative");
+  }
+  const std::size_t dimension = static_cast<std::size_t>(requested);
   const bool use_log = choose_parameter(get_parameter(np, internal_np::use_log_scaling), true);
   const bool with_eccentricity = choose_parameter(get_parameter(np, internal_np::eccentricity_term), false);
 
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<internal::Scaled_point> scaled;
-  double eccentricity = 0;
+  double eccentricity = -inf; // the largest essential birth; 0 when there is none
   for (const auto& p : points) {
     double b = internal::birth_of(p), d = internal::death_of(p);
     if (std::isnan(b) || std::isnan(d))
@@ -151,7 +151,7 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
 
   std::size_t pairwise = dimension;
   if (with_eccentricity && dimension > 0) {
-    *out++ = eccentricity;
+    *out++ = eccentricity == -inf ? 0. : eccentricity;
     --pairwise;
   }
   std::vector<double> terms;

@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -62,6 +63,7 @@ OutputIterator superlevel_persistence_diagram(const Graph& g, VertexValueMap f, 
   const std::size_t n = static_cast<std::size_t>(num_vertices(g));
   std::vector<vertex_descriptor> vertex_of(n);
   std::vector<double> values(n);
+  std::vector<bool> seen(n, false);
   std::vector<std::size_t> order;
   order.reserve(n);
   for (vertex_descriptor v : make_range(vertices(g))) {
@@ -69,6 +71,10 @@ OutputIterator superlevel_persistence_diagram(const Graph& g, VertexValueMap f, 
     if (i >= n)
       throw std::invalid_argument("superlevel_persistence_diagram: the vertex index map gives an index "
                                   "out of 0..num_vertices-1");
+    if (seen[i])
+      throw std::invalid_argument("superlevel_persistence_diagram: the vertex index map gives index " +
+                                  std::to_string(i) + " to two vertices");
+    seen[i] = true;
     vertex_of[i] = v;
     const double value = static_cast<double>(get(f, v));
     if (std::isnan(value)) {

@@ -28,9 +28,7 @@ Persistence_diagram vertex_persistence_diagram(const Graph& g,
                                                const CGAL_NP_CLASS& np = parameters::default_values())
 {
   internal::Base_vertex_pipeline<Graph, CGAL_NP_CLASS> pipeline(g, np);
-  Persistence_diagram diagram;
-  pipeline.diagram(pipeline.index_of(x), std::back_inserter(diagram));
-  return diagram;
+  return pipeline.diagram(pipeline.index_of(x));
 }
 
 /// \ingroup PkgTopologicalSignatures3Ref

@@ -5,15 +5,15 @@
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_BASE_VERTEX_PIPELINE_H
 
 #include <CGAL/Topological_signatures_3/Persistence_diagram.h>
+#include <CGAL/Topological_signatures_3/internal/Compact_graph.h>
 #include <CGAL/Topological_signatures_3/internal/Distance_solver_selector.h>
 #include <CGAL/Topological_signatures_3/internal/Superlevel_persistence_engine.h>
 #include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
 
-#include <CGAL/boost/graph/iterator.h>
-
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,10 +22,10 @@ namespace CGAL {
 namespace Topological_signatures_3 {
 namespace internal {
 
-/// Everything one base vertex needs, built once per mesh and reused from one
-/// base vertex to the next: the distance solver, a compact adjacency (CSR) for
-/// the persistence sweep, and the work arrays.  Memory is O(n + edges); no
-/// n x n matrix is ever stored.
+/// Everything one base vertex needs, built once and reused from one base vertex
+/// to the next: the distance solver, the compact adjacency (shared between the
+/// pipelines of all threads) and the work arrays.  Memory is O(n + edges) per
+/// pipeline; no n x n matrix is ever stored.
 template <typename Graph, typename NamedParameters>
 class Base_vertex_pipeline
 {
@@ -35,49 +35,48 @@ public:
   typedef Distance_solver_selector<Graph, Backend, NamedParameters> Selector;
   typedef typename Selector::type Solver;
   typedef typename Mesh_maps<Graph, NamedParameters>::Vertex_index_map Vertex_index_map;
+  typedef typename Mesh_maps<Graph, NamedParameters>::Vertex_point_map Vertex_point_map;
 
 private:
-  const Graph& m_graph;
   Vertex_index_map m_vim;
+  std::shared_ptr<const Compact_graph> m_graph;
   Solver m_solver;
-  std::vector<std::size_t> m_offsets, m_neighbors; // CSR adjacency by vertex index
   Superlevel_persistence_engine m_engine;
   std::vector<double> m_distances;
   std::vector<std::size_t> m_order;
+  Persistence_diagram m_diagram;
 
-  static Solver make_solver(const Graph& g, Vertex_index_map vim, const NamedParameters& np)
+  static Vertex_point_map point_map(const Graph& g, const NamedParameters& np)
   {
-    auto vpm = parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                            get_const_property_map(CGAL::vertex_point, g));
-    check_finite_points(g, vpm, vim);
-    return Selector::make(g, vpm, vim, np);
+    // The graph's own point map is only looked up when none is given.
+    if constexpr (parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value)
+      return get_const_property_map(CGAL::vertex_point, g);
+    else
+      return parameters::get_parameter(np, CGAL::internal_np::vertex_point);
+  }
+
+  static std::shared_ptr<const Compact_graph> checked_compact_graph(const Graph& g, Vertex_index_map vim,
+                                                                    const NamedParameters& np)
+  {
+    check_finite_points(g, point_map(g, np), vim);
+    return make_compact_graph<Backend>(g, point_map(g, np), vim, np);
   }
 
 public:
   Base_vertex_pipeline(const Graph& g, const NamedParameters& np)
-    : m_graph(g),
-      m_vim(CGAL::get_initialized_vertex_index_map(g, np)),
-      m_solver(make_solver(g, m_vim, np))
-  {
-    const std::size_t n = num_vertices(g);
-    m_offsets.assign(n + 1, 0);
-    std::vector<vertex_descriptor> vertex_of(n);
-    for (vertex_descriptor v : make_range(vertices(g))) vertex_of[get(m_vim, v)] = v;
-    for (std::size_t i = 0; i < n; ++i) {
-      for (auto e : make_range(out_edges(vertex_of[i], g))) {
-        (void)e;
-        ++m_offsets[i + 1];
-      }
-      m_offsets[i + 1] += m_offsets[i];
-    }
-    m_neighbors.reserve(m_offsets[n]);
-    for (std::size_t i = 0; i < n; ++i)
-      for (auto e : make_range(out_edges(vertex_of[i], g)))
-        m_neighbors.push_back(static_cast<std::size_t>(get(m_vim, target(e, g))));
-  }
+    : Base_vertex_pipeline(g, np, checked_compact_graph(g, CGAL::get_initialized_vertex_index_map(g, np), np))
+  {}
 
+  /// A pipeline for another thread: it shares `graph`, made by a first pipeline.
+  Base_vertex_pipeline(const Graph& g, const NamedParameters& np, std::shared_ptr<const Compact_graph> graph)
+    : m_vim(CGAL::get_initialized_vertex_index_map(g, np)),
+      m_graph(graph),
+      m_solver(Selector::make(g, point_map(g, np), m_vim, np, graph))
+  {}
+
+  std::shared_ptr<const Compact_graph> compact_graph() const { return m_graph; }
   Vertex_index_map vertex_index_map() const { return m_vim; }
-  std::size_t number_of_vertices() const { return m_offsets.size() - 1; }
+  std::size_t number_of_vertices() const { return m_graph->number_of_vertices(); }
 
   std::size_t index_of(vertex_descriptor v) const
   {
@@ -107,13 +106,21 @@ public:
     } else {
       superlevel_order_from_increasing(m_order, m_distances);
     }
-    const std::size_t* offsets = m_offsets.data();
-    const std::size_t* neighbors = m_neighbors.data();
+    const Compact_graph::Index* offsets = m_graph->offsets.data();
+    const Compact_graph::Index* targets = m_graph->targets.data();
     return m_engine.run(m_order, m_distances, number_of_vertices(),
-                        [offsets, neighbors](std::size_t i, auto&& visit) {
-                          for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) visit(neighbors[k]);
+                        [offsets, targets](std::size_t i, auto&& visit) {
+                          for (Compact_graph::Index k = offsets[i]; k < offsets[i + 1]; ++k) visit(targets[k]);
                         },
                         out);
+  }
+
+  /// The diagram of the base vertex, in a buffer of the pipeline that the next call overwrites.
+  const Persistence_diagram& diagram(std::size_t source)
+  {
+    m_diagram.clear();
+    diagram(source, std::back_inserter(m_diagram));
+    return m_diagram;
   }
 };
 

@@ -14,13 +14,24 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <sstream>
-#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
 namespace Topological_signatures_3 {
 namespace internal {
+
+/// The length of a segment, in double whatever the kernel: one formula for every
+/// backend, so that they all see the same edge lengths to the last bit.
+template <typename Point>
+double euclidean_length(const Point& p, const Point& q)
+{
+  double s = 0;
+  for (int c = 0; c < 3; ++c) {
+    const double d = CGAL::to_double(p[c]) - CGAL::to_double(q[c]);
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
 
 /// The Euclidean edge lengths of a graph, computed once into a dynamic edge property.
 template <typename Graph, typename VertexPointMap>
@@ -29,14 +40,7 @@ euclidean_edge_lengths(const Graph& g, VertexPointMap vpm)
 {
   auto lengths = get(CGAL::dynamic_edge_property_t<double>(), g);
   for (auto e : make_range(edges(g))) {
-    const auto& p = get(vpm, source(e, g));
-    const auto& q = get(vpm, target(e, g));
-    double s = 0;
-    for (int c = 0; c < 3; ++c) {
-      const double d = CGAL::to_double(p[c]) - CGAL::to_double(q[c]);
-      s += d * d;
-    }
-    put(lengths, e, std::sqrt(s));
+    put(lengths, e, euclidean_length(get(vpm, source(e, g)), get(vpm, target(e, g))));
   }
   return lengths;
 }
@@ -68,18 +72,7 @@ public:
     : m_graph(g), m_vim(vim), m_weights(weights), m_vertex_of(num_vertices(g))
   {
     for (vertex_descriptor v : make_range(vertices(g))) m_vertex_of[get(vim, v)] = v;
-    std::size_t e_index = 0;
-    for (auto e : make_range(edges(g))) {
-      const double w = static_cast<double>(get(weights, e));
-      if (!(w >= 0) || !std::isfinite(w)) {
-        std::ostringstream message;
-        message << "edge " << e_index << " (vertices " << get(vim, source(e, g)) << " and "
-                << get(vim, target(e, g)) << ") has weight " << w
-                << ": edge weights must be finite and non-negative";
-        throw std::invalid_argument(message.str());
-      }
-      ++e_index;
-    }
+    // The weights were checked when the compact graph was built (Compact_graph).
   }
 
   std::size_t number_of_vertices() const { return m_vertex_of.size(); }

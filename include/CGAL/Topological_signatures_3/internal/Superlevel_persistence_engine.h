@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -46,24 +47,28 @@ void superlevel_order_from_increasing(std::vector<std::size_t>& order, const Val
 
 /// 0-dimensional persistence of a superlevel filtration on a graph whose vertices
 /// are the indices 0..n-1 (paper's Algorithm 1, with SPEC section 2's total order
-/// and elder rule).  Union-find with path halving: near-linear once the vertices
-/// are ordered.  The work arrays are kept between calls, so that one engine can
-/// stream over many base vertices without allocating.
+/// and elder rule).  The union-find forest lives in rank space (rank = position
+/// in the order): the root of a component is then its earliest vertex, i.e. its
+/// peak, so the elder rule is "the smaller root survives" and no peak needs to
+/// be stored; with path halving the sweep is near-linear.  The work arrays are
+/// kept between calls, so that one engine streams over many base vertices
+/// without allocating.
 class Superlevel_persistence_engine
 {
-  static constexpr std::size_t absent = std::numeric_limits<std::size_t>::max();
+  // 32-bit work arrays: half the memory traffic of size_t in the sweep.
+  typedef std::uint32_t Index;
+  static constexpr Index absent = std::numeric_limits<Index>::max();
 
-  std::vector<std::size_t> m_rank;      // position in the order, or `absent`
-  std::vector<std::size_t> m_parent;    // union-find forest over vertex indices
-  std::vector<std::size_t> m_peak;      // for a root: its component's peak (a vertex index)
+  std::vector<Index> m_rank;    // by vertex: position in the order, or `absent`
+  std::vector<Index> m_parent;  // by rank: union-find forest
 
-  std::size_t find(std::size_t v)
+  Index find(Index r)
   {
-    while (m_parent[v] != v) {
-      m_parent[v] = m_parent[m_parent[v]];
-      v = m_parent[v];
+    while (m_parent[r] != r) {
+      m_parent[r] = m_parent[m_parent[r]];
+      r = m_parent[r];
     }
-    return v;
+    return r;
   }
 
 public:
@@ -77,25 +82,25 @@ public:
   OutputIterator run(const std::vector<std::size_t>& order, const Values& values, std::size_t n,
                      NeighborVisitor for_each_neighbor, OutputIterator out)
   {
+    if (n >= absent) throw std::invalid_argument("too many vertices for the persistence sweep (at most 2^32 - 2)");
     m_rank.assign(n, absent);
-    m_parent.resize(n);
-    m_peak.resize(n);
-    for (std::size_t r = 0; r < order.size(); ++r) m_rank[order[r]] = r;
+    m_parent.resize(order.size());
+    for (std::size_t r = 0; r < order.size(); ++r) m_rank[order[r]] = static_cast<Index>(r);
 
     for (std::size_t r = 0; r < order.size(); ++r) {
-      const std::size_t v = order[r];
-      m_parent[v] = v;
-      m_peak[v] = v;
-      std::size_t root = v; // root of the component of v so far
-      for_each_neighbor(v, [&](std::size_t u) {
-        if (m_rank[u] >= r) return; // later, absent, or v itself
-        std::size_t ru = find(u);
-        if (ru == root) return;
-        // Elder rule: the component with the higher peak (earlier in the order) survives.
-        std::size_t survivor = ru, dying = root;
-        if (m_rank[m_peak[root]] < m_rank[m_peak[ru]]) std::swap(survivor, dying);
-        if (dying != v) { // v alone starts no component when it joins one
-          const std::size_t p = m_peak[dying];
+      const Index rv = static_cast<Index>(r);
+      m_parent[rv] = rv;
+      Index root = rv; // root of the component of v so far
+      for_each_neighbor(order[r], [&](std::size_t neighbor) {
+        const Index ru = m_rank[neighbor];
+        if (ru >= rv) return; // later, absent, or v itself
+        Index other = find(ru);
+        if (other == root) return;
+        // Elder rule: the component whose peak comes first survives.
+        Index survivor = other, dying = root;
+        if (root < other) std::swap(survivor, dying);
+        if (dying != rv) { // v alone starts no component when it joins one
+          const std::size_t v = order[r], p = order[dying];
           if (values[v] != values[p]) {
             Persistence_point point;
             point.birth = values[v];
@@ -109,12 +114,12 @@ public:
         root = survivor;
       });
     }
-    for (std::size_t v : order) {
-      if (m_peak[find(v)] != v) continue;
+    for (std::size_t r = 0; r < order.size(); ++r) {
+      if (m_parent[r] != r) continue; // roots are exactly the surviving peaks
       Persistence_point point;
-      point.birth = values[v];
+      point.birth = values[order[r]];
       point.death = std::numeric_limits<double>::infinity();
-      point.peak = v;
+      point.peak = order[r];
       *out++ = point;
     }
     return out;

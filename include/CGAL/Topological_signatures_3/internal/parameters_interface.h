@@ -7,3 +7,4 @@ CGAL_add_named_parameter(signature_dimension_t, signature_dimension, signature_d
 CGAL_add_named_parameter(use_log_scaling_t, use_log_scaling, use_log_scaling)
 CGAL_add_named_parameter(eccentricity_term_t, eccentricity_term, add_eccentricity_term)
 CGAL_add_named_parameter(base_vertices_t, base_vertices, base_vertices)
+CGAL_add_named_parameter(number_of_threads_t, number_of_threads, number_of_threads)

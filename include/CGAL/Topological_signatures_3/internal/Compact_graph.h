@@ -1,0 +1,77 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_COMPACT_GRAPH_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_COMPACT_GRAPH_H
+
+#include <CGAL/boost/graph/iterator.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_signatures_3 {
+namespace internal {
+
+/// The adjacency of a graph by vertex index, in compressed sparse rows, with a
+/// weight per directed edge: built once per mesh, shared read-only by every
+/// thread, and walked with unit stride by the shortest-path kernel and the
+/// persistence sweep (a mesh's graph traits chase pointers at every step).
+struct Compact_graph
+{
+  typedef std::uint32_t Index;
+  std::vector<Index> offsets; // neighbours of i: targets[offsets[i] .. offsets[i + 1])
+  std::vector<Index> targets;
+  std::vector<double> weights;
+
+  std::size_t number_of_vertices() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+
+  /// `weight(e)` gives the weight of edge `e`; it is checked finite and non-negative.
+  template <typename Graph, typename VertexIndexMap, typename EdgeWeight>
+  Compact_graph(const Graph& g, VertexIndexMap vim, EdgeWeight weight)
+  {
+    typedef typename boost::graph_traits<Graph>::vertex_descriptor vertex_descriptor;
+    const std::size_t n = num_vertices(g);
+    if (n >= std::numeric_limits<Index>::max())
+      throw std::invalid_argument("the mesh has too many vertices (at most 2^32 - 2)");
+    std::vector<vertex_descriptor> vertex_of(n);
+    for (vertex_descriptor v : make_range(vertices(g))) vertex_of[get(vim, v)] = v;
+    offsets.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::size_t degree = 0;
+      for (auto e : make_range(out_edges(vertex_of[i], g))) {
+        (void)e;
+        ++degree;
+      }
+      offsets[i + 1] = static_cast<Index>(offsets[i] + degree);
+    }
+    targets.reserve(offsets[n]);
+    weights.reserve(offsets[n]);
+    for (std::size_t i = 0; i < n; ++i)
+      for (auto e : make_range(out_edges(vertex_of[i], g))) {
+        const std::size_t j = get(vim, target(e, g));
+        const double w = static_cast<double>(weight(e));
+        if (!(w >= 0) || !std::isfinite(w)) {
+          std::ostringstream message;
+          message << "the edge between vertices " << i << " and " << j << " has weight " << w
+                  << ": edge weights must be finite and non-negative";
+          throw std::invalid_argument(message.str());
+        }
+        targets.push_back(static_cast<Index>(j));
+        weights.push_back(w);
+      }
+  }
+};
+
+} // namespace internal
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_COMPACT_GRAPH_H

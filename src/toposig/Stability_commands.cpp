@@ -1,0 +1,256 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// `toposig bottleneck` and `toposig stability`.
+
+#include "Command_line.h"
+#include "Commands.h"
+#include "Diagram_io.h"
+#include "Mesh_io.h"
+#include "Output_file.h"
+
+#include <CGAL/Topological_signatures_3.h>
+#include <CGAL/Topological_signatures_3/bottleneck_distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <random>
+
+namespace toposig {
+
+namespace TS = CGAL::Topological_signatures_3;
+
+namespace {
+
+const char* bottleneck_help =
+    "usage: toposig bottleneck A B\n"
+    "\n"
+    "Prints the exact bottleneck distance between two persistence diagrams, with\n"
+    "17 significant digits: essential points matched by sorted births (+inf when\n"
+    "their numbers differ), finite points matched in l-infinity or to the diagonal.\n"
+    "A and B: lines `birth death` (`inf` allowed, `#` comments), or the output of\n"
+    "`toposig diagrams` for one base vertex (lines `vertex birth death`).\n";
+
+const char* stability_help =
+    "usage: toposig stability [MESH] [--noise S] [--seed N] [--second MESH2 [--map FILE]]\n"
+    "                         [--vertices I,J,...] [--dim D] [--no-log] [--threads N] [-o FILE]\n"
+    "\n"
+    "Checks the stability theorems on a mesh and a perturbed copy of it.  For each\n"
+    "base vertex x, with f_x and g_x its distance functions on the two meshes:\n"
+    "  Theorem 3.2: |X - Y|_inf / (2 d_b) <= 1, X and Y the signatures and d_b the\n"
+    "               bottleneck distance between the (log-scaled) diagrams they are\n"
+    "               built from;\n"
+    "  stability of persistence: d_b(raw diagrams) / |f_x - g_x|_inf <= 1, where\n"
+    "               |f_x - g_x|_inf bounds the metric distortion of the correspondence\n"
+    "               seen from x (Theorem 3.1 allows a factor 20).\n"
+    "Prints the largest ratios; exits with status 1 if one exceeds 1.\n"
+    "\n"
+    "  MESH            OFF, OBJ, PLY or STL (default: the mesh carried with the package)\n"
+    "  --noise S       the copy moves each vertex by a random vector of length at most\n"
+    "                  S times the mean edge length (default 0.05)\n"
+    "  --seed N        seed of the noise (default 1)\n"
+    "  --second MESH2  compare with this mesh instead of a noisy copy\n"
+    "  --map FILE      with --second: line k is the 0-based vertex of MESH2 matched to\n"
+    "                  vertex k of MESH (default: the same index)\n"
+    "  --vertices L    base vertices (default: all)\n"
+    "  --dim D         signature dimension (default 10)\n"
+    "  --no-log        raw distances instead of log(1 + t)\n"
+    "  --threads N     threads for the diagrams (default 0: all cores)\n"
+    "  -o FILE         also write one CSV row per base vertex\n";
+
+double mean_edge_length(const Mesh& m)
+{
+  double sum = 0;
+  for (auto e : m.edges()) sum += std::sqrt(CGAL::squared_distance(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e)))));
+  return m.number_of_edges() ? sum / m.number_of_edges() : 0;
+}
+
+Mesh noisy_copy(const Mesh& m, double size, unsigned long long seed)
+{
+  Mesh copy = m;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss(0, 1);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  for (auto v : copy.vertices()) {
+    double x = gauss(rng), y = gauss(rng), z = gauss(rng);
+    const double norm = std::sqrt(x * x + y * y + z * z);
+    const double length = size * uniform(rng) / (norm > 0 ? norm : 1);
+    copy.point(v) = copy.point(v) + Kernel::Vector_3(x * length, y * length, z * length);
+  }
+  return copy;
+}
+
+std::vector<std::size_t> read_map(const std::string& path, std::size_t count, std::size_t limit)
+{
+  std::ifstream in(path);
+  if (!in) throw Usage_error("cannot open map file " + path);
+  std::vector<std::size_t> map;
+  std::string token;
+  while (in >> token) {
+    const long long v = parse_integer(token, path + ", entry " + std::to_string(map.size() + 1));
+    if (v < 0 || static_cast<unsigned long long>(v) >= limit)
+      throw Usage_error(path + ", entry " + std::to_string(map.size() + 1) + ": vertex " + token +
+                        " is not a vertex of the second mesh");
+    map.push_back(static_cast<std::size_t>(v));
+  }
+  if (map.size() != count)
+    throw Usage_error(path + " has " + std::to_string(map.size()) + " entries, the first mesh " +
+                      std::to_string(count) + " vertices");
+  return map;
+}
+
+TS::Persistence_diagram log_scaled(const TS::Persistence_diagram& d)
+{
+  TS::Persistence_diagram s = d;
+  for (auto& p : s) {
+    p.birth = std::log1p(p.birth);
+    p.death = p.is_essential() ? p.death : std::log1p(p.death);
+  }
+  return s;
+}
+
+} // namespace
+
+int run_bottleneck(const std::vector<std::string>& args)
+{
+  Command_line cl(args, {}, {"--help", "-h"});
+  if (cl.has("--help") || cl.has("-h")) {
+    std::cout << bottleneck_help;
+    return 0;
+  }
+  if (cl.positional().size() != 2) throw Usage_error("two diagram files are needed (see --help)");
+  const auto a = read_diagram(cl.positional()[0]);
+  const auto b = read_diagram(cl.positional()[1]);
+  std::cout << format_number(TS::bottleneck_distance(a, b)) << '\n';
+  return 0;
+}
+
+int run_stability(const std::vector<std::string>& args)
+{
+  Command_line cl(args, {"--noise", "--seed", "--second", "--map", "--vertices", "--dim", "--threads", "-o"},
+                  {"--no-log", "--help", "-h"});
+  if (cl.has("--help") || cl.has("-h")) {
+    std::cout << stability_help;
+    return 0;
+  }
+  if (cl.positional().size() > 1) throw Usage_error("more than one mesh given (see --help)");
+  if (cl.has("--map") && !cl.has("--second")) throw Usage_error("--map needs --second");
+  if (cl.has("--noise") && cl.has("--second")) throw Usage_error("--noise and --second exclude each other");
+  const std::string path = cl.positional().empty() ? default_mesh_path() : cl.positional()[0];
+  const Mesh mesh = read_mesh(path);
+  const std::size_t n = mesh.number_of_vertices();
+  if (n == 0) throw Usage_error("the mesh " + path + " has no vertex");
+
+  double noise = 0.05;
+  if (cl.has("--noise")) {
+    char* end = nullptr;
+    const std::string text = cl.value("--noise", "");
+    noise = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !(noise >= 0) || !std::isfinite(noise))
+      throw Usage_error("--noise must be a non-negative number, not \"" + text + "\"");
+  }
+  const unsigned long long seed = static_cast<unsigned long long>(cl.integer("--seed", 1, 0, (1LL << 62)));
+  const std::size_t dim = static_cast<std::size_t>(cl.integer("--dim", 10, 1, 100000));
+  const bool use_log = !cl.has("--no-log");
+  const std::size_t threads = static_cast<std::size_t>(cl.integer("--threads", 0, 0, 1024));
+
+  Mesh second;
+  std::vector<std::size_t> map(n);
+  for (std::size_t i = 0; i < n; ++i) map[i] = i;
+  std::string description;
+  if (cl.has("--second")) {
+    second = read_mesh(cl.value("--second", ""));
+    if (cl.has("--map")) map = read_map(cl.value("--map", ""), n, second.number_of_vertices());
+    else if (second.number_of_vertices() != n)
+      throw Usage_error("the two meshes have different numbers of vertices: give --map");
+    description = "second mesh " + cl.value("--second", "");
+  } else {
+    const double length = mean_edge_length(mesh);
+    second = noisy_copy(mesh, noise * length, seed);
+    description = "noise " + format_number(noise) + " x mean edge length " + format_number(length) + ", seed " +
+                  std::to_string(seed);
+  }
+
+  std::vector<Mesh::Vertex_index> base, image;
+  if (cl.has("--vertices")) {
+    for (std::size_t i : parse_index_list(cl.value("--vertices", ""), n, "--vertices"))
+      base.push_back(Mesh::Vertex_index(static_cast<Mesh::size_type>(i)));
+  } else {
+    for (auto v : mesh.vertices()) base.push_back(v);
+  }
+  for (auto v : base) image.push_back(Mesh::Vertex_index(static_cast<Mesh::size_type>(map[v])));
+
+  // The diagrams of the base vertices on both meshes, in parallel.
+  std::vector<TS::Persistence_diagram> first_diagrams(n), second_diagrams(second.number_of_vertices());
+  TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(
+      mesh, boost::make_iterator_property_map(first_diagrams.begin(), get(boost::vertex_index, mesh)),
+      TS::parameters::base_vertices(base).number_of_threads(threads));
+  TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(
+      second, boost::make_iterator_property_map(second_diagrams.begin(), get(boost::vertex_index, second)),
+      TS::parameters::base_vertices(image).number_of_threads(threads));
+
+  Output_file rows(cl.value("-o", ""));
+  const bool write_rows = cl.has("-o");
+  if (write_rows) rows.stream() << "vertex,image,bottleneck_scaled,signature_linf,ratio_theorem_3_2,bottleneck_raw,function_linf,ratio_function\n";
+  double worst_32 = 0, worst_f = 0, sum_32 = 0, largest_db = 0;
+  std::size_t worst_32_vertex = 0, worst_f_vertex = 0;
+  std::vector<double> f(n), g(second.number_of_vertices());
+  auto sig = TS::parameters::signature_dimension(dim).use_log_scaling(use_log);
+  for (std::size_t k = 0; k < base.size(); ++k) {
+    const TS::Persistence_diagram& d1 = first_diagrams[base[k]];
+    const TS::Persistence_diagram& d2 = second_diagrams[image[k]];
+    std::vector<double> x, y;
+    TS::signature_vector(d1, std::back_inserter(x), sig);
+    TS::signature_vector(d2, std::back_inserter(y), sig);
+    double linf = 0;
+    for (std::size_t c = 0; c < dim; ++c) linf = std::max(linf, std::abs(x[c] - y[c]));
+    const double db = use_log ? TS::bottleneck_distance(log_scaled(d1), log_scaled(d2)) : TS::bottleneck_distance(d1, d2);
+    const double ratio_32 = db > 0 ? linf / (2 * db) : (linf > 0 ? std::numeric_limits<double>::infinity() : 0);
+
+    // |f_x - g_x|_inf over the matched vertices: the distortion seen from x.
+    TS::geodesic_distances(mesh, base[k], boost::make_iterator_property_map(f.begin(), get(boost::vertex_index, mesh)));
+    TS::geodesic_distances(second, image[k], boost::make_iterator_property_map(g.begin(), get(boost::vertex_index, second)));
+    double eps = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = f[i], b = g[map[i]];
+      if (std::isinf(a) || std::isinf(b)) {
+        if (a != b) eps = std::numeric_limits<double>::infinity();
+      } else {
+        eps = std::max(eps, std::abs(a - b));
+      }
+    }
+    const double db_raw = TS::bottleneck_distance(d1, d2);
+    const double ratio_f = eps > 0 ? db_raw / eps : (db_raw > 0 ? std::numeric_limits<double>::infinity() : 0);
+
+    sum_32 += ratio_32;
+    largest_db = std::max(largest_db, db);
+    if (ratio_32 > worst_32 || k == 0) { worst_32 = ratio_32; worst_32_vertex = base[k]; }
+    if (ratio_f > worst_f || k == 0) { worst_f = ratio_f; worst_f_vertex = base[k]; }
+    if (write_rows)
+      rows.stream() << static_cast<std::size_t>(base[k]) << ',' << static_cast<std::size_t>(image[k]) << ','
+                    << format_number(db) << ',' << format_number(linf) << ',' << format_number(ratio_32) << ','
+                    << format_number(db_raw) << ',' << format_number(eps) << ',' << format_number(ratio_f) << '\n';
+  }
+  if (write_rows) rows.commit();
+
+  std::cout << "mesh " << path << " (" << n << " vertices), " << description << "\n"
+            << "base vertices " << base.size() << ", D = " << dim << (use_log ? ", log scaling" : ", no scaling")
+            << ", Dijkstra distances\n"
+            << "Theorem 3.2   max |X - Y|_inf / (2 d_b) = " << format_number(worst_32) << " (vertex " << worst_32_vertex
+            << "), mean " << format_number(sum_32 / base.size()) << ", largest d_b " << format_number(largest_db)
+            << "\n"
+            << "stability     max d_b / |f_x - g_x|_inf = " << format_number(worst_f) << " (vertex " << worst_f_vertex
+            << ")\n";
+  const double slack = 1 + 1e-12;
+  if (worst_32 > slack || worst_f > slack) {
+    std::cout << "VIOLATED: a ratio exceeds 1\n";
+    return 1;
+  }
+  std::cout << "both ratios <= 1: the signatures are as stable as the theorems say\n";
+  return 0;
+}
+
+} // namespace toposig
