@@ -4,6 +4,8 @@ add_executable(toposig
   toposig/Output_file.cpp
   toposig/Mesh_io.cpp
   toposig/Diagram_io.cpp
+  toposig/Array_writers.cpp
+  toposig/Info_command.cpp
   toposig/Signature_commands.cpp
   toposig/Stability_commands.cpp)
 target_link_libraries(toposig PRIVATE CGAL::Topological_signatures_3)

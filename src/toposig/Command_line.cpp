@@ -5,6 +5,8 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <iostream>
+#include <fstream>
 #include <limits>
 
 namespace toposig {
@@ -51,6 +53,13 @@ std::string Command_line::value(const std::string& name, const std::string& fall
 {
   auto it = m_values.find(name);
   return it == m_values.end() ? fallback : it->second;
+}
+
+bool print_help_if_asked(const Command_line& cl, const char* help)
+{
+  if (!cl.has("--help") && !cl.has("-h")) return false;
+  std::cout << help;
+  return true;
 }
 
 long long parse_integer(const std::string& text, const std::string& what)
@@ -100,6 +109,30 @@ std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t l
     for (long long v = first; v <= last; ++v) result.push_back(static_cast<std::size_t>(v));
     start = comma + 1;
   }
+  return result;
+}
+
+std::vector<std::size_t> read_index_file(const std::string& path, std::size_t limit)
+{
+  std::ifstream in(path);
+  if (!in) throw Usage_error("cannot open vertex file " + path + ": no such file or no permission");
+  std::vector<std::size_t> result;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    const std::size_t last = line.find_last_not_of(" \t\r");
+    // One line is a one-item index list: same checks and messages as --vertices.
+    const std::string where = path + " line " + std::to_string(number);
+    const std::string item = line.substr(first, last - first + 1);
+    if (item.find_first_of(",- \t") != std::string::npos)
+      throw Usage_error(where + ": \"" + item + "\" is not one vertex index");
+    for (std::size_t i : parse_index_list(item, limit, where)) result.push_back(i);
+  }
+  if (in.bad()) throw Usage_error("cannot read vertex file " + path + ": read error");
+  if (result.empty()) throw Usage_error("vertex file " + path + " lists no vertex");
   return result;
 }
 

@@ -40,8 +40,16 @@ public:
   const std::vector<std::string>& positional() const { return m_positional; }
 };
 
+/// Prints `help` to standard output and returns true when --help or -h was given
+/// (every command declares both flags).
+bool print_help_if_asked(const Command_line& cl, const char* help);
+
 /// Parses "3,7,10-12" into indices; each must be < `limit`.
 std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t limit, const std::string& what);
+
+/// Reads vertex indices from a file, one per line (`#` starts a comment, blank
+/// lines are ignored); each must be < `limit`.
+std::vector<std::size_t> read_index_file(const std::string& path, std::size_t limit);
 
 /// Parses a whole number, with a message naming `what` when it is not one.
 long long parse_integer(const std::string& text, const std::string& what);

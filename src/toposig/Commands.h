@@ -10,6 +10,7 @@
 namespace toposig {
 
 // Each subcommand takes the arguments after its name and returns the exit code.
+int run_info(const std::vector<std::string>& args);
 int run_signatures(const std::vector<std::string>& args);
 int run_diagrams(const std::vector<std::string>& args);
 int run_bottleneck(const std::vector<std::string>& args);

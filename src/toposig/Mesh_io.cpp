@@ -77,3 +77,13 @@ std::string default_mesh_path()
 }
 
 } // namespace toposig
+
+namespace toposig {
+
+std::string mesh_path_argument(const Command_line& cl)
+{
+  if (cl.positional().size() > 1) throw Usage_error("more than one mesh given (see --help)");
+  return cl.positional().empty() ? default_mesh_path() : cl.positional()[0];
+}
+
+} // namespace toposig

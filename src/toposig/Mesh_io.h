@@ -22,6 +22,10 @@ Mesh read_mesh(const std::string& path);
 /// The mesh carried with the package, used when no mesh is given.
 std::string default_mesh_path();
 
+class Command_line;
+/// The path of the one optional MESH argument of a command, or the default mesh.
+std::string mesh_path_argument(const Command_line& cl);
+
 } // namespace toposig
 
 #endif // TOPOSIG_MESH_IO_H

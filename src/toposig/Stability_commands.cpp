@@ -117,10 +117,7 @@ TS::Persistence_diagram log_scaled(const TS::Persistence_diagram& d)
 int run_bottleneck(const std::vector<std::string>& args)
 {
   Command_line cl(args, {}, {"--help", "-h"});
-  if (cl.has("--help") || cl.has("-h")) {
-    std::cout << bottleneck_help;
-    return 0;
-  }
+  if (print_help_if_asked(cl, bottleneck_help)) return 0;
   if (cl.positional().size() != 2) throw Usage_error("two diagram files are needed (see --help)");
   const auto a = read_diagram(cl.positional()[0]);
   const auto b = read_diagram(cl.positional()[1]);
@@ -132,14 +129,10 @@ int run_stability(const std::vector<std::string>& args)
 {
   Command_line cl(args, {"--noise", "--seed", "--second", "--map", "--vertices", "--dim", "--threads", "-o"},
                   {"--no-log", "--help", "-h"});
-  if (cl.has("--help") || cl.has("-h")) {
-    std::cout << stability_help;
-    return 0;
-  }
-  if (cl.positional().size() > 1) throw Usage_error("more than one mesh given (see --help)");
+  if (print_help_if_asked(cl, stability_help)) return 0;
   if (cl.has("--map") && !cl.has("--second")) throw Usage_error("--map needs --second");
   if (cl.has("--noise") && cl.has("--second")) throw Usage_error("--noise and --second exclude each other");
-  const std::string path = cl.positional().empty() ? default_mesh_path() : cl.positional()[0];
+  const std::string path = mesh_path_argument(cl);
   const Mesh mesh = read_mesh(path);
   const std::size_t n = mesh.number_of_vertices();
   if (n == 0) throw Usage_error("the mesh " + path + " has no vertex");

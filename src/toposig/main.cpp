@@ -22,7 +22,8 @@ const char* general_help =
     "Ovsjanikov, SGP 2015), on the CGAL package Topological_signatures_3.\n"
     "\n"
     "commands:\n"
-    "  signatures   the vector signature of each base vertex, as CSV\n"
+    "  info         what a mesh is made of (components, boundary, genus, defects)\n"
+    "  signatures   the vector signature of each base vertex (CSV, NPY or PLY)\n"
     "  diagrams     the persistence diagram of each base vertex\n"
     "  bottleneck   the exact bottleneck distance between two diagram files\n"
     "  stability    checks the stability theorems on a mesh and a perturbed copy\n"
@@ -39,6 +40,7 @@ int main(int argc, char** argv)
     return args.empty() ? 2 : 0;
   }
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
+      {"info", toposig::run_info},
       {"signatures", toposig::run_signatures},
       {"diagrams", toposig::run_diagrams},
       {"bottleneck", toposig::run_bottleneck},

@@ -60,6 +60,45 @@ cli_test(quads_exact failure "triangle mesh" ${TOOL} signatures ${TOPOSIG_TEST_D
 cli_test(quads_heat failure "triangle mesh" ${TOOL} signatures ${TOPOSIG_TEST_DATA}/torus_quad.off --distance heat)
 cli_test(unwritable_output failure "cannot write" ${TOOL} signatures --vertices 0 -o /nonexistent/folder/out.csv)
 
+# toposig info: genus of closed connected meshes, and the per-component report
+# when the genus of the whole is not defined.
+cli_test(info_help success "usage: toposig info" ${TOOL} info --help)
+cli_test(info_genus_0_sphere success "\\nconnected components: 1\\nboundary loops: 0\\nEuler characteristic: 2\\ngenus: 0\\n"
+         ${TOOL} info ${TOPOSIG_TEST_DATA}/sphere.off)
+cli_test(info_genus_1_knot success "\\nboundary loops: 0\\nEuler characteristic: 0\\ngenus: 1\\n" ${TOOL} info ${TOPOSIG_TEST_DATA}/knot.off)
+cli_test(info_genus_2_femur success "\\nboundary loops: 0\\nEuler characteristic: -2\\ngenus: 2\\n" ${TOOL} info ${TOPOSIG_TEST_DATA}/femur.off)
+cli_test(info_genus_3_elephant success "\\nboundary loops: 0\\nEuler characteristic: -4\\ngenus: 3\\n"
+         ${TOOL} info ${TOPOSIG_TEST_DATA}/elephant.off)
+cli_test(info_quads success "^mesh: .*\\nvertices: 25\\nedges: 50\\nfaces: 25 \\(25 not triangles, up to 4 sides\\)\\n(.*\\n)*genus: 1\\n(.*\\n)*  polygonal faces: dijkstra and boost-dijkstra ok, exact and heat refuse"
+         ${TOOL} info ${TOPOSIG_TEST_DATA}/torus_quad.off)
+cli_test(info_boundary success "\\nboundary loops: 1\\nEuler characteristic: 1\\ngenus: not defined for the mesh as a whole \\(boundary present\\).*\\n  component 0: 548 vertices, 1561 edges, 1014 faces, b = 1, chi = 1, genus 0\\n(.*\\n)*  boundary: "
+         ${TOOL} info ${TOPOSIG_TEST_DATA}/mesh_with_border.off)
+cli_test(info_default_mesh success "hand.off\\nvertices: 1197\\n" ${TOOL} info)
+cli_test(info_two_meshes failure "more than one mesh" ${TOOL} info a.off b.off)
+
+# signatures --format npy|ply: the same values as the CSV of the same run.
+set(CHECK_ARRAYS "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_arrays.py")
+set(OUT ${CMAKE_CURRENT_BINARY_DIR})
+cli_test(signatures_npy success "^consistent\\n$"
+         bash -c "$<TARGET_FILE:toposig> signatures --vertices 0,5,7 -o ${OUT}/s.csv && $<TARGET_FILE:toposig> signatures --vertices 0,5,7 -o ${OUT}/s.npy && ${CHECK_ARRAYS} npy ${OUT}/s.npy ${OUT}/s.csv 3 10 ${OUT}/s.npy.vertices.txt")
+cli_test(signatures_ply success "^consistent\\n$"
+         bash -c "$<TARGET_FILE:toposig> signatures --vertices 0,5,7 -o ${OUT}/p.csv && $<TARGET_FILE:toposig> signatures --vertices 0,5,7 --format ply --color-by 3 -o ${OUT}/p.out && ${CHECK_ARRAYS} ply ${OUT}/p.out ${OUT}/p.csv 1197")
+cli_test(signatures_ply_reads_back success "\\nvertices: 1197\\nedges: 3585\\nfaces: 2390 \\(all triangles\\)\\n(.*\\n)*genus: 0\\n"
+         bash -c "$<TARGET_FILE:toposig> signatures --vertices 0-9 --dim 3 -o ${OUT}/r.ply && $<TARGET_FILE:toposig> info ${OUT}/r.ply")
+cli_test(signatures_npy_stdout failure "--format npy is binary and needs -o FILE" ${TOOL} signatures --vertices 0 --format npy)
+cli_test(signatures_bad_format failure "--format must be csv, npy or ply" ${TOOL} signatures --format xml)
+cli_test(signatures_color_by_range failure "--color-by 99 is out of range: the signatures have 10 components"
+         ${TOOL} signatures --vertices 0 --color-by 99 -o ${OUT}/never.ply)
+cli_test(signatures_color_by_not_ply failure "--color-by applies to --format ply only" ${TOOL} signatures --vertices 0 --color-by 1)
+
+# --vertices-file: the same base vertices as --vertices.
+cli_test(vertices_file success "^identical\\n$"
+         bash -c "printf '# base vertices\\n3\\n\\n 7  # the tip\\n12\\n' > ${OUT}/v.txt && $<TARGET_FILE:toposig> signatures --vertices-file ${OUT}/v.txt -o ${OUT}/vf.csv && $<TARGET_FILE:toposig> signatures --vertices 3,7,12 -o ${OUT}/vl.csv && cmp ${OUT}/vf.csv ${OUT}/vl.csv && echo identical")
+cli_test(vertices_file_bad_index failure "line 2: vertex index 9999 is out of range"
+         bash -c "printf '3\\n9999\\n' > ${OUT}/vb.txt && $<TARGET_FILE:toposig> diagrams --vertices-file ${OUT}/vb.txt")
+cli_test(vertices_file_missing failure "cannot open vertex file" ${TOOL} signatures --vertices-file ${OUT}/no_such.txt)
+cli_test(vertices_and_file failure "--vertices and --vertices-file both given" ${TOOL} signatures --vertices 1 --vertices-file x.txt)
+
 foreach(bad empty truncated nan_coordinate inf_coordinate index_out_of_range huge_counts garbage wrong_counts)
   cli_test(bad_file_${bad} failure "toposig signatures: .*(cannot read|non-finite|empty)" ${TOOL} signatures ${BAD}/${bad}.off)
 endforeach()

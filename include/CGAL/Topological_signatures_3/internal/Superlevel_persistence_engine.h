@@ -7,11 +7,9 @@
 #include <CGAL/Topological_signatures_3/Persistence_diagram.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 

@@ -1,0 +1,32 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef TOPOSIG_ARRAY_WRITERS_H
+#define TOPOSIG_ARRAY_WRITERS_H
+
+// The signatures as arrays for other tools: a NumPy .npy file, and a PLY mesh
+// carrying them as vertex properties.
+
+#include "Mesh_io.h"
+
+#include <cstddef>
+#include <ostream>
+#include <vector>
+
+namespace toposig {
+
+/// NPY format 1.0: float64 little-endian, C order, shape (rows.size(), columns);
+/// each row must have `columns` values.
+void write_npy(std::ostream& out, const std::vector<const std::vector<double>*>& rows, std::size_t columns);
+
+/// Binary little-endian PLY of the whole mesh: vertex `x y z`, then `s0` ...
+/// `s<columns-1>` (NaN where `values[v]` is empty: not a base vertex), then
+/// `red green blue` from a viridis-like ramp of component `color_by` over the
+/// base vertices (grey for the others); faces as vertex index lists.
+/// `values` is indexed by vertex index.
+void write_ply(std::ostream& out, const Mesh& mesh, const std::vector<std::vector<double> >& values,
+               std::size_t columns, std::size_t color_by);
+
+} // namespace toposig
+
+#endif // TOPOSIG_ARRAY_WRITERS_H

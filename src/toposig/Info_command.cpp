@@ -1,0 +1,255 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// `toposig info`: what a mesh is made of, and what the signature computation
+// will do with it.
+
+#include "Command_line.h"
+#include "Commands.h"
+#include "Mesh_io.h"
+
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace toposig {
+
+namespace {
+
+const char* info_help =
+    "usage: toposig info [MESH]\n"
+    "\n"
+    "Describes a mesh: counts of vertices, edges and faces, connected components,\n"
+    "boundary loops, Euler characteristic and genus, isolated and non-manifold\n"
+    "vertices, degenerate faces, zero-length edges, bounding box, mean edge\n"
+    "length; then what the signature computation will do with it.\n"
+    "\n"
+    "  MESH            OFF, OBJ, PLY or STL file (default: the mesh carried with the package)\n";
+
+// The largest components listed one by one; the others are only counted.
+const std::size_t listed_components = 5;
+
+struct Component
+{
+  std::size_t vertices = 0, edges = 0, faces = 0, boundary_loops = 0;
+  long long euler() const
+  {
+    return static_cast<long long>(vertices) - static_cast<long long>(edges) + static_cast<long long>(faces);
+  }
+};
+
+// Union-find over vertex indices: components as the distances see them, through
+// the edges (an isolated vertex is a component of its own).
+std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
+{
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+std::string plural(std::size_t n, const std::string& one, const std::string& many)
+{
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+/// "(2 - chi - b)/2", or the reason it is not a genus.
+std::string genus_of(const Component& c)
+{
+  if (c.faces == 0) return c.edges == 0 ? "none (an isolated vertex)" : "none (no faces)";
+  const long long twice = 2 - c.euler() - static_cast<long long>(c.boundary_loops);
+  if (twice < 0 || twice % 2 != 0) return "not defined (2 - chi - b = " + std::to_string(twice) + ", not a surface)";
+  return std::to_string(twice / 2);
+}
+
+} // namespace
+
+int run_info(const std::vector<std::string>& args)
+{
+  Command_line cl(args, {}, {"--help", "-h"});
+  if (print_help_if_asked(cl, info_help)) return 0;
+  const std::string path = mesh_path_argument(cl);
+  const Mesh mesh = read_mesh(path);
+  const Kernel::Collinear_3 collinear;
+
+  const std::size_t nv = mesh.number_of_vertices();
+  std::vector<std::size_t> parent(nv);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  std::size_t zero_length_edges = 0;
+  double total_length = 0;
+  for (auto e : mesh.edges()) {
+    const auto h = mesh.halfedge(e);
+    const std::size_t a = mesh.source(h), b = mesh.target(h);
+    const double length = std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
+    total_length += length;
+    if (mesh.point(mesh.source(h)) == mesh.point(mesh.target(h))) ++zero_length_edges;
+    parent[find_root(parent, a)] = find_root(parent, b);
+  }
+
+  // Components numbered by decreasing size (then by smallest vertex), so that
+  // "component 0" is the largest whatever the file order.
+  std::vector<std::size_t> root_component(nv, nv);
+  std::vector<Component> components;
+  std::vector<std::size_t> component_of(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const std::size_t r = find_root(parent, i);
+    if (root_component[r] == nv) {
+      root_component[r] = components.size();
+      components.emplace_back();
+    }
+    component_of[i] = root_component[r];
+    ++components[component_of[i]].vertices;
+  }
+  std::vector<std::size_t> order(components.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return components[a].vertices > components[b].vertices; });
+  std::vector<std::size_t> rank(components.size());
+  for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = k;
+  {
+    std::vector<Component> sorted(components.size());
+    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = components[order[k]];
+    components.swap(sorted);
+    for (std::size_t& c : component_of) c = rank[c];
+  }
+
+  for (auto e : mesh.edges()) ++components[component_of[std::size_t(mesh.source(mesh.halfedge(e)))]].edges;
+  std::size_t non_triangles = 0, degenerate_faces = 0, largest_degree = 0;
+  for (auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    ++components[component_of[std::size_t(mesh.target(h))]].faces;
+    const std::size_t degree = mesh.degree(f);
+    largest_degree = (std::max)(largest_degree, degree);
+    if (degree != 3) {
+      ++non_triangles;
+      continue;
+    }
+    // Zero area, by the same exact predicate as the exact and heat backends.
+    if (collinear(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h)))))
+      ++degenerate_faces;
+  }
+
+  // Boundary loops: each border halfedge belongs to exactly one cycle of next().
+  std::vector<bool> seen(mesh.number_of_halfedges(), false);
+  std::size_t boundary_loops = 0;
+  for (auto h : mesh.halfedges()) {
+    if (!mesh.is_border(h) || seen[std::size_t(h)]) continue;
+    ++boundary_loops;
+    ++components[component_of[std::size_t(mesh.target(h))]].boundary_loops;
+    for (auto g = h; !seen[std::size_t(g)]; g = mesh.next(g)) seen[std::size_t(g)] = true;
+  }
+
+  std::size_t isolated = 0, non_manifold = 0;
+  for (auto v : mesh.vertices()) {
+    if (mesh.is_isolated(v)) ++isolated;
+    else if (CGAL::Polygon_mesh_processing::is_non_manifold_vertex(v, mesh)) ++non_manifold;
+  }
+
+  const long long chi = static_cast<long long>(nv) - static_cast<long long>(mesh.number_of_edges()) +
+                        static_cast<long long>(mesh.number_of_faces());
+  std::ostream& out = std::cout;
+  out << "mesh: " << path << '\n';
+  out << "vertices: " << nv << '\n';
+  out << "edges: " << mesh.number_of_edges() << '\n';
+  out << "faces: " << mesh.number_of_faces();
+  if (mesh.number_of_faces() == 0) out << '\n';
+  else if (non_triangles == 0) out << " (all triangles)\n";
+  else out << " (" << non_triangles << " not triangles, up to " << largest_degree << " sides)\n";
+  out << "connected components: " << components.size();
+  if (components.size() > 1) {
+    out << " (vertices in the largest:";
+    for (std::size_t k = 0; k < (std::min)(components.size(), listed_components); ++k)
+      out << ' ' << components[k].vertices;
+    if (components.size() > listed_components) out << " ...";
+    out << ')';
+  }
+  out << '\n';
+  out << "boundary loops: " << boundary_loops << '\n';
+  out << "Euler characteristic: " << chi << '\n';
+  if (components.size() == 1 && boundary_loops == 0) {
+    out << "genus: " << genus_of(components[0]) << '\n';
+  } else {
+    out << "genus: not defined for the mesh as a whole ("
+        << (components.size() > 1 ? plural(components.size(), "component", "components")
+                                  : std::string("boundary present"))
+        << "); per component, (2 - chi - b)/2 with b boundary loops:\n";
+    for (std::size_t k = 0; k < (std::min)(components.size(), listed_components); ++k) {
+      const Component& c = components[k];
+      out << "  component " << k << ": " << plural(c.vertices, "vertex", "vertices") << ", "
+          << plural(c.edges, "edge", "edges") << ", " << plural(c.faces, "face", "faces")
+          << ", b = " << c.boundary_loops << ", chi = " << c.euler() << ", genus " << genus_of(c) << '\n';
+    }
+    if (components.size() > listed_components)
+      out << "  ... and " << plural(components.size() - listed_components, "smaller component", "smaller components")
+          << '\n';
+  }
+  out << "isolated vertices: " << isolated << '\n';
+  out << "non-manifold vertices: " << non_manifold << '\n';
+  out << "degenerate faces: " << degenerate_faces << " (zero-area triangles)\n";
+  out << "zero-length edges: " << zero_length_edges << '\n';
+  if (nv > 0) {
+    double low[3], high[3];
+    for (int c = 0; c < 3; ++c) {
+      low[c] = std::numeric_limits<double>::infinity();
+      high[c] = -low[c];
+    }
+    for (auto v : mesh.vertices())
+      for (int c = 0; c < 3; ++c) {
+        low[c] = (std::min)(low[c], mesh.point(v)[c]);
+        high[c] = (std::max)(high[c], mesh.point(v)[c]);
+      }
+    out << "bounding box: [" << low[0] << ", " << high[0] << "] x [" << low[1] << ", " << high[1] << "] x ["
+        << low[2] << ", " << high[2] << "]\n";
+  }
+  if (mesh.number_of_edges() > 0) out << "mean edge length: " << total_length / double(mesh.number_of_edges()) << '\n';
+
+  // What `signatures` and `diagrams` will make of it: the same conditions as
+  // the backends check, said before anything is computed.
+  out << "what the signature computation will do:\n";
+  bool remark = false;
+  if (nv == 0) {
+    out << "  no vertex: every command refuses the mesh\n";
+    return 0;
+  }
+  if (non_triangles > 0) {
+    out << "  polygonal faces: dijkstra and boost-dijkstra ok, exact and heat refuse (they need triangles)\n";
+    remark = true;
+  }
+  if (degenerate_faces > 0) {
+    out << "  degenerate faces: dijkstra and boost-dijkstra ok, exact and heat refuse\n";
+    remark = true;
+  }
+  if (components.size() > 1) {
+    out << "  " << components.size()
+        << " components: each diagram describes the component of its base vertex (distances are +inf elsewhere)\n";
+    remark = true;
+  }
+  if (isolated > 0) {
+    out << "  isolated vertices: as base vertices they see no other vertex\n";
+    remark = true;
+  }
+  if (boundary_loops > 0) {
+    out << "  boundary: allowed by every backend; distances go around the boundary, not across it\n";
+    remark = true;
+  }
+  if (zero_length_edges > 0) {
+    out << "  zero-length edges: their ends are at the same distance from every base vertex (ties)\n";
+    remark = true;
+  }
+  if (non_manifold > 0) {
+    out << "  non-manifold vertices: dijkstra uses the edges as they are; the genus above assumes a manifold\n";
+    remark = true;
+  }
+  if (!remark) out << "  a closed connected triangle mesh: every backend (dijkstra, exact, heat, boost-dijkstra) runs\n";
+  return 0;
+}
+
+} // namespace toposig
