@@ -16,6 +16,7 @@ endif()
 
 option(TOPOSIG_BUILD_TESTS "Build the tests" ON)
 option(TOPOSIG_BUILD_EXAMPLES "Build the examples" ON)
+option(TOPOSIG_BUILD_FUZZER "Build the libFuzzer target of the mesh readers (clang)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -54,6 +55,9 @@ endif()
 if(TOPOSIG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(TOPOSIG_BUILD_FUZZER)
+  add_subdirectory(test/fuzz)
 endif()
 
 # Installation: headers, the tool, the default mesh, and a CMake package so

@@ -7,8 +7,24 @@ add_executable(toposig
   toposig/Array_writers.cpp
   toposig/Info_command.cpp
   toposig/Signature_commands.cpp
-  toposig/Stability_commands.cpp)
+  toposig/Stability_commands.cpp
+  toposig/Plot_command.cpp
+  toposig/Render_command.cpp
+  toposig/Sampling.cpp
+  toposig/Progress.cpp)
 target_link_libraries(toposig PRIVATE CGAL::Topological_signatures_3)
 target_compile_definitions(toposig PRIVATE
   TOPOSIG_DEFAULT_MESH="${PROJECT_SOURCE_DIR}/examples/data/hand.off")
+# cairo draws `toposig render`; without it the tool is built without that command.
+# GLOBAL: the tests (another directory) check for the same target.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CAIRO IMPORTED_TARGET GLOBAL cairo)
+endif()
+if(TARGET PkgConfig::CAIRO)
+  target_link_libraries(toposig PRIVATE PkgConfig::CAIRO)
+  target_compile_definitions(toposig PRIVATE TOPOSIG_WITH_CAIRO)
+else()
+  message(STATUS "cairo not found: toposig is built without the render command")
+endif()
 install(TARGETS toposig RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

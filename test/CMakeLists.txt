@@ -60,3 +60,68 @@ add_test(NAME find_package_consumer
                           -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
           --test-command signatures_on_mesh ${TOPOSIG_EXAMPLE_DATA}/hand.off)
 set_tests_properties(find_package_consumer PROPERTIES FIXTURES_REQUIRED installed_package)
+
+# The bad-input corpus and a few good runs through a toposig built with
+# AddressSanitizer and UndefinedBehaviorSanitizer: every bad file must give a
+# clear message and a non-zero exit with no sanitizer report (a report aborts,
+# which expect.sh counts as a crash).
+option(TOPOSIG_SANITIZER_TESTS "Run the CLI corpus through an ASan/UBSan build of toposig" ON)
+if(TOPOSIG_SANITIZER_TESTS)
+  set(TOPOSIG_SANITIZED_DIR ${CMAKE_BINARY_DIR}/sanitized)
+  add_test(NAME sanitizer_build
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${TOPOSIG_SANITIZED_DIR}
+            --build-generator ${CMAKE_GENERATOR} --build-target toposig --build-noclean
+            --build-options -DCMAKE_BUILD_TYPE=RelWithDebInfo
+                            "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer"
+                            -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
+                            -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+  set_tests_properties(sanitizer_build PROPERTIES FIXTURES_SETUP sanitized_toposig TIMEOUT 2400
+                       ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2;MAKEFLAGS=-j2")
+  set(SANITIZED_TOOL ${TOPOSIG_SANITIZED_DIR}/src/toposig)
+  set(SANITIZER_ENVIRONMENT
+      "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1"
+      "UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1")
+  function(sanitized_test name want regex)
+    add_test(NAME sanitized_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${want} ${regex} ${ARGN})
+    set_tests_properties(sanitized_${name} PROPERTIES FIXTURES_REQUIRED sanitized_toposig TIMEOUT 300
+                         ENVIRONMENT "${SANITIZER_ENVIRONMENT}")
+  endfunction()
+  file(GLOB TOPOSIG_BAD_FILES ${TOPOSIG_TEST_DATA}/bad/*)
+  foreach(bad ${TOPOSIG_BAD_FILES})
+    get_filename_component(bad_name ${bad} NAME_WE)
+    sanitized_test(bad_${bad_name} failure "toposig signatures: " ${SANITIZED_TOOL} signatures ${bad} --distance exact)
+    sanitized_test(info_bad_${bad_name} failure "toposig info: " ${SANITIZED_TOOL} info ${bad})
+  endforeach()
+  sanitized_test(signatures success "^vertex,s0" ${SANITIZED_TOOL} signatures --vertices 0-99)
+  sanitized_test(exact success " inf\\n$" ${SANITIZED_TOOL} diagrams ${TOPOSIG_TEST_DATA}/sphere.off --distance exact --vertices 0-3)
+  sanitized_test(heat success " inf\\n$" ${SANITIZED_TOOL} diagrams ${TOPOSIG_TEST_DATA}/sphere.off --distance heat --vertices 0-3)
+  sanitized_test(stability success "both ratios <= 1" ${SANITIZED_TOOL} stability --vertices 0-49)
+  sanitized_test(info success "genus: 3" ${SANITIZED_TOOL} info ${TOPOSIG_TEST_DATA}/elephant.off)
+  sanitized_test(one_vertex_info success "vertices: 1" ${SANITIZED_TOOL} info ${TOPOSIG_TEST_DATA}/one_vertex.off)
+  sanitized_test(quads success " inf\\n$" ${SANITIZED_TOOL} diagrams ${TOPOSIG_TEST_DATA}/torus_quad.off --vertices 0-3)
+endif()
+
+# A short libFuzzer run of the mesh readers (and the signature of what they
+# accept), from the hostile corpus and a few good meshes: no crash, no sanitizer
+# report, no hang.  Needs clang with its fuzzer runtime (Debian: clang,
+# libclang-rt-dev).
+find_program(TOPOSIG_CLANGXX NAMES clang++ clang++-14)
+option(TOPOSIG_FUZZ_TESTS "Build the libFuzzer target with clang and run it briefly" ON)
+if(TOPOSIG_FUZZ_TESTS AND TOPOSIG_CLANGXX)
+  set(TOPOSIG_FUZZ_DIR ${CMAKE_BINARY_DIR}/fuzz)
+  add_test(NAME fuzz_build
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${TOPOSIG_FUZZ_DIR}
+            --build-generator ${CMAKE_GENERATOR} --build-target fuzz_mesh_reader --build-noclean
+            --build-options -DCMAKE_CXX_COMPILER=${TOPOSIG_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
+                            -DTOPOSIG_BUILD_FUZZER=ON -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
+                            -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+  set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzzer TIMEOUT 2400
+                       ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2;MAKEFLAGS=-j2")
+  add_test(NAME fuzz_mesh_readers
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${TOPOSIG_FUZZ_DIR}/test/fuzz/fuzz_mesh_reader
+            ${TOPOSIG_FUZZ_DIR} ${TOPOSIG_TEST_DATA} 60)
+  set_tests_properties(fuzz_mesh_readers PROPERTIES FIXTURES_REQUIRED fuzzer TIMEOUT 300
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1")
+elseif(TOPOSIG_FUZZ_TESTS)
+  message(STATUS "clang++ not found: the fuzz test is left out (Debian: clang, libclang-rt-dev)")
+endif()

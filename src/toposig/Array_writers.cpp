@@ -35,14 +35,11 @@ void put_int32(std::ostream& out, std::size_t i)
   put_uint(out, static_cast<std::uint64_t>(i), 4);
 }
 
-struct Rgb
-{
-  unsigned char r, g, b;
-};
+} // namespace
 
 // Viridis (perceptually uniform, readable in grey and by colour-blind eyes),
 // approximated by linear interpolation between five of its colours.
-Rgb ramp(double t)
+Rgb viridis(double t)
 {
   static const double stops[5][3] = {
       {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
@@ -53,8 +50,6 @@ Rgb ramp(double t)
   for (int k = 0; k < 3; ++k) c[k] = static_cast<unsigned char>(std::lround(stops[i][k] * (1 - w) + stops[i + 1][k] * w));
   return {c[0], c[1], c[2]};
 }
-
-} // namespace
 
 void write_npy(std::ostream& out, const std::vector<const std::vector<double>*>& rows, std::size_t columns)
 {
@@ -101,7 +96,7 @@ void write_ply(std::ostream& out, const Mesh& mesh, const std::vector<std::vecto
     for (std::size_t k = 0; k < columns; ++k) put_double(out, row.empty() ? nan : row[k]);
     Rgb colour = {128, 128, 128};
     if (!row.empty() && std::isfinite(row[color_by]))
-      colour = ramp(high > low ? (row[color_by] - low) / (high - low) : 0.5);
+      colour = viridis(high > low ? (row[color_by] - low) / (high - low) : 0.5);
     out.put(static_cast<char>(colour.r)).put(static_cast<char>(colour.g)).put(static_cast<char>(colour.b));
   }
   for (auto f : mesh.faces()) {

@@ -15,6 +15,15 @@
 
 namespace toposig {
 
+/// An 8-bit RGB colour.
+struct Rgb
+{
+  unsigned char r, g, b;
+};
+
+/// Viridis at `t` in [0, 1] (clamped): the ramp of the PLY colours and of the plots.
+Rgb viridis(double t);
+
 /// NPY format 1.0: float64 little-endian, C order, shape (rows.size(), columns);
 /// each row must have `columns` values.
 void write_npy(std::ostream& out, const std::vector<const std::vector<double>*>& rows, std::size_t columns);

@@ -15,6 +15,8 @@ int run_signatures(const std::vector<std::string>& args);
 int run_diagrams(const std::vector<std::string>& args);
 int run_bottleneck(const std::vector<std::string>& args);
 int run_stability(const std::vector<std::string>& args);
+int run_plot_diagram(const std::vector<std::string>& args);
+int run_render(const std::vector<std::string>& args); // an error when built without cairo
 
 } // namespace toposig
 

@@ -4,11 +4,20 @@
 #include "Mesh_io.h"
 #include "Command_line.h"
 
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
+#include <iostream>
+#include <vector>
 #include <sstream>
 #include <unistd.h>
 
@@ -32,6 +41,132 @@ bool file_exists(const std::string& path)
   return in.good();
 }
 
+/// Refuses a header that announces more elements than the file can hold, before
+/// a reader reserves memory for them (a 40-byte OFF file announcing 10^8
+/// vertices would cost gigabytes).  Each element takes at least one byte in any
+/// encoding, so the bound never refuses a real file.
+void check_announced_counts(const std::string& path, const std::string& ext, std::ifstream& in)
+{
+  in.seekg(0, std::ios::end);
+  const unsigned long long size = static_cast<unsigned long long>(in.tellg());
+  in.seekg(0, std::ios::beg);
+  unsigned long long announced = 0;
+  // OFF: read_ascii_off() checks its own counts.
+  if (ext == "ply") {
+    std::string line;
+    while (std::getline(in, line) && line.compare(0, 10, "end_header") != 0) {
+      std::istringstream words(line);
+      std::string keyword, name;
+      unsigned long long c = 0;
+      if (words >> keyword >> name >> c && keyword == "element") announced += c;
+    }
+  } else if (ext == "stl") {
+    char header[84];
+    if (in.read(header, 84) && std::string(header, 5) != "solid") {
+      std::uint32_t triangles = 0;
+      for (int b = 0; b < 4; ++b) triangles |= static_cast<std::uint32_t>(static_cast<unsigned char>(header[80 + b])) << (8 * b);
+      announced = triangles;
+    }
+  }
+  in.clear();
+  in.seekg(0, std::ios::beg);
+  if (announced > size)
+    throw Usage_error("cannot read " + path + ": the header announces " + std::to_string(announced) +
+                      " elements, more than the " + std::to_string(size) + " bytes of the file can hold (truncated or corrupt)");
+}
+
+/// Reads an ASCII OFF file (OFF, COFF, NOFF, STOFF and their combinations, with
+/// `#` comments) into a polygon soup, checking every number, so that a hostile
+/// file gets a message naming its line rather than reaching CGAL's scanner
+/// (which converts a negative face size to an unsigned integer).  Returns false
+/// for a binary OFF, left to CGAL's reader.
+bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& points,
+                    std::vector<std::vector<std::size_t> >& faces)
+{
+  std::ifstream in(path);
+  std::string line;
+  std::size_t line_number = 0;
+  std::vector<std::string> tokens;
+  auto next_line = [&]() { // the tokens of the next line that has any
+    while (std::getline(in, line)) {
+      ++line_number;
+      const std::size_t hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+      std::istringstream words(line);
+      tokens.clear();
+      for (std::string w; words >> w;) tokens.push_back(w);
+      if (!tokens.empty()) return true;
+    }
+    return false;
+  };
+  auto fail = [&](const std::string& what) {
+    throw Usage_error("cannot read " + path + ", line " + std::to_string(line_number) + ": " + what);
+  };
+  auto whole_number = [&](const std::string& t, const char* what) {
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long v = std::strtoull(t.c_str(), &end, 10);
+    if (t.empty() || t[0] == '-' || t[0] == '+' || *end != '\0' || errno == ERANGE)
+      fail(std::string(what) + " must be a whole number, not \"" + t + "\"");
+    return static_cast<std::size_t>(v);
+  };
+
+  if (!next_line()) throw Usage_error("cannot read " + path + ": no OFF header");
+  const std::string keyword = tokens[0];
+  if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
+    fail("the file does not start with an OFF header (found \"" + keyword + "\")");
+  const std::string prefix = keyword.substr(0, keyword.size() - 3);
+  if (prefix.find_first_not_of("STCN") != std::string::npos)
+    fail("the OFF variant \"" + keyword + "\" is not supported (OFF, COFF, NOFF, STOFF and combinations)");
+  if (tokens.size() > 1 && tokens[1] == "BINARY") return false;
+  std::vector<std::string> counts(tokens.begin() + 1, tokens.end());
+  if (counts.empty()) {
+    if (!next_line()) fail("the vertex and face counts are missing");
+    counts = tokens;
+  }
+  if (counts.size() < 2) fail("expected the vertex and face counts");
+  const std::size_t nv = whole_number(counts[0], "the vertex count");
+  const std::size_t nf = whole_number(counts[1], "the face count");
+  std::ifstream sizer(path, std::ios::binary | std::ios::ate);
+  const unsigned long long bytes = static_cast<unsigned long long>(sizer.tellg());
+  if (nv > bytes || nf > bytes || nv + nf > bytes)
+    fail("the header announces " + counts[0] + " vertices and " + counts[1] + " faces, more than the " +
+         std::to_string(bytes) + " bytes of the file can hold (truncated or corrupt)");
+
+  points.clear();
+  points.reserve(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (!next_line()) fail("the file ends after " + std::to_string(v) + " of its " + std::to_string(nv) + " vertices");
+    if (tokens.size() < 3) fail("vertex " + std::to_string(v) + " has fewer than 3 coordinates");
+    double c[3];
+    for (int k = 0; k < 3; ++k) {
+      char* end = nullptr;
+      c[k] = std::strtod(tokens[k].c_str(), &end);
+      if (*end != '\0') fail("vertex " + std::to_string(v) + ": \"" + tokens[k] + "\" is not a number");
+      if (!std::isfinite(c[k])) fail("vertex " + std::to_string(v) + " has a non-finite coordinate (" + tokens[k] + ")");
+    }
+    points.emplace_back(c[0], c[1], c[2]);
+  }
+  faces.clear();
+  faces.reserve(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!next_line()) fail("the file ends after " + std::to_string(f) + " of its " + std::to_string(nf) + " faces");
+    const std::size_t k = whole_number(tokens[0], "the number of vertices of a face");
+    if (k < 3) fail("face " + std::to_string(f) + " has fewer than 3 vertices");
+    if (tokens.size() < k + 1) fail("face " + std::to_string(f) + " lists fewer than its " + std::to_string(k) + " vertices");
+    std::vector<std::size_t> face;
+    for (std::size_t j = 1; j <= k; ++j) {
+      const std::size_t v = whole_number(tokens[j], "a vertex index");
+      if (v >= nv)
+        fail("face " + std::to_string(f) + " uses vertex " + tokens[j] + ", but there are " + std::to_string(nv) +
+             " vertices");
+      face.push_back(v);
+    }
+    faces.push_back(face);
+  }
+  return true;
+}
+
 } // namespace
 
 Mesh read_mesh(const std::string& path)
@@ -43,20 +178,59 @@ Mesh read_mesh(const std::string& path)
     throw Usage_error("cannot read " + path + ": unknown mesh format \"" + ext +
                       "\" (OFF, OBJ, PLY and STL are read, chosen by the file extension)");
   if (probe.peek() == std::ifstream::traits_type::eof()) throw Usage_error("cannot read " + path + ": the file is empty");
+  check_announced_counts(path, ext, probe);
   probe.close();
 
-  Mesh mesh;
+  std::vector<Kernel::Point_3> points;
+  std::vector<std::vector<std::size_t> > faces;
   bool ok = false;
   try {
-    ok = CGAL::IO::read_polygon_mesh(path, mesh, CGAL::parameters::verbose(false));
+    ok = (ext == "off" && read_ascii_off(path, points, faces)) ||
+         CGAL::IO::read_polygon_soup(path, points, faces, CGAL::parameters::verbose(false));
   } catch (const std::bad_alloc&) {
     throw Usage_error("cannot read " + path + ": the file announces more elements than memory holds");
   } catch (const std::exception& e) {
     throw Usage_error("cannot read " + path + ": " + e.what());
   }
   if (!ok)
-    throw Usage_error("cannot read " + path + ": not a valid " + ext +
-                      " polygon mesh (truncated, malformed, or faces that cannot be made into a mesh)");
+    throw Usage_error("cannot read " + path + ": not a valid " + ext + " file (truncated, malformed, or wrong counts)");
+  std::vector<std::size_t> sorted;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    sorted.assign(faces[f].begin(), faces[f].end());
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      throw Usage_error("cannot read " + path + ": face " + std::to_string(f) + " uses a vertex twice");
+    if (faces[f].size() < 3)
+      throw Usage_error("cannot read " + path + ": face " + std::to_string(f) + " has fewer than 3 vertices");
+    for (std::size_t v : faces[f])
+      if (v >= points.size())
+        throw Usage_error("cannot read " + path + ": face " + std::to_string(f) + " uses vertex " + std::to_string(v) +
+                          ", but there are " + std::to_string(points.size()) + " vertices");
+  }
+  // Only a repair that keeps every vertex where it is in the file is acceptable:
+  // the output names vertices by their index in the file.
+  if (!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(faces)) {
+    std::vector<Kernel::Point_3> oriented_points = points;
+    std::vector<std::vector<std::size_t> > oriented_faces = faces;
+    const bool no_duplication = CGAL::Polygon_mesh_processing::orient_polygon_soup(oriented_points, oriented_faces);
+    if (!no_duplication || oriented_points.size() != points.size() ||
+        !CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(oriented_faces))
+      throw Usage_error("cannot read " + path + ": the faces do not form a manifold surface (an edge shared by more "
+                        "than two faces, or a vertex where separate sheets meet); toposig does not repair it, as a "
+                        "repair would renumber the vertices");
+    std::cerr << "toposig: note: " << path << ": faces reoriented consistently (vertices unchanged)\n";
+    faces.swap(oriented_faces);
+  }
+  Mesh mesh;
+  mesh.reserve(static_cast<Mesh::size_type>(points.size()), 0, static_cast<Mesh::size_type>(faces.size()));
+  for (const auto& p : points) mesh.add_vertex(p);
+  std::vector<Mesh::Vertex_index> corners;
+  for (const auto& face : faces) {
+    corners.clear();
+    for (std::size_t v : face) corners.push_back(Mesh::Vertex_index(static_cast<Mesh::size_type>(v)));
+    if (mesh.add_face(corners) == Mesh::null_face())
+      throw Usage_error("cannot read " + path + ": the faces do not form a manifold surface");
+  }
   return mesh;
 }
 
@@ -79,6 +253,14 @@ std::string default_mesh_path()
 } // namespace toposig
 
 namespace toposig {
+
+void require_vertices_and_edges(const Mesh& mesh, const std::string& path)
+{
+  if (mesh.number_of_vertices() == 0) throw Usage_error("the mesh " + path + " has no vertex");
+  if (mesh.number_of_edges() == 0)
+    throw Usage_error("the mesh " + path + " has no edges (a point set): every diagram would be the single point "
+                      "(0, inf); give a surface mesh");
+}
 
 std::string mesh_path_argument(const Command_line& cl)
 {

@@ -19,6 +19,10 @@ typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 /// the file and the problem.
 Mesh read_mesh(const std::string& path);
 
+/// Throws `Usage_error` unless the mesh has vertices and edges: on a point set
+/// every diagram would be the single point (0, +inf), an answer to no question.
+void require_vertices_and_edges(const Mesh& mesh, const std::string& path);
+
 /// The mesh carried with the package, used when no mesh is given.
 std::string default_mesh_path();
 

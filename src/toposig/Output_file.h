@@ -17,6 +17,7 @@ class Output_file
   std::string m_path, m_temporary;
   std::ofstream m_file;
   bool m_committed = false;
+  int m_slot = -1; // where the interrupt handler finds the temporary path
 
 public:
   explicit Output_file(const std::string& path); // "" or "-": standard output
@@ -24,6 +25,14 @@ public:
   std::ostream& stream() { return m_path.empty() ? std::cout : m_file; }
   void commit();
 };
+
+/// Makes SIGINT and SIGTERM remove the temporary files of the `Output_file`s
+/// being written and exit with status 130.
+void install_interrupt_handler();
+
+/// Whether a progress bar's line is open on the terminal: the interrupt
+/// handler then ends it before its message.
+void set_progress_line_open(bool open);
 
 } // namespace toposig
 

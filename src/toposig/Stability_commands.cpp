@@ -135,7 +135,7 @@ int run_stability(const std::vector<std::string>& args)
   const std::string path = mesh_path_argument(cl);
   const Mesh mesh = read_mesh(path);
   const std::size_t n = mesh.number_of_vertices();
-  if (n == 0) throw Usage_error("the mesh " + path + " has no vertex");
+  require_vertices_and_edges(mesh, path);
 
   double noise = 0.05;
   if (cl.has("--noise")) {

@@ -5,6 +5,7 @@
 
 #include "Command_line.h"
 #include "Commands.h"
+#include "Output_file.h"
 
 #include <exception>
 #include <iostream>
@@ -27,6 +28,8 @@ const char* general_help =
     "  diagrams     the persistence diagram of each base vertex\n"
     "  bottleneck   the exact bottleneck distance between two diagram files\n"
     "  stability    checks the stability theorems on a mesh and a perturbed copy\n"
+    "  plot-diagram the persistence diagram of one base vertex as an SVG picture\n"
+    "  render       the mesh coloured by a signature component, as a PNG picture\n"
     "\n"
     "With no mesh argument, a command runs on the mesh carried with the package.\n";
 
@@ -34,6 +37,8 @@ const char* general_help =
 
 int main(int argc, char** argv)
 {
+  // Ctrl-C leaves no temporary output file behind, and exits with status 130.
+  toposig::install_interrupt_handler();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << general_help;
@@ -45,6 +50,8 @@ int main(int argc, char** argv)
       {"diagrams", toposig::run_diagrams},
       {"bottleneck", toposig::run_bottleneck},
       {"stability", toposig::run_stability},
+      {"plot-diagram", toposig::run_plot_diagram},
+      {"render", toposig::run_render},
   };
   auto command = commands.find(args[0]);
   if (command == commands.end()) {

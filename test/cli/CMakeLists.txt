@@ -24,8 +24,9 @@ cli_test(exact_backend success "^(0 [0-9.e-]+ [0-9.e-]+\\n)*0 [0-9.e-]+ inf\\n$"
 cli_test(heat_backend success "^(0 [0-9.e-]+ [0-9.e-]+\\n)*0 [0-9.e-]+ inf\\n$" ${TOOL} diagrams ${TOPOSIG_TEST_DATA}/sphere.off --vertices 0 --distance heat)
 cli_test(quads_dijkstra success "inf" ${TOOL} diagrams ${TOPOSIG_TEST_DATA}/torus_quad.off --vertices 0)
 
+# (--quiet: progress lines on standard error would mix with the output checked.)
 cli_test(threads_byte_identical success "^identical\\n$"
-         bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/elephant.off --threads 1 -o ${CMAKE_CURRENT_BINARY_DIR}/t1.csv && $<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/elephant.off --threads 2 -o ${CMAKE_CURRENT_BINARY_DIR}/t2.csv && cmp ${CMAKE_CURRENT_BINARY_DIR}/t1.csv ${CMAKE_CURRENT_BINARY_DIR}/t2.csv && echo identical")
+         bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/elephant.off --threads 1 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/t1.csv && $<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/elephant.off --threads 2 --quiet -o ${CMAKE_CURRENT_BINARY_DIR}/t2.csv && cmp ${CMAKE_CURRENT_BINARY_DIR}/t1.csv ${CMAKE_CURRENT_BINARY_DIR}/t2.csv && echo identical")
 cli_test(boost_dijkstra_same_output success "^identical\\n$"
          bash -c "$<TARGET_FILE:toposig> diagrams --vertices 0-99 -o ${CMAKE_CURRENT_BINARY_DIR}/d1.txt && $<TARGET_FILE:toposig> diagrams --vertices 0-99 --distance boost-dijkstra -o ${CMAKE_CURRENT_BINARY_DIR}/d2.txt && cmp ${CMAKE_CURRENT_BINARY_DIR}/d1.txt ${CMAKE_CURRENT_BINARY_DIR}/d2.txt && echo identical")
 cli_test(bad_threads failure "--threads must be between 0" ${TOOL} signatures --threads -3)
@@ -44,6 +45,9 @@ cli_test(stability_second_mesh success "both ratios <= 1"
          ${TOOL} stability ${TOPOSIG_TEST_DATA}/knot.off --second ${TOPOSIG_TEST_DATA}/knot.off --vertices 0-9)
 cli_test(stability_bad_noise failure "--noise must be a non-negative number" ${TOOL} stability --noise -1)
 cli_test(stability_map_without_second failure "--map needs --second" ${TOOL} stability --map x.txt)
+cli_test(diagrams_npy success "^npy ok\\n$"
+         bash -c "rm -f ${CMAKE_CURRENT_BINARY_DIR}/dn_*.npy && $<TARGET_FILE:toposig> diagrams --vertices 3,8 --npy ${CMAKE_CURRENT_BINARY_DIR}/dn_ && $<TARGET_FILE:toposig> diagrams --vertices 3,8 -o ${CMAKE_CURRENT_BINARY_DIR}/dn.txt && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_diagram_npy.py ${CMAKE_CURRENT_BINARY_DIR}/dn.txt ${CMAKE_CURRENT_BINARY_DIR}/dn_ 3 8")
+cli_test(diagrams_npy_empty_prefix failure "--npy needs a file name prefix" ${TOOL} diagrams --vertices 0 --npy=)
 cli_test(unknown_command failure "unknown command" ${TOOL} frobnicate)
 cli_test(unknown_option failure "unknown option --frob" ${TOOL} signatures --frob)
 cli_test(missing_value failure "needs a value" ${TOOL} signatures --dim)
@@ -99,6 +103,78 @@ cli_test(vertices_file_bad_index failure "line 2: vertex index 9999 is out of ra
 cli_test(vertices_file_missing failure "cannot open vertex file" ${TOOL} signatures --vertices-file ${OUT}/no_such.txt)
 cli_test(vertices_and_file failure "--vertices and --vertices-file both given" ${TOOL} signatures --vertices 1 --vertices-file x.txt)
 
-foreach(bad empty truncated nan_coordinate inf_coordinate index_out_of_range huge_counts garbage wrong_counts)
-  cli_test(bad_file_${bad} failure "toposig signatures: .*(cannot read|non-finite|empty)" ${TOOL} signatures ${BAD}/${bad}.off)
+# Every file of the hostile corpus: a clear message and a non-zero exit (with the
+# exact backend, so that the zero-area face is refused too).
+file(GLOB bad_files ${BAD}/*)
+foreach(bad ${bad_files})
+  get_filename_component(bad_name ${bad} NAME_WE)
+  cli_test(bad_file_${bad_name} failure "toposig signatures: .*(cannot read|non-finite|empty|zero area)"
+           ${TOOL} signatures ${bad} --distance exact)
 endforeach()
+cli_test(one_vertex_mesh failure "has no edges \\(a point set\\)" ${TOOL} signatures ${TOPOSIG_TEST_DATA}/one_vertex.off)
+cli_test(non_manifold_message failure "do not form a manifold surface" ${TOOL} signatures ${BAD}/non_manifold_edge.off)
+cli_test(short_face_message failure "face 0 has fewer than 3 vertices" ${TOOL} signatures ${BAD}/two_vertex_face.off)
+
+# plot-diagram: an SVG with one circle per finite point of the diagram.
+cli_test(plot_diagram_svg success "^<\\?xml[^\\n]*\\n<svg [\\s\\S]*\\+inf\\ncircles match\\n$"
+         bash -c "$<TARGET_FILE:toposig> plot-diagram --vertex 7 -o ${OUT}/d7.svg && head -c 300 ${OUT}/d7.svg && grep -o '+inf' ${OUT}/d7.svg && test $(grep -c '<circle' ${OUT}/d7.svg) -eq $(($($<TARGET_FILE:toposig> diagrams --vertices 7 | wc -l) - 1)) && echo circles match")
+cli_test(plot_diagram_log_heat success "^circles match\\n$"
+         bash -c "$<TARGET_FILE:toposig> plot-diagram ${TOPOSIG_TEST_DATA}/sphere.off --vertex 3 --distance heat --log -o ${OUT}/s3.SVG && test $(grep -c '<circle' ${OUT}/s3.SVG) -eq $(($($<TARGET_FILE:toposig> diagrams ${TOPOSIG_TEST_DATA}/sphere.off --vertices 3 --distance heat | wc -l) - 1)) && echo circles match")
+find_program(RSVG_CONVERT rsvg-convert)
+if(RSVG_CONVERT)
+  cli_test(plot_diagram_renders success "^PNG image data, 660 x 620"
+           bash -c "$<TARGET_FILE:toposig> plot-diagram --vertex 0 -o ${OUT}/d0.svg && ${RSVG_CONVERT} ${OUT}/d0.svg -o ${OUT}/d0.png && file -b ${OUT}/d0.png")
+endif()
+cli_test(plot_diagram_no_vertex failure "--vertex I is needed" ${TOOL} plot-diagram -o ${OUT}/never.svg)
+cli_test(plot_diagram_bad_vertex failure "--vertex: vertex index 5000 is out of range" ${TOOL} plot-diagram --vertex 5000 -o ${OUT}/never.svg)
+cli_test(plot_diagram_not_svg failure "-o .*d.png: the output must be an .svg file" ${TOOL} plot-diagram --vertex 0 -o ${OUT}/d.png)
+cli_test(plot_diagram_no_output failure "-o FILE.svg is needed" ${TOOL} plot-diagram --vertex 0)
+
+# render: a PNG of the mesh coloured by a signature component, when toposig is
+# built with cairo (the same condition as in src/CMakeLists.txt).
+if(TARGET PkgConfig::CAIRO)
+  cli_test(render_help success "usage: toposig render" ${TOOL} render --help)
+  cli_test(render_png success "^ 89 50 4e 47 0d 0a 1a 0a\\n$"
+           bash -c "$<TARGET_FILE:toposig> render -o ${OUT}/hand.png && head -c 8 ${OUT}/hand.png | od -An -tx1")
+  # The IHDR width and height (big-endian, bytes 16 to 23): 320 x 240.
+  cli_test(render_options success "^ 89 50 4e 47 0d 0a 1a 0a\\n +0 +0 +1 +64 +0 +0 +0 +240\\n$"
+           bash -c "$<TARGET_FILE:toposig> render ${TOPOSIG_TEST_DATA}/knot.off --dim 3 --color-by 2 --no-log --view 1,0.5,0 --size 320,240 --edges -o ${OUT}/knot.PNG && head -c 8 ${OUT}/knot.PNG | od -An -tx1 && od -An -tu1 -j16 -N8 ${OUT}/knot.PNG")
+  cli_test(render_quads success "^ 89 50 4e 47 0d 0a 1a 0a\\n$"
+           bash -c "$<TARGET_FILE:toposig> render ${TOPOSIG_TEST_DATA}/torus_quad.off --edges -o ${OUT}/quads.png && head -c 8 ${OUT}/quads.png | od -An -tx1")
+  cli_test(render_not_png failure "-o .*r.svg: the output must be a .png file" ${TOOL} render -o ${OUT}/r.svg)
+  cli_test(render_no_output failure "-o FILE.png is needed" ${TOOL} render)
+  cli_test(render_color_by_range failure "--color-by 10 is out of range: the signatures have 10 components"
+           ${TOOL} render --color-by 10 -o ${OUT}/never.png)
+  cli_test(render_zero_view failure "--view must be a nonzero direction, not \"0,0,0\"" ${TOOL} render --view 0,0,0 -o ${OUT}/never.png)
+  cli_test(render_bad_view failure "--view takes 3 comma-separated values" ${TOOL} render --view 1,2 -o ${OUT}/never.png)
+  cli_test(render_bad_size failure "--size must be between 200 and 8192 pixels" ${TOOL} render --size 600,10 -o ${OUT}/never.png)
+else()
+  cli_test(render_without_cairo failure "toposig render: error: this toposig was built without cairo" ${TOOL} render -o ${OUT}/never.png)
+endif()
+
+# --sample K: farthest-point sampling, deterministic given --seed.
+cli_test(sample_rows success "^vertex,s0[^\\n]*\\n([0-9]+,[^\\n]*\\n){5}$" ${TOOL} signatures --sample 5 --seed 3)
+cli_test(sample_deterministic success "^same\\nother seed, other vertices\\n$"
+         bash -c "$<TARGET_FILE:toposig> signatures --sample 5 --seed 3 -o ${OUT}/fa.csv && $<TARGET_FILE:toposig> signatures --sample 5 --seed 3 -o ${OUT}/fb.csv && cmp ${OUT}/fa.csv ${OUT}/fb.csv && echo same && $<TARGET_FILE:toposig> signatures --sample 5 --seed 4 -o ${OUT}/fc.csv && ! cmp -s ${OUT}/fa.csv.vertices.txt ${OUT}/fc.csv.vertices.txt && echo other seed, other vertices")
+cli_test(sample_vertices_file success "^5 ids, as in the rows\\n$"
+         bash -c "$<TARGET_FILE:toposig> signatures --sample 5 -o ${OUT}/fs.csv && tail -n +2 ${OUT}/fs.csv | cut -d, -f1 | cmp - ${OUT}/fs.csv.vertices.txt && echo $(wc -l < ${OUT}/fs.csv.vertices.txt) ids, as in the rows")
+cli_test(sample_diagrams success "^3 vertices\\n$"
+         bash -c "$<TARGET_FILE:toposig> diagrams --sample 3 --seed 1 -o ${OUT}/fd.txt && cut -d' ' -f1 ${OUT}/fd.txt | uniq | cmp - ${OUT}/fd.txt.vertices.txt && echo $(wc -l < ${OUT}/fd.txt.vertices.txt) vertices")
+cli_test(sample_too_many failure "--sample 5000 is more than the 1197 vertices of the mesh" ${TOOL} signatures --sample 5000)
+cli_test(sample_and_vertices failure "--sample and --vertices or --vertices-file both given" ${TOOL} diagrams --sample 3 --vertices 1)
+cli_test(seed_without_sample failure "--seed applies to --sample only" ${TOOL} signatures --seed 3)
+
+# Progress on standard error: plain lines when it is not a terminal, nothing
+# with --quiet, never on standard output.
+cli_test(progress_plain_lines success "^(toposig signatures: [0-9]+/200 vertices \\([0-9]+ %\\), [0-9]+ vertices/s, [^\\n]* left\\n)+toposig signatures: 200/200 vertices \\(100 %\\), [0-9]+ vertices/s, done in [^\\n]*\\n$"
+         bash -c "$<TARGET_FILE:toposig> signatures --vertices 0-199 -o ${OUT}/pg.csv")
+cli_test(progress_quiet success "^0 bytes on standard error\\n$"
+         bash -c "$<TARGET_FILE:toposig> diagrams --vertices 0-199 --quiet -o ${OUT}/pq.txt 2> ${OUT}/pq.err && echo $(wc -c < ${OUT}/pq.err) bytes on standard error")
+cli_test(progress_not_on_stdout success "^201 lines, all results\\n$"
+         bash -c "$<TARGET_FILE:toposig> signatures --vertices 0-199 2> /dev/null | grep -c '^[v0-9]' | sed 's/$/ lines, all results/'")
+cli_test(progress_same_output success "^identical\\n$"
+         bash -c "$<TARGET_FILE:toposig> diagrams --vertices 0-499 --distance heat -o ${OUT}/ph1.txt 2> /dev/null && $<TARGET_FILE:toposig> diagrams --vertices 0-499 --distance heat --quiet -o ${OUT}/ph2.txt && cmp ${OUT}/ph1.txt ${OUT}/ph2.txt && echo identical")
+
+# Ctrl-C: the temporary output file is removed and the exit status is 130.
+cli_test(interrupt_removes_temporary success "^1 temporary\\ntoposig: interrupted\\nstatus 130\\n0 left\\n$"
+         bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/elephant.off --distance exact --quiet -o ${OUT}/int.csv & p=$! \n sleep 2 \n echo $(ls ${OUT}/int.csv.part* | wc -l) temporary \n kill -INT $p \n wait $p \n echo status $? \n echo $(ls ${OUT}/ | grep -c '^int.csv') left")

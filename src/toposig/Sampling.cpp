@@ -1,0 +1,70 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "Sampling.h"
+
+#include <CGAL/Topological_signatures_3.h>
+
+#include <cstdint>
+#include <limits>
+
+namespace toposig {
+
+namespace TS = CGAL::Topological_signatures_3;
+
+namespace {
+
+// SplitMix64: the same first vertex for a seed on every platform, unlike the
+// standard distributions, whose algorithms are not specified.
+std::uint64_t mix(std::uint64_t x)
+{
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+void distances_from(const Mesh& mesh, Mesh::Vertex_index source, std::vector<double>& d, const std::string& distance)
+{
+  auto map = boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, mesh));
+  if (distance == "boost-dijkstra")
+    TS::geodesic_distances(mesh, source, map, TS::parameters::distance_backend(TS::Boost_dijkstra_distance()));
+  else if (distance == "exact")
+    TS::geodesic_distances(mesh, source, map, TS::parameters::distance_backend(TS::Exact_geodesic_distance()));
+  else if (distance == "heat")
+    TS::geodesic_distances(mesh, source, map, TS::parameters::distance_backend(TS::Heat_method_distance<>()));
+  else
+    TS::geodesic_distances(mesh, source, map, TS::parameters::distance_backend(TS::Dijkstra_distance()));
+}
+
+} // namespace
+
+std::vector<std::size_t> farthest_point_sample(const Mesh& mesh, std::size_t k, unsigned long long seed,
+                                               const std::string& distance)
+{
+  const std::size_t n = mesh.number_of_vertices();
+  std::vector<std::size_t> chosen;
+  if (k == 0 || n == 0) return chosen;
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity()), d(n);
+  std::vector<bool> taken(n, false);
+  std::size_t next = static_cast<std::size_t>(mix(seed) % n);
+  while (true) {
+    chosen.push_back(next);
+    taken[next] = true;
+    if (chosen.size() == k) break;
+    distances_from(mesh, Mesh::Vertex_index(static_cast<Mesh::size_type>(next)), d, distance);
+    // The strict comparison keeps the smallest index among ties; a vertex
+    // already taken is skipped even when duplicates give others distance 0.
+    bool found = false;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (d[v] < nearest[v]) nearest[v] = d[v];
+      if (!taken[v] && (!found || nearest[v] > nearest[next])) {
+        next = v;
+        found = true;
+      }
+    }
+  }
+  return chosen;
+}
+
+} // namespace toposig

@@ -1,0 +1,47 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// libFuzzer target for the mesh readers of toposig, and for the signature of a
+// vertex of whatever they accept: any input must give a mesh or a Usage_error,
+// and a mesh must give a diagram or std::invalid_argument; never a crash, a
+// sanitizer report or a hang.  The first byte picks the format (the readers are
+// chosen by file extension), the rest is the file.
+
+#include "../../src/toposig/Command_line.h"
+#include "../../src/toposig/Mesh_io.h"
+
+#include <CGAL/Topological_signatures_3.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <unistd.h>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  if (size == 0) return 0;
+  static const char* extensions[] = {"off", "obj", "ply", "stl"};
+  const std::string path = "/tmp/toposig_fuzz_" + std::to_string(static_cast<long>(getpid())) + "." +
+                           extensions[data[0] % 4];
+  if (FILE* f = std::fopen(path.c_str(), "wb")) {
+    std::fwrite(data + 1, 1, size - 1, f);
+    std::fclose(f);
+  } else {
+    return 0;
+  }
+  try {
+    const toposig::Mesh mesh = toposig::read_mesh(path);
+    if (mesh.number_of_vertices() > 0 && mesh.number_of_vertices() < 5000) {
+      try {
+        const auto diagram = CGAL::Topological_signatures_3::vertex_persistence_diagram(mesh, *mesh.vertices().begin());
+        std::vector<double> signature;
+        CGAL::Topological_signatures_3::signature_vector(diagram, std::back_inserter(signature));
+      } catch (const std::invalid_argument&) {
+      }
+    }
+  } catch (const toposig::Usage_error&) {
+  }
+  std::remove(path.c_str());
+  return 0;
+}
