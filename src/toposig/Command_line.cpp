@@ -3,6 +3,8 @@
 
 #include "Command_line.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <iostream>
@@ -60,6 +62,28 @@ bool print_help_if_asked(const Command_line& cl, const char* help)
   if (!cl.has("--help") && !cl.has("-h")) return false;
   std::cout << help;
   return true;
+}
+
+std::string picture_output_path(const Command_line& cl, const std::string& extension)
+{
+  const std::string path = cl.value("-o", "");
+  if (path.empty() || path == "-")
+    throw Usage_error("-o FILE" + extension + " is needed: the picture goes to a file");
+  std::string lower = path;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower.size() <= extension.size() || lower.compare(lower.size() - extension.size(), extension.size(), extension) != 0)
+    throw Usage_error("-o " + path + ": the output must be a " + extension + " file");
+  return path;
+}
+
+std::string distance_option(const Command_line& cl, const std::vector<std::string>& allowed)
+{
+  const std::string distance = cl.value("--distance", "dijkstra");
+  if (std::find(allowed.begin(), allowed.end(), distance) != allowed.end()) return distance;
+  std::string list;
+  for (std::size_t i = 0; i < allowed.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ") + allowed[i];
+  throw Usage_error("--distance must be " + list + ", not \"" + distance + "\"");
 }
 
 long long parse_integer(const std::string& text, const std::string& what)

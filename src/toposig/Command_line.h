@@ -44,6 +44,13 @@ public:
 /// (every command declares both flags).
 bool print_help_if_asked(const Command_line& cl, const char* help);
 
+/// The value of -o, which must name a file ending in `extension` (".svg", any
+/// case): for the commands whose output is a picture, never standard output.
+std::string picture_output_path(const Command_line& cl, const std::string& extension);
+
+/// The value of --distance (default "dijkstra"), checked against `allowed`.
+std::string distance_option(const Command_line& cl, const std::vector<std::string>& allowed);
+
 /// Parses "3,7,10-12" into indices; each must be < `limit`.
 std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t limit, const std::string& what);
 

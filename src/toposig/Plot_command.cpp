@@ -202,16 +202,8 @@ int run_plot_diagram(const std::vector<std::string>& args)
   if (print_help_if_asked(cl, plot_help)) return 0;
   // The command line is checked before the mesh is read and the distances computed.
   if (!cl.has("--vertex")) throw Usage_error("--vertex I is needed: the base vertex whose diagram to draw");
-  const std::string output_path = cl.value("-o", "");
-  if (output_path.empty() || output_path == "-") throw Usage_error("-o FILE.svg is needed: the picture goes to a file");
-  const std::string suffix = ".svg";
-  std::string lower = output_path;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower.size() <= suffix.size() || lower.compare(lower.size() - suffix.size(), suffix.size(), suffix) != 0)
-    throw Usage_error("-o " + output_path + ": the output must be an .svg file");
-  const std::string distance = cl.value("--distance", "dijkstra");
-  if (distance != "dijkstra" && distance != "exact" && distance != "heat")
-    throw Usage_error("--distance must be dijkstra, exact or heat, not \"" + distance + "\"");
+  const std::string output_path = picture_output_path(cl, ".svg");
+  const std::string distance = distance_option(cl, {"dijkstra", "exact", "heat"});
   const bool use_log = cl.has("--log");
 
   const std::string path = mesh_path_argument(cl);

@@ -306,16 +306,8 @@ int run_render(const std::vector<std::string>& args)
                   {"--no-log", "--edges", "--help", "-h"});
   if (print_help_if_asked(cl, render_help)) return 0;
   // The command line is checked before the (long) computation.
-  const std::string output_path = cl.value("-o", "");
-  if (output_path.empty() || output_path == "-") throw Usage_error("-o FILE.png is needed: the picture goes to a file");
-  const std::string suffix = ".png";
-  std::string lower = output_path;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower.size() <= suffix.size() || lower.compare(lower.size() - suffix.size(), suffix.size(), suffix) != 0)
-    throw Usage_error("-o " + output_path + ": the output must be a .png file");
-  const std::string distance = cl.value("--distance", "dijkstra");
-  if (distance != "dijkstra" && distance != "exact" && distance != "heat")
-    throw Usage_error("--distance must be dijkstra, exact or heat, not \"" + distance + "\"");
+  const std::string output_path = picture_output_path(cl, ".png");
+  const std::string distance = distance_option(cl, {"dijkstra", "exact", "heat"});
   const long long dim = cl.integer("--dim", static_cast<long long>(TS::default_signature_dimension), 1, 100000);
   const long long color_by = cl.integer("--color-by", 0, 0, std::numeric_limits<long long>::max());
   if (color_by >= dim)

@@ -102,10 +102,7 @@ Job prepare(const Command_line& cl)
   const std::string path = mesh_path_argument(cl);
   job.mesh = read_mesh(path);
   require_vertices_and_edges(job.mesh, path);
-  job.distance = cl.value("--distance", "dijkstra");
-  if (job.distance != "dijkstra" && job.distance != "exact" && job.distance != "heat" &&
-      job.distance != "boost-dijkstra")
-    throw Usage_error("--distance must be dijkstra, exact, heat or boost-dijkstra, not \"" + job.distance + "\"");
+  job.distance = distance_option(cl, {"dijkstra", "exact", "heat", "boost-dijkstra"});
   job.threads = static_cast<std::size_t>(cl.integer("--threads", 0, 0, 1024));
   if (cl.has("--vertices") && cl.has("--vertices-file"))
     throw Usage_error("--vertices and --vertices-file both given: use one");

@@ -127,7 +127,7 @@ if(RSVG_CONVERT)
 endif()
 cli_test(plot_diagram_no_vertex failure "--vertex I is needed" ${TOOL} plot-diagram -o ${OUT}/never.svg)
 cli_test(plot_diagram_bad_vertex failure "--vertex: vertex index 5000 is out of range" ${TOOL} plot-diagram --vertex 5000 -o ${OUT}/never.svg)
-cli_test(plot_diagram_not_svg failure "-o .*d.png: the output must be an .svg file" ${TOOL} plot-diagram --vertex 0 -o ${OUT}/d.png)
+cli_test(plot_diagram_not_svg failure "-o .*d.png: the output must be a .svg file" ${TOOL} plot-diagram --vertex 0 -o ${OUT}/d.png)
 cli_test(plot_diagram_no_output failure "-o FILE.svg is needed" ${TOOL} plot-diagram --vertex 0)
 
 # render: a PNG of the mesh coloured by a signature component, when toposig is
