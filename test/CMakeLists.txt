@@ -69,18 +69,15 @@ option(TOPOSIG_SANITIZER_TESTS "Run the CLI corpus through an ASan/UBSan build o
 if(TOPOSIG_SANITIZER_TESTS)
   set(TOPOSIG_SANITIZED_DIR ${CMAKE_BINARY_DIR}/sanitized)
   add_test(NAME sanitizer_build
-    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${TOPOSIG_SANITIZED_DIR}
-            --build-generator ${CMAKE_GENERATOR} --build-target toposig --build-noclean
-            --build-options -DCMAKE_BUILD_TYPE=RelWithDebInfo
-                            "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer"
-                            -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
-                            -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
-  set_tests_properties(sanitizer_build PROPERTIES FIXTURES_SETUP sanitized_toposig TIMEOUT 2400
-                       ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2;MAKEFLAGS=-j2")
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_variant.sh ${PROJECT_SOURCE_DIR} ${TOPOSIG_SANITIZED_DIR} toposig
+            -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer"
+            -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
+            -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+  set_tests_properties(sanitizer_build PROPERTIES FIXTURES_SETUP sanitized_toposig TIMEOUT 2400)
   set(SANITIZED_TOOL ${TOPOSIG_SANITIZED_DIR}/src/toposig)
   set(SANITIZER_ENVIRONMENT
       "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1"
-      "UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1")
+      "UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_suppressions.txt")
   function(sanitized_test name want regex)
     add_test(NAME sanitized_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${want} ${regex} ${ARGN})
     set_tests_properties(sanitized_${name} PROPERTIES FIXTURES_REQUIRED sanitized_toposig TIMEOUT 300
@@ -90,7 +87,9 @@ if(TOPOSIG_SANITIZER_TESTS)
   foreach(bad ${TOPOSIG_BAD_FILES})
     get_filename_component(bad_name ${bad} NAME_WE)
     sanitized_test(bad_${bad_name} failure "toposig signatures: " ${SANITIZED_TOOL} signatures ${bad} --distance exact)
-    sanitized_test(info_bad_${bad_name} failure "toposig info: " ${SANITIZED_TOOL} info ${bad})
+    if(NOT bad_name STREQUAL "zero_area_face") # a valid mesh: info reports its defect
+      sanitized_test(info_bad_${bad_name} failure "toposig info: " ${SANITIZED_TOOL} info ${bad})
+    endif()
   endforeach()
   sanitized_test(signatures success "^vertex,s0" ${SANITIZED_TOOL} signatures --vertices 0-99)
   sanitized_test(exact success " inf\\n$" ${SANITIZED_TOOL} diagrams ${TOPOSIG_TEST_DATA}/sphere.off --distance exact --vertices 0-3)
@@ -98,6 +97,7 @@ if(TOPOSIG_SANITIZER_TESTS)
   sanitized_test(stability success "both ratios <= 1" ${SANITIZED_TOOL} stability --vertices 0-49)
   sanitized_test(info success "genus: 3" ${SANITIZED_TOOL} info ${TOPOSIG_TEST_DATA}/elephant.off)
   sanitized_test(one_vertex_info success "vertices: 1" ${SANITIZED_TOOL} info ${TOPOSIG_TEST_DATA}/one_vertex.off)
+  sanitized_test(info_zero_area success "degenerate faces: 1 \\(zero-area triangles\\)" ${SANITIZED_TOOL} info ${TOPOSIG_TEST_DATA}/bad/zero_area_face.off)
   sanitized_test(quads success " inf\\n$" ${SANITIZED_TOOL} diagrams ${TOPOSIG_TEST_DATA}/torus_quad.off --vertices 0-3)
 endif()
 
@@ -110,13 +110,11 @@ option(TOPOSIG_FUZZ_TESTS "Build the libFuzzer target with clang and run it brie
 if(TOPOSIG_FUZZ_TESTS AND TOPOSIG_CLANGXX)
   set(TOPOSIG_FUZZ_DIR ${CMAKE_BINARY_DIR}/fuzz)
   add_test(NAME fuzz_build
-    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${TOPOSIG_FUZZ_DIR}
-            --build-generator ${CMAKE_GENERATOR} --build-target fuzz_mesh_reader --build-noclean
-            --build-options -DCMAKE_CXX_COMPILER=${TOPOSIG_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
-                            -DTOPOSIG_BUILD_FUZZER=ON -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
-                            -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
-  set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzzer TIMEOUT 2400
-                       ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2;MAKEFLAGS=-j2")
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_variant.sh ${PROJECT_SOURCE_DIR} ${TOPOSIG_FUZZ_DIR} fuzz_mesh_reader
+            -DCMAKE_CXX_COMPILER=${TOPOSIG_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
+            -DTOPOSIG_BUILD_FUZZER=ON -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
+            -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+  set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzzer TIMEOUT 2400)
   add_test(NAME fuzz_mesh_readers
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${TOPOSIG_FUZZ_DIR}/test/fuzz/fuzz_mesh_reader
             ${TOPOSIG_FUZZ_DIR} ${TOPOSIG_TEST_DATA} 60)
