@@ -17,6 +17,7 @@
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace toposig {
@@ -214,41 +215,33 @@ int run_info(const std::vector<std::string>& args)
   // What `signatures` and `diagrams` will make of it: the same conditions as
   // the backends check, said before anything is computed.
   out << "what the signature computation will do:\n";
-  bool remark = false;
   if (nv == 0) {
     out << "  no vertex: every command refuses the mesh\n";
     return 0;
   }
-  if (non_triangles > 0) {
-    out << "  polygonal faces: dijkstra and boost-dijkstra ok, exact and heat refuse (they need triangles)\n";
-    remark = true;
+  if (mesh.number_of_edges() == 0) {
+    out << "  no edges (a point set): signatures, diagrams and stability refuse the mesh\n";
+    return 0;
   }
-  if (degenerate_faces > 0) {
-    out << "  degenerate faces: dijkstra and boost-dijkstra ok, exact and heat refuse\n";
-    remark = true;
-  }
-  if (components.size() > 1) {
-    out << "  " << components.size()
-        << " components: each diagram describes the component of its base vertex (distances are +inf elsewhere)\n";
-    remark = true;
-  }
-  if (isolated > 0) {
-    out << "  isolated vertices: as base vertices they see no other vertex\n";
-    remark = true;
-  }
-  if (boundary_loops > 0) {
-    out << "  boundary: allowed by every backend; distances go around the boundary, not across it\n";
-    remark = true;
-  }
-  if (zero_length_edges > 0) {
-    out << "  zero-length edges: their ends are at the same distance from every base vertex (ties)\n";
-    remark = true;
-  }
-  if (non_manifold > 0) {
-    out << "  non-manifold vertices: dijkstra uses the edges as they are; the genus above assumes a manifold\n";
-    remark = true;
-  }
-  if (!remark) out << "  a closed connected triangle mesh: every backend (dijkstra, exact, heat, boost-dijkstra) runs\n";
+  // Each defect and what the backends do about it (the checks they make).
+  const std::pair<bool, std::string> remarks[] = {
+      {non_triangles > 0, "polygonal faces: dijkstra and boost-dijkstra ok, exact and heat refuse (they need triangles)"},
+      {degenerate_faces > 0, "degenerate faces: dijkstra and boost-dijkstra ok, exact and heat refuse"},
+      {components.size() > 1, std::to_string(components.size()) +
+                                  " components: each diagram describes the component of its base vertex (distances "
+                                  "are +inf elsewhere)"},
+      {isolated > 0, "isolated vertices: as base vertices they see no other vertex"},
+      {boundary_loops > 0, "boundary: allowed by every backend; distances go around the boundary, not across it"},
+      {zero_length_edges > 0, "zero-length edges: their ends are at the same distance from every base vertex (ties)"},
+      {non_manifold > 0, "non-manifold vertices: dijkstra uses the edges as they are; the genus above assumes a manifold"},
+  };
+  bool any = false;
+  for (const auto& r : remarks)
+    if (r.first) {
+      out << "  " << r.second << '\n';
+      any = true;
+    }
+  if (!any) out << "  a closed connected triangle mesh: every backend (dijkstra, exact, heat, boost-dijkstra) runs\n";
   return 0;
 }
 
