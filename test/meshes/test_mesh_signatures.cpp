@@ -341,6 +341,34 @@ BOOST_AUTO_TEST_CASE(compact_dijkstra_equals_boost_graph_dijkstra_bit_for_bit)
   }
 }
 
+// The pipeline's diagram comes from the settle record of the compact Dijkstra
+// (no sort, earlier neighbours recorded while settling) when no two distances
+// tie, and from sorting otherwise.  Both must equal the generic sort-based sweep
+// on the same distances, saddles and peaks included; the meshes exercise both.
+BOOST_AUTO_TEST_CASE(settle_record_sweep_equals_sorted_sweep)
+{
+  std::size_t with_ties = 0, without_ties = 0;
+  std::vector<Mesh> meshes = {read(hand), read(data("knot.off")), flat_square(12), icosphere(2)};
+  for (const Mesh& m : meshes) {
+    auto np = TS::parameters::default_values();
+    TS::internal::Base_vertex_pipeline<Mesh, decltype(np)> pipeline(m, np);
+    TS::internal::Compact_dijkstra_solver solver(pipeline.compact_graph());
+    auto vim = get(boost::vertex_index, m);
+    for (Vertex s : vertices(m)) {
+      solver.run(s);
+      (solver.settle_record().has_ties ? with_ties : without_ties) += 1;
+      const TS::Persistence_diagram fast = pipeline.diagram(s);
+      std::vector<double> d = pipeline.distances(s);
+      TS::Persistence_diagram sorted;
+      TS::superlevel_persistence_diagram(m, boost::make_iterator_property_map(d.begin(), vim),
+                                         std::back_inserter(sorted));
+      BOOST_REQUIRE_MESSAGE(fast == sorted, "base vertex " << s);
+    }
+  }
+  BOOST_TEST(with_ties > 0);
+  BOOST_TEST(without_ties > 0);
+}
+
 BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_number_of_threads)
 {
   Mesh m = read(data("elephant.off"));

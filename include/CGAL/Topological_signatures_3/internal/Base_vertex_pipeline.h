@@ -16,6 +16,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -62,6 +63,29 @@ private:
     return make_compact_graph<Backend>(g, point_map(g, np), vim, np);
   }
 
+  // The sweep on a settle record without ties: rank r is settle time m - 1 - r.
+  template <typename OutputIterator>
+  OutputIterator settled_diagram(const Dijkstra_settle_record& record, OutputIterator out)
+  {
+    typedef Compact_graph::Index Index;
+    const std::size_t m = record.size;
+    const Index* order = record.order.data();
+    const double* value = record.value.data();
+    const Index* later_offsets = record.later_offsets.data();
+    const Index* later = record.later.data();
+    const Dijkstra_vertex_state* state = record.state;
+    // A vertex settled at time s has position s + settled_base and rank m - 1 - s.
+    const Index last = static_cast<Index>(m - 1) + Dijkstra_vertex_state::settled_base;
+    return m_engine.sweep(
+        m, [=](std::size_t r) { return static_cast<std::size_t>(order[m - 1 - r]); },
+        [=](std::size_t r) { return value[m - 1 - r]; },
+        [=](std::size_t r, auto&& visit) {
+          const std::size_t s = m - 1 - r;
+          for (Index k = later_offsets[s]; k < later_offsets[s + 1]; ++k) visit(last - state[later[k]].position);
+        },
+        out);
+  }
+
 public:
   Base_vertex_pipeline(const Graph& g, const NamedParameters& np)
     : Base_vertex_pipeline(g, np, checked_compact_graph(g, CGAL::get_initialized_vertex_index_map(g, np), np))
@@ -97,8 +121,17 @@ public:
   template <typename OutputIterator>
   OutputIterator diagram(std::size_t source, OutputIterator out)
   {
-    m_order.clear();
-    m_solver(source, m_distances, &m_order);
+    if constexpr (std::is_same<Solver, Compact_dijkstra_solver>::value) {
+      m_solver.run(source);
+      const Dijkstra_settle_record& record = m_solver.settle_record();
+      // Without equal distances, the filtration is the settle order reversed,
+      // and the earlier neighbours of a vertex are those the solver recorded.
+      if (!record.has_ties) return settled_diagram(record, out);
+      m_solver.copy_result(m_distances, &m_order); // rare: sort the runs of equal distances
+    } else {
+      m_order.clear();
+      m_solver(source, m_distances, &m_order);
+    }
     if (m_order.empty()) { // the solver gives no settle order: sort
       for (std::size_t i = 0; i < m_distances.size(); ++i)
         if (std::isfinite(m_distances[i])) m_order.push_back(i);

@@ -6,15 +6,51 @@
 
 #include <CGAL/Topological_signatures_3/internal/Compact_graph.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
 namespace Topological_signatures_3 {
 namespace internal {
+
+/// The state of a vertex during a run of `Compact_dijkstra_solver`: its
+/// tentative distance and its place in the heap side by side, so that the
+/// relaxation of an edge touches one cache line of the target, not two.
+struct Dijkstra_vertex_state
+{
+  typedef Compact_graph::Index Index;
+  // Heap positions are below `settled_base`; a settled vertex has
+  // settled_base + the time at which it was settled.
+  static constexpr Index settled_base = Index(1) << 31;
+  static constexpr Index not_in_heap = settled_base - 1;
+
+  double distance;
+  Index position;
+};
+
+/// What one run of `Compact_dijkstra_solver` leaves behind for the persistence
+/// sweep, so that the sweep needs neither a sort, nor a rank array, nor a second
+/// walk of the adjacency.  When vertex `u` is settled, its neighbours not yet
+/// settled are exactly its neighbours that come after it in increasing distance,
+/// hence before it in the superlevel filtration: they are recorded then, in
+/// adjacency order, each undirected edge once.
+struct Dijkstra_settle_record
+{
+  typedef Compact_graph::Index Index;
+  // The arrays are kept at their largest size between runs; `size` entries are valid.
+  std::size_t size = 0;             // number of settled vertices
+  std::vector<Index> order;         // settled vertices, by settle time s
+  std::vector<double> value;        // value[s]: distance of order[s]
+  std::vector<Index> later_offsets; // neighbours of order[s] settled after it:
+  std::vector<Index> later;         //   later[later_offsets[s] .. later_offsets[s + 1])
+  const Dijkstra_vertex_state* state = nullptr; // by vertex; position - settled_base = settle time
+  bool has_ties = false;            // two vertices settled with equal distances
+};
 
 /// Single-source shortest paths on a `Compact_graph`: Dijkstra with an indexed
 /// 4-ary heap (decrease-key in place, so the heap never holds more than the
@@ -25,57 +61,70 @@ namespace internal {
 class Compact_dijkstra_solver
 {
   typedef Compact_graph::Index Index;
-  static constexpr Index not_in_heap = std::numeric_limits<Index>::max();
-  static constexpr Index settled_mark = not_in_heap - 1;
+  typedef Dijkstra_vertex_state State;
+  static constexpr Index settled_base = State::settled_base;
+  static constexpr Index not_in_heap = State::not_in_heap;
 
   std::shared_ptr<const Compact_graph> m_graph;
-  // Heap of vertex indices keyed by the distance array.  (Measured on
+  // Heap of vertex indices keyed by the states' distances.  (Measured on
   // mannequin-devil: this layout beats a heap of (key, vertex) entries, a lazy
   // binary heap, a radix heap and a bucket queue of width half the shortest edge.)
-  std::vector<Index> m_heap;      // a 4-ary min-heap on distance
-  std::vector<Index> m_position;  // place in m_heap, or not_in_heap / settled_mark
+  std::vector<Index> m_heap; // a 4-ary min-heap on distance
+  std::vector<State> m_state;
+  Dijkstra_settle_record m_record;
 
-  void sift_up(std::size_t i, const double* d)
+  void sift_up(std::size_t i, Index v, double key, State* state)
   {
-    const Index v = m_heap[i];
-    const double key = d[v];
+    Index* heap = m_heap.data();
     while (i > 0) {
       const std::size_t parent = (i - 1) / 4;
-      const Index p = m_heap[parent];
-      if (d[p] <= key) break;
-      m_heap[i] = p;
-      m_position[p] = static_cast<Index>(i);
+      const Index p = heap[parent];
+      if (state[p].distance <= key) break;
+      heap[i] = p;
+      state[p].position = static_cast<Index>(i);
       i = parent;
     }
-    m_heap[i] = v;
-    m_position[v] = static_cast<Index>(i);
+    heap[i] = v;
+    state[v].position = static_cast<Index>(i);
   }
 
-  void sift_down(std::size_t i, const double* d)
+  void sift_down(Index v, double key, std::size_t size, State* state)
   {
-    const std::size_t size = m_heap.size();
-    const Index v = m_heap[i];
-    const double key = d[v];
+    Index* heap = m_heap.data();
+    std::size_t i = 0;
     for (;;) {
       const std::size_t first = 4 * i + 1;
       if (first >= size) break;
-      std::size_t best = first;
-      double best_key = d[m_heap[first]];
-      const std::size_t last = first + 4 < size ? first + 4 : size;
-      for (std::size_t c = first + 1; c < last; ++c) {
-        const double k = d[m_heap[c]];
-        if (k < best_key) {
-          best_key = k;
-          best = c;
+      std::size_t best;
+      double best_key;
+      if (first + 4 <= size) {
+        // Four children: a tournament without branches (their outcome is random),
+        // the first minimum winning ties as a left-to-right scan would.
+        const double k0 = state[heap[first]].distance, k1 = state[heap[first + 1]].distance;
+        const double k2 = state[heap[first + 2]].distance, k3 = state[heap[first + 3]].distance;
+        const std::size_t right01 = k1 < k0, right23 = k3 < k2;
+        const double m01 = std::min(k0, k1), m23 = std::min(k2, k3);
+        const std::size_t right = m23 < m01;
+        best = first + right01 + right * (2 + right23 - right01);
+        best_key = std::min(m01, m23);
+      } else {
+        best = first;
+        best_key = state[heap[first]].distance;
+        for (std::size_t c = first + 1; c < size; ++c) {
+          const double k = state[heap[c]].distance;
+          if (k < best_key) {
+            best_key = k;
+            best = c;
+          }
         }
       }
       if (key <= best_key) break;
-      m_heap[i] = m_heap[best];
-      m_position[m_heap[i]] = static_cast<Index>(i);
+      heap[i] = heap[best];
+      state[heap[i]].position = static_cast<Index>(i);
       i = best;
     }
-    m_heap[i] = v;
-    m_position[v] = static_cast<Index>(i);
+    heap[i] = v;
+    state[v].position = static_cast<Index>(i);
   }
 
 public:
@@ -84,50 +133,90 @@ public:
   std::size_t number_of_vertices() const { return m_graph->number_of_vertices(); }
 
   /// Distances by vertex index, `+infinity` where unreachable; `settled`, when
-  /// given, receives the reached vertices by increasing distance.
+  /// given, receives the reached vertices by increasing distance.  The settle
+  /// record of the run is then `settle_record()`.
   void operator()(std::size_t source, std::vector<double>& distances, std::vector<std::size_t>* settled = nullptr)
   {
+    run(source);
+    copy_result(distances, settled);
+  }
+
+  /// The distances and settle order of the last run, as `operator()` gives them.
+  void copy_result(std::vector<double>& distances, std::vector<std::size_t>* settled = nullptr) const
+  {
     const std::size_t n = number_of_vertices();
-    distances.assign(n, std::numeric_limits<double>::infinity());
-    m_position.assign(n, not_in_heap);
-    m_heap.clear();
-    if (settled) settled->clear();
+    distances.resize(n);
+    for (std::size_t i = 0; i < n; ++i) distances[i] = m_state[i].distance;
+    if (settled) settled->assign(m_record.order.begin(), m_record.order.begin() + m_record.size);
+  }
+
+  /// One run from `source`; its result is `settle_record()`.
+  void run(std::size_t source)
+  {
+    const std::size_t n = number_of_vertices();
+    if (n >= not_in_heap) throw std::invalid_argument("the mesh has too many vertices (at most 2^31 - 2)");
+    m_state.assign(n, State{std::numeric_limits<double>::infinity(), not_in_heap});
+    if (m_heap.size() < n) m_heap.resize(n);
+    std::size_t heap_size = 0;
     const Index* offsets = m_graph->offsets.data();
     const Index* targets = m_graph->targets.data();
     const double* weights = m_graph->weights.data();
-    double* d = distances.data();
+    State* state = m_state.data();
+    Dijkstra_settle_record& record = m_record;
+    record.order.resize(n);
+    record.value.resize(n);
+    record.later_offsets.resize(n + 1);
+    record.later.resize(m_graph->targets.size());
+    Index* order = record.order.data();
+    double* value = record.value.data();
+    Index* later_offsets = record.later_offsets.data();
+    Index* later = record.later.data();
+    Index time = 0, recorded = 0;
+    bool ties = false;
+    double previous = -1; // distance settled last (distances are >= 0)
 
-    d[source] = 0;
-    m_heap.push_back(static_cast<Index>(source));
-    m_position[source] = 0;
-    while (!m_heap.empty()) {
-      const Index u = m_heap.front();
-      m_position[u] = settled_mark;
-      const Index last = m_heap.back();
-      m_heap.pop_back();
-      if (!m_heap.empty()) {
-        m_heap[0] = last;
-        sift_down(0, d);
+    state[source].distance = 0;
+    state[source].position = 0;
+    m_heap[0] = static_cast<Index>(source);
+    heap_size = 1;
+    while (heap_size > 0) {
+      const Index u = m_heap[0];
+      --heap_size;
+      if (heap_size > 0) {
+        const Index last = m_heap[heap_size];
+        sift_down(last, state[last].distance, heap_size, state);
       }
-      if (settled) settled->push_back(u);
-      const double du = d[u];
+      const double du = state[u].distance;
+      ties |= du == previous;
+      previous = du;
+      state[u].position = settled_base + time;
+      order[time] = u;
+      value[time] = du;
+      later_offsets[time] = recorded;
+      ++time;
       for (Index k = offsets[u]; k < offsets[u + 1]; ++k) {
         const Index v = targets[k];
-        const Index pos = m_position[v];
-        if (pos == settled_mark) continue;
+        State& sv = state[v];
+        const Index pos = sv.position;
+        // Appended, then kept only if not settled: no branch to mispredict.
+        // A settled v needs no test below either: d(v) <= du <= du + w.
+        later[recorded] = v;
+        recorded += pos < settled_base;
         const double candidate = du + weights[k];
-        if (candidate < d[v]) {
-          d[v] = candidate;
-          if (pos == not_in_heap) {
-            m_heap.push_back(v);
-            sift_up(m_heap.size() - 1, d);
-          } else {
-            sift_up(pos, d);
-          }
+        if (candidate < sv.distance) {
+          sv.distance = candidate;
+          sift_up(pos == not_in_heap ? heap_size++ : pos, v, candidate, state);
         }
       }
     }
+    later_offsets[time] = recorded;
+    record.size = time;
+    record.state = state;
+    record.has_ties = ties;
   }
+
+  /// The settle record of the last run (valid until the next one).
+  const Dijkstra_settle_record& settle_record() const { return m_record; }
 };
 
 } // namespace internal

@@ -70,41 +70,38 @@ class Superlevel_persistence_engine
   }
 
 public:
-  /// `order`: the vertices of the filtration in the order of SPEC section 2 (the
-  /// others are left out); `values[i]`: value of vertex `i`; `n`: number of
-  /// indices; `for_each_neighbor(i, visit)` calls `visit(j)` for each neighbour
-  /// `j` of vertex `i`.  Writes each point to `out` (an output iterator of
-  /// `Persistence_point`): the finite ones as their component dies, then one
-  /// essential point per component, in the order of their peaks.
-  template <typename Values, typename NeighborVisitor, typename OutputIterator>
-  OutputIterator run(const std::vector<std::size_t>& order, const Values& values, std::size_t n,
-                     NeighborVisitor for_each_neighbor, OutputIterator out)
+  /// The sweep itself, in rank space.  `m`: number of vertices in the
+  /// filtration; `vertex_at(r)` and `value_at(r)`: the vertex of rank `r` and its
+  /// value; `for_each_earlier_neighbor(r, visit)` calls `visit(q)` for the rank
+  /// `q < r` of each neighbour of the vertex of rank `r` that comes before it
+  /// (each such neighbour once per edge, in a fixed order).  Writes each point to
+  /// `out` (an output iterator of `Persistence_point`): the finite ones as their
+  /// component dies, then one essential point per component, in the order of
+  /// their peaks.
+  template <typename VertexAt, typename ValueAt, typename EarlierNeighborVisitor, typename OutputIterator>
+  OutputIterator sweep(std::size_t m, VertexAt vertex_at, ValueAt value_at,
+                       EarlierNeighborVisitor for_each_earlier_neighbor, OutputIterator out)
   {
-    if (n >= absent) throw std::invalid_argument("too many vertices for the persistence sweep (at most 2^32 - 2)");
-    m_rank.assign(n, absent);
-    m_parent.resize(order.size());
-    for (std::size_t r = 0; r < order.size(); ++r) m_rank[order[r]] = static_cast<Index>(r);
-
-    for (std::size_t r = 0; r < order.size(); ++r) {
+    if (m >= absent) throw std::invalid_argument("too many vertices for the persistence sweep (at most 2^32 - 2)");
+    m_parent.resize(m);
+    for (std::size_t r = 0; r < m; ++r) {
       const Index rv = static_cast<Index>(r);
       m_parent[rv] = rv;
       Index root = rv; // root of the component of v so far
-      for_each_neighbor(order[r], [&](std::size_t neighbor) {
-        const Index ru = m_rank[neighbor];
-        if (ru >= rv) return; // later, absent, or v itself
+      for_each_earlier_neighbor(r, [&](Index ru) {
         Index other = find(ru);
         if (other == root) return;
         // Elder rule: the component whose peak comes first survives.
         Index survivor = other, dying = root;
         if (root < other) std::swap(survivor, dying);
         if (dying != rv) { // v alone starts no component when it joins one
-          const std::size_t v = order[r], p = order[dying];
-          if (values[v] != values[p]) {
+          const double birth = value_at(rv), death = value_at(dying);
+          if (birth != death) {
             Persistence_point point;
-            point.birth = values[v];
-            point.death = values[p];
-            point.saddle = v;
-            point.peak = p;
+            point.birth = birth;
+            point.death = death;
+            point.saddle = vertex_at(rv);
+            point.peak = vertex_at(dying);
             *out++ = point;
           }
         }
@@ -112,15 +109,38 @@ public:
         root = survivor;
       });
     }
-    for (std::size_t r = 0; r < order.size(); ++r) {
+    for (std::size_t r = 0; r < m; ++r) {
       if (m_parent[r] != r) continue; // roots are exactly the surviving peaks
       Persistence_point point;
-      point.birth = values[order[r]];
+      point.birth = value_at(r);
       point.death = std::numeric_limits<double>::infinity();
-      point.peak = order[r];
+      point.peak = vertex_at(r);
       *out++ = point;
     }
     return out;
+  }
+
+  /// `order`: the vertices of the filtration in the order of SPEC section 2 (the
+  /// others are left out); `values[i]`: value of vertex `i`; `n`: number of
+  /// indices; `for_each_neighbor(i, visit)` calls `visit(j)` for each neighbour
+  /// `j` of vertex `i`.  Output as `sweep()`.
+  template <typename Values, typename NeighborVisitor, typename OutputIterator>
+  OutputIterator run(const std::vector<std::size_t>& order, const Values& values, std::size_t n,
+                     NeighborVisitor for_each_neighbor, OutputIterator out)
+  {
+    if (n >= absent) throw std::invalid_argument("too many vertices for the persistence sweep (at most 2^32 - 2)");
+    m_rank.assign(n, absent);
+    for (std::size_t r = 0; r < order.size(); ++r) m_rank[order[r]] = static_cast<Index>(r);
+    return sweep(
+        order.size(), [&order](std::size_t r) { return order[r]; },
+        [&order, &values](std::size_t r) { return static_cast<double>(values[order[r]]); },
+        [&](std::size_t r, auto&& visit) {
+          for_each_neighbor(order[r], [&](std::size_t neighbor) {
+            const Index ru = m_rank[neighbor];
+            if (ru < r) visit(ru); // not later, absent, or v itself
+          });
+        },
+        out);
   }
 };
 
