@@ -92,36 +92,38 @@ class Compact_dijkstra_solver
   {
     Index* heap = m_heap.data();
     std::size_t i = 0;
-    for (;;) {
+    // Nodes below `full` have four children: one loop test per level for them.
+    const std::size_t full = size >= 5 ? (size - 5) / 4 + 1 : 0;
+    while (i < full) {
       const std::size_t first = 4 * i + 1;
-      if (first >= size) break;
-      std::size_t best;
-      double best_key;
-      if (first + 4 <= size) {
-        // Four children: a tournament without branches (their outcome is random),
-        // the first minimum winning ties as a left-to-right scan would.
-        const double k0 = state[heap[first]].distance, k1 = state[heap[first + 1]].distance;
-        const double k2 = state[heap[first + 2]].distance, k3 = state[heap[first + 3]].distance;
-        const std::size_t right01 = k1 < k0, right23 = k3 < k2;
-        const double m01 = std::min(k0, k1), m23 = std::min(k2, k3);
-        const std::size_t right = m23 < m01;
-        best = first + right01 + right * (2 + right23 - right01);
-        best_key = std::min(m01, m23);
-      } else {
-        best = first;
-        best_key = state[heap[first]].distance;
-        for (std::size_t c = first + 1; c < size; ++c) {
-          const double k = state[heap[c]].distance;
-          if (k < best_key) {
-            best_key = k;
-            best = c;
-          }
-        }
-      }
-      if (key <= best_key) break;
+      // A tournament without branches (their outcome is random), the first
+      // minimum winning ties as a left-to-right scan would.
+      const double k0 = state[heap[first]].distance, k1 = state[heap[first + 1]].distance;
+      const double k2 = state[heap[first + 2]].distance, k3 = state[heap[first + 3]].distance;
+      const std::size_t right01 = k1 < k0, right23 = k3 < k2;
+      const double m01 = std::min(k0, k1), m23 = std::min(k2, k3);
+      const std::size_t right = m23 < m01;
+      const std::size_t best = first + right01 + right * (2 + right23 - right01);
+      if (key <= std::min(m01, m23)) break;
       heap[i] = heap[best];
       state[heap[i]].position = static_cast<Index>(i);
       i = best;
+    }
+    if (i >= full && 4 * i + 1 < size) { // the one node with one to three children
+      std::size_t best = 4 * i + 1;
+      double best_key = state[heap[best]].distance;
+      for (std::size_t c = best + 1; c < size; ++c) {
+        const double k = state[heap[c]].distance;
+        if (k < best_key) {
+          best_key = k;
+          best = c;
+        }
+      }
+      if (best_key < key) {
+        heap[i] = heap[best];
+        state[heap[i]].position = static_cast<Index>(i);
+        i = best;
+      }
     }
     heap[i] = v;
     state[v].position = static_cast<Index>(i);
@@ -205,7 +207,10 @@ public:
         const double candidate = du + weights[k];
         if (candidate < sv.distance) {
           sv.distance = candidate;
-          sift_up(pos == not_in_heap ? heap_size++ : pos, v, candidate, state);
+          const bool push = pos == not_in_heap;
+          const std::size_t place = push ? heap_size : pos;
+          heap_size += push;
+          sift_up(place, v, candidate, state);
         }
       }
     }
