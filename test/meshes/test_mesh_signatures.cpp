@@ -381,18 +381,23 @@ BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_number_of_threads)
                                                     TS::parameters::number_of_threads(2));
   BOOST_TEST((sequential == parallel));
   BOOST_TEST((sequential == two));
-  // The exact and heat backends run in parallel too, one solver per thread.
+  // The exact and heat backends run in parallel too, one solver per thread (the
+  // heat solvers of the threads share one factorization).
   std::vector<Vertex> base;
-  for (std::size_t k = 0; k < 12; ++k) base.push_back(Vertex(static_cast<Mesh::size_type>(k * 97)));
-  for (int backend : {1, 2}) {
+  // (More base vertices than the grain of the parallel loop, 16, so that both threads run.)
+  for (std::size_t k = 0; k < 40; ++k) base.push_back(Vertex(static_cast<Mesh::size_type>(k * 67)));
+  for (int backend : {1, 2, 3}) {
     std::vector<TS::Persistence_diagram> a(n), b(n);
     auto run = [&](auto tag, std::vector<TS::Persistence_diagram>& out) {
       auto np = TS::parameters::base_vertices(base);
       auto map = boost::make_iterator_property_map(out.begin(), vim);
       if (backend == 1)
         TS::compute_vertex_persistence_diagrams<decltype(tag)>(m, map, np.distance_backend(TS::Exact_geodesic_distance()));
-      else
+      else if (backend == 2)
         TS::compute_vertex_persistence_diagrams<decltype(tag)>(m, map, np.distance_backend(TS::Heat_method_distance<>()));
+      else
+        TS::compute_vertex_persistence_diagrams<decltype(tag)>(
+            m, map, np.distance_backend(TS::Heat_method_distance<CGAL::Heat_method_3::Direct>()));
     };
     run(CGAL::Sequential_tag(), a);
     run(CGAL::Parallel_if_available_tag(), b);

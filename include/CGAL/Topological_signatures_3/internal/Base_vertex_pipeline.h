@@ -63,6 +63,15 @@ private:
     return make_compact_graph<Backend>(g, point_map(g, np), vim, np);
   }
 
+  static Solver replica(const Solver& first, const Graph& g, const NamedParameters& np,
+                        std::shared_ptr<const Compact_graph> graph)
+  {
+    if constexpr (std::is_copy_constructible<Solver>::value)
+      return first;
+    else
+      return Selector::make(g, point_map(g, np), CGAL::get_initialized_vertex_index_map(g, np), np, graph);
+  }
+
   // The sweep on a settle record without ties: rank r is settle time m - 1 - r.
   template <typename OutputIterator>
   OutputIterator settled_diagram(const Dijkstra_settle_record& record, OutputIterator out)
@@ -88,14 +97,16 @@ private:
 
 public:
   Base_vertex_pipeline(const Graph& g, const NamedParameters& np)
-    : Base_vertex_pipeline(g, np, checked_compact_graph(g, CGAL::get_initialized_vertex_index_map(g, np), np))
+    : m_vim(CGAL::get_initialized_vertex_index_map(g, np)),
+      m_graph(checked_compact_graph(g, m_vim, np)),
+      m_solver(Selector::make(g, point_map(g, np), m_vim, np, m_graph))
   {}
 
-  /// A pipeline for another thread: it shares `graph`, made by a first pipeline.
-  Base_vertex_pipeline(const Graph& g, const NamedParameters& np, std::shared_ptr<const Compact_graph> graph)
-    : m_vim(CGAL::get_initialized_vertex_index_map(g, np)),
-      m_graph(graph),
-      m_solver(Selector::make(g, point_map(g, np), m_vim, np, graph))
+  /// A pipeline for another thread, made from a first one: it shares the compact
+  /// adjacency and what the solver can share (a copy of a solver shares its
+  /// read-only parts: the heat method's factorizations, the edge lengths).
+  Base_vertex_pipeline(const Base_vertex_pipeline& first, const Graph& g, const NamedParameters& np)
+    : m_vim(first.m_vim), m_graph(first.m_graph), m_solver(replica(first.m_solver, g, np, first.m_graph))
   {}
 
   std::shared_ptr<const Compact_graph> compact_graph() const { return m_graph; }

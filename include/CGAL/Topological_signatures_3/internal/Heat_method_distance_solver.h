@@ -26,7 +26,12 @@ namespace internal {
 /// `CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3`, whose factorizations
 /// are made once, in the constructor, and reused for every source.  The heat
 /// method knows nothing of connected components: values outside the component
-/// of the source are replaced by `+infinity`.  Not thread-safe.
+/// of the source are replaced by `+infinity`.
+///
+/// One object is not thread-safe, but its copies can run in other threads: a
+/// copy shares the factorizations (CGAL's `Eigen_solver_traits` holds its
+/// solver by shared pointer, and solving with a factorization only reads it)
+/// and has its own right-hand sides and solutions.
 template <typename TriangleMesh, typename Mode, typename VertexPointMap, typename VertexIndexMap>
 class Heat_method_distance_solver
 {
@@ -35,37 +40,51 @@ class Heat_method_distance_solver
 
   const TriangleMesh& m_mesh;
   VertexIndexMap m_vim;
-  std::vector<vertex_descriptor> m_vertex_of;
-  std::vector<std::size_t> m_component;
+  std::shared_ptr<const std::vector<vertex_descriptor> > m_vertex_of;
+  std::shared_ptr<const std::vector<std::size_t> > m_component;
   std::unique_ptr<Heat_method> m_heat_method;
 
 public:
   Heat_method_distance_solver(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim)
-    : m_mesh(tm), m_vim(vim), m_vertex_of(num_vertices(tm))
+    : m_mesh(tm), m_vim(vim)
   {
     check_nondegenerate_triangle_mesh(tm, vpm, "the heat method backend");
+    std::vector<vertex_descriptor> vertex_of(num_vertices(tm));
     for (vertex_descriptor v : make_range(vertices(tm))) {
-      m_vertex_of[get(vim, v)] = v;
+      vertex_of[get(vim, v)] = v;
       if (halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
         throw std::invalid_argument("the heat method backend needs every vertex on a face, and vertex " +
                                     std::to_string(get(vim, v)) +
                                     " is isolated (use the Dijkstra or exact backend, or remove it)");
     }
-    connected_component_labels(tm, vim, m_component);
+    std::vector<std::size_t> component;
+    connected_component_labels(tm, vim, component);
+    m_vertex_of = std::make_shared<const std::vector<vertex_descriptor> >(std::move(vertex_of));
+    m_component = std::make_shared<const std::vector<std::size_t> >(std::move(component));
     if (num_faces(tm) > 0) m_heat_method.reset(new Heat_method(tm, vpm));
   }
 
-  std::size_t number_of_vertices() const { return m_vertex_of.size(); }
+  Heat_method_distance_solver(const Heat_method_distance_solver& other)
+    : m_mesh(other.m_mesh),
+      m_vim(other.m_vim),
+      m_vertex_of(other.m_vertex_of),
+      m_component(other.m_component),
+      m_heat_method(other.m_heat_method ? new Heat_method(*other.m_heat_method) : nullptr)
+  {}
+  Heat_method_distance_solver& operator=(const Heat_method_distance_solver&) = delete;
+
+  std::size_t number_of_vertices() const { return m_vertex_of->size(); }
 
   void operator()(std::size_t source, std::vector<double>& distances, std::vector<std::size_t>* = nullptr)
   {
     const double inf = std::numeric_limits<double>::infinity();
-    distances.assign(m_vertex_of.size(), inf);
+    const std::vector<std::size_t>& component = *m_component;
+    distances.assign(component.size(), inf);
     m_heat_method->clear_sources();
-    m_heat_method->add_source(m_vertex_of[source]);
+    m_heat_method->add_source((*m_vertex_of)[source]);
     m_heat_method->estimate_geodesic_distances(boost::make_iterator_property_map(distances.begin(), m_vim));
     for (std::size_t i = 0; i < distances.size(); ++i) {
-      if (m_component[i] != m_component[source])
+      if (component[i] != component[source])
         distances[i] = inf;
       else if (!std::isfinite(distances[i]))
         throw std::runtime_error("the heat method gave a non-finite distance at vertex " + std::to_string(i));

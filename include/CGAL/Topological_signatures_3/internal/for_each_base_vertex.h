@@ -44,7 +44,8 @@ std::vector<typename boost::graph_traits<Graph>::vertex_descriptor> base_vertex_
 /// the calling thread.  `ConcurrencyTag`: `CGAL::Sequential_tag` runs in order;
 /// `CGAL::Parallel_tag` spreads the base vertices over TBB threads (at most the
 /// `number_of_threads` named parameter, 0 for all), each with a pipeline of its
-/// own that shares the compact adjacency.  Each base vertex is computed alone by
+/// own made from a first one (sharing the compact adjacency and the read-only
+/// parts of the distance solver).  Each base vertex is computed alone by
 /// deterministic code, so the results do not depend on the number of threads.
 template <typename ConcurrencyTag, typename Graph, typename NamedParameters, typename Body>
 void for_each_base_vertex(const Graph& g, const NamedParameters& np, Body body)
@@ -66,7 +67,7 @@ void for_each_base_vertex(const Graph& g, const NamedParameters& np, Body body)
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, base.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
         std::unique_ptr<Pipeline>& local = pipelines.local();
-        if (!local) local.reset(new Pipeline(g, np, first.compact_graph()));
+        if (!local) local.reset(new Pipeline(first, g, np));
         for (std::size_t k = r.begin(); k != r.end(); ++k) body(*local, k, base[k]);
       });
     });
