@@ -11,8 +11,21 @@ add_executable(toposig
   toposig/Plot_command.cpp
   toposig/Render_command.cpp
   toposig/Sampling.cpp
-  toposig/Progress.cpp)
-target_link_libraries(toposig PRIVATE CGAL::Topological_signatures_3)
+  toposig/Progress.cpp
+  toposig/Face_features.cpp
+  toposig/Labeling_model.cpp
+  toposig/Xgboost_classifier.cpp
+  toposig/Labeling_commands.cpp)
+# XGBoost (Debian libxgboost-dev) is the classifier of `toposig train` and `label`.
+# Found by hand: Debian's XGBoost CMake package names an `xgboost` program that
+# the -dev package does not install, and fails.
+find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h)
+find_library(XGBOOST_LIBRARY xgboost)
+if(NOT XGBOOST_INCLUDE_DIR OR NOT XGBOOST_LIBRARY)
+  message(FATAL_ERROR "XGBoost not found: toposig train/label need it (Debian: apt-get install libxgboost-dev)")
+endif()
+target_include_directories(toposig SYSTEM PRIVATE ${XGBOOST_INCLUDE_DIR})
+target_link_libraries(toposig PRIVATE CGAL::Topological_signatures_3 ${XGBOOST_LIBRARY})
 target_compile_definitions(toposig PRIVATE
   TOPOSIG_DEFAULT_MESH="${PROJECT_SOURCE_DIR}/examples/data/hand.off")
 # cairo draws `toposig render`; without it the tool is built without that command.

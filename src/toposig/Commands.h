@@ -17,6 +17,10 @@ int run_bottleneck(const std::vector<std::string>& args);
 int run_stability(const std::vector<std::string>& args);
 int run_plot_diagram(const std::vector<std::string>& args);
 int run_render(const std::vector<std::string>& args); // an error when built without cairo
+int run_features(const std::vector<std::string>& args);
+int run_train(const std::vector<std::string>& args);
+int run_label(const std::vector<std::string>& args);
+int run_evaluate(const std::vector<std::string>& args);
 
 } // namespace toposig
 

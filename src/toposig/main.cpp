@@ -30,6 +30,10 @@ const char* general_help =
     "  stability    checks the stability theorems on a mesh and a perturbed copy\n"
     "  plot-diagram the persistence diagram of one base vertex as an SVG picture\n"
     "  render       the mesh coloured by a signature component, as a PNG picture\n"
+    "  features     the per-face features of train and label, cached per mesh\n"
+    "  train        trains a face labeler from meshes and their per-face labels\n"
+    "  label        labels the faces of a mesh with a trained model (CRF-smoothed)\n"
+    "  evaluate     accuracy and Rand index error of a face labeling\n"
     "\n"
     "With no mesh argument, a command runs on the mesh carried with the package.\n";
 
@@ -52,6 +56,10 @@ int main(int argc, char** argv)
       {"stability", toposig::run_stability},
       {"plot-diagram", toposig::run_plot_diagram},
       {"render", toposig::run_render},
+      {"features", toposig::run_features},
+      {"train", toposig::run_train},
+      {"label", toposig::run_label},
+      {"evaluate", toposig::run_evaluate},
   };
   auto command = commands.find(args[0]);
   if (command == commands.end()) {

@@ -178,3 +178,45 @@ cli_test(progress_same_output success "^identical\\n$"
 # Ctrl-C: the temporary output file is removed and the exit status is 130.
 cli_test(interrupt_removes_temporary success "^1 temporary\\ntoposig: interrupted\\nstatus 130\\n0 left\\n$"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/elephant.off --distance exact --quiet -o ${OUT}/int.csv & p=$! \n sleep 2 \n echo $(ls ${OUT}/int.csv.part* | wc -l) temporary \n kill -INT $p \n wait $p \n echo status $? \n echo $(ls ${OUT}/ | grep -c '^int.csv') left")
+
+# Supervised labeling (train, label, evaluate, features).
+set(LABELING ${TOPOSIG_TEST_DATA}/labeling)
+set(TETRA ${TOPOSIG_TEST_DATA}/tetrahedron.off)
+cli_test(train_help success "usage: toposig train" ${TOOL} train --help)
+cli_test(label_help success "usage: toposig label" ${TOOL} label --help)
+cli_test(evaluate_help success "usage: toposig evaluate" ${TOOL} evaluate --help)
+cli_test(features_help success "usage: toposig features" ${TOOL} features --help)
+cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nknn accuracy"
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/labeling_end_to_end.sh ${TOOL} ${TOPOSIG_TEST_DATA}/elephant.off
+         ${CMAKE_CURRENT_BINARY_DIR}/labeling)
+set_tests_properties(cli_labeling_end_to_end PROPERTIES TIMEOUT 300)
+cli_test(evaluate_itself success "^faces 4\\nsegments 2\\naccuracy 1\\nrand_index_error 0\\n$"
+         ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.lab --truth ${LABELING}/tetrahedron.lab)
+cli_test(evaluate_seg success "rand_index_error 0\\nsegmentations 2\\n$"
+         ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.lab --seg ${LABELING}/tetrahedron.lab ${LABELING}/tetrahedron.lab)
+cli_test(feature_names success "^sdf\\nsdf_normalized\\nk1@0.010\\n(.*\\n)*sig_ecc\\nsig_0\\n(.*\\n)*sig_9\\n$" ${TOOL} features --names)
+cli_test(evaluate_nothing_to_compare failure "give --truth LABELS or --seg" ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.lab)
+cli_test(labels_too_few failure "too_few.lab: 2 labels for a mesh of 4 faces"
+         ${TOOL} evaluate ${TETRA} ${LABELING}/too_few.lab --truth ${LABELING}/tetrahedron.lab)
+cli_test(labels_not_a_number failure "not_a_number.lab: line 3: \"x\" is not a label"
+         ${TOOL} evaluate ${TETRA} ${LABELING}/not_a_number.lab --truth ${LABELING}/tetrahedron.lab)
+cli_test(labels_negative failure "line 2: \"-1\" is not a label"
+         ${TOOL} train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TETRA} ${LABELING}/negative.lab)
+cli_test(train_odd_arguments failure "give pairs of MESH LABELS" ${TOOL} train --output x.model ${TETRA})
+cli_test(train_no_output failure "--output MODEL is required" ${TOOL} train ${TETRA} ${LABELING}/tetrahedron.lab)
+cli_test(train_bad_classifier failure "--classifier must be xgboost or knn"
+         ${TOOL} train --output x.model --classifier svm ${TETRA} ${LABELING}/tetrahedron.lab)
+cli_test(train_quads failure "the face features need a triangle mesh"
+         bash -c "yes 0 | head -n 25 > ${CMAKE_CURRENT_BINARY_DIR}/quads.lab && $<TARGET_FILE:toposig> train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TOPOSIG_TEST_DATA}/torus_quad.off ${CMAKE_CURRENT_BINARY_DIR}/quads.lab")
+cli_test(label_not_a_model failure "not a toposig labeling model"
+         ${TOOL} label ${LABELING}/not_a_model.model ${TETRA} --output ${CMAKE_CURRENT_BINARY_DIR}/never.lab)
+cli_test(label_unknown_classifier failure "unknown classifier \"forest\""
+         ${TOOL} label ${LABELING}/unknown_classifier.model ${TETRA} --output ${CMAKE_CURRENT_BINARY_DIR}/never.lab)
+cli_test(label_model_mismatch failure "the model was trained on other features"
+         ${TOOL} label ${LABELING}/other_features.model ${TETRA} --output ${CMAKE_CURRENT_BINARY_DIR}/never.lab)
+cli_test(label_truncated_model failure "model file truncated"
+         ${TOOL} label ${LABELING}/truncated.model ${TETRA} --output ${CMAKE_CURRENT_BINARY_DIR}/never.lab)
+cli_test(label_no_output failure "--output LABELS is required" ${TOOL} label ${LABELING}/other_features.model ${TETRA})
+cli_test(features_bad_vertex_signatures failure "shape \\(4, 2\\) where the vertex signatures .* have \\(4, 21\\)"
+         bash -c "$<TARGET_FILE:toposig> signatures ${TETRA} --dim 2 -o ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy && $<TARGET_FILE:toposig> features ${TETRA} --vertex-signatures ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy")
+cli_test(features_signature_dim failure "--signature-dim must be between 1 and 20" ${TOOL} features ${TETRA} --signature-dim 21)

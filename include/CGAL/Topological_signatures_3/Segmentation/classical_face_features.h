@@ -1,0 +1,260 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_SEGMENTATION_CLASSICAL_FACE_FEATURES_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_SEGMENTATION_CLASSICAL_FACE_FEATURES_H
+
+/// \file classical_face_features.h
+/// Classical geometric descriptors of the faces of a triangle mesh, the
+/// baseline that the topological signature is added to for supervised
+/// labeling (after Kalogerakis, Hertzmann, Singh 2010): shape diameter
+/// function, curvatures and PCA of neighbourhoods at several scales, and the
+/// average geodesic distance.  Every feature is invariant under rigid motions
+/// and uniform scaling: lengths are divided by `sqrt(area of the mesh)`.
+
+#include <CGAL/Topological_signatures_3/geodesic_distances.h>
+#include <CGAL/Topological_signatures_3/Segmentation/internal/Point_grid.h>
+
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/mesh_segmentation.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_signatures_3 {
+
+/// \ingroup PkgTopologicalSignatures3Segmentation
+/// The scales of the classical features, as fractions of `sqrt(area)`.
+struct Classical_face_feature_options
+{
+  std::vector<double> curvature_radii{0.01, 0.02, 0.05, 0.1}; ///< jet fitting neighbourhoods
+  std::vector<double> pca_radii{0.02, 0.05, 0.1, 0.2, 0.4};   ///< PCA neighbourhoods
+  std::size_t sdf_rays = 25;                                  ///< rays of `CGAL::sdf_values()`
+  std::size_t geodesic_sources = 32;                          ///< sources of the average geodesic distance
+};
+
+/// \ingroup PkgTopologicalSignatures3Segmentation
+/// The names of the columns of `classical_face_features()`, in order.
+inline std::vector<std::string> classical_face_feature_names(const Classical_face_feature_options& o)
+{
+  std::vector<std::string> names{"sdf", "sdf_normalized"};
+  for (double r : o.curvature_radii)
+    for (const char* n : {"k1", "k2", "mean_curvature", "gaussian_curvature"})
+      names.push_back(std::string(n) + "@" + std::to_string(r).substr(0, 5));
+  for (double r : o.pca_radii)
+    for (const char* n : {"pca_l2/l1", "pca_l3/l1", "pca_l3/sum"})
+      names.push_back(std::string(n) + "@" + std::to_string(r).substr(0, 5));
+  names.push_back("agd");
+  names.push_back("agd/min");
+  return names;
+}
+
+namespace internal {
+
+// Per-vertex curvatures and PCA ratios, from the vertices inside a Euclidean
+// ball.  A large ball is filled from a stride subsample of the vertices (about
+// `target` points inside), which keeps the cost linear in the mesh size.
+template <typename Point>
+void neighbourhood_features(const std::vector<Point>& points, const std::vector<typename Kernel_traits<Point>::Kernel::Vector_3>& normals,
+                            double radius, bool curvature, std::vector<double>& out, std::size_t out_stride,
+                            std::size_t out_offset)
+{
+  typedef typename Kernel_traits<Point>::Kernel K;
+  const std::size_t n = points.size();
+  const std::size_t target = 200;
+  // Points are scaled to a unit total area.
+  const double expected = double(n) * CGAL_PI * radius * radius;
+  const std::size_t stride = (std::max<std::size_t>)(1, static_cast<std::size_t>(expected / target));
+  std::vector<std::size_t> sample;
+  for (std::size_t i = 0; i < n; i += stride) sample.push_back(i);
+  Point_grid<Point> grid(points, sample, radius);
+  std::vector<std::size_t> ball;
+  std::vector<Point> local;
+  for (std::size_t v = 0; v < n; ++v) {
+    double r = radius;
+    grid.ball(points[v], r, ball);
+    // Too few points for a fit (a coarse mesh at a small scale): widen the ball.
+    for (int grow = 0; ball.size() < 12 && grow < 8; ++grow) {
+      r *= 1.5;
+      grid.ball(points[v], r, ball);
+    }
+    double* row = &out[v * out_stride + out_offset];
+    local.clear();
+    local.push_back(points[v]);
+    for (std::size_t i : ball)
+      if (i != v) local.push_back(points[i]);
+    if (curvature) {
+      double k1 = 0, k2 = 0;
+      if (local.size() >= 6) {
+        typedef CGAL::Monge_via_jet_fitting<K> Fitting;
+        Fitting fitting;
+        typename Fitting::Monge_form form = fitting(local.begin(), local.end(), 2, 2);
+        // Monge's convention with the outward normal: negative on convex parts.
+        if (normals[v].squared_length() > 0) form.comply_wrt_given_normal(normals[v]);
+        k1 = form.principal_curvatures(0);
+        k2 = form.principal_curvatures(1);
+        if (!std::isfinite(k1) || !std::isfinite(k2)) k1 = k2 = 0;
+      }
+      // Curvature times the radius: a number without unit.
+      row[0] = k1 * radius;
+      row[1] = k2 * radius;
+      row[2] = 0.5 * (k1 + k2) * radius;
+      row[3] = k1 * k2 * radius * radius;
+    } else {
+      Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const Point& p : local) mean += Eigen::Vector3d(p.x(), p.y(), p.z());
+      mean /= double(local.size());
+      for (const Point& p : local) {
+        const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - mean;
+        covariance += d * d.transpose();
+      }
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance, Eigen::EigenvaluesOnly);
+      const Eigen::Vector3d l = solver.eigenvalues().cwiseMax(0.); // increasing
+      const double l1 = l(2), l2 = l(1), l3 = l(0), sum = l1 + l2 + l3;
+      row[0] = l1 > 0 ? l2 / l1 : 0;
+      row[1] = l1 > 0 ? l3 / l1 : 0;
+      row[2] = sum > 0 ? l3 / sum : 0;
+    }
+  }
+}
+
+} // namespace internal
+
+/// \ingroup PkgTopologicalSignatures3Segmentation
+/// Computes the classical features of every face of a closed or open triangle
+/// mesh, in the order of `faces(mesh)`, as a row-major matrix with one row per
+/// face and the columns of `classical_face_feature_names(options)`:
+/// - `sdf`: the shape diameter function (`CGAL::sdf_values()`, post-processed:
+///   holes filled and bilateral smoothing) divided by `sqrt(area)`;
+///   `sdf_normalized`: the same, linearly mapped to [0, 1] over the mesh;
+/// - for each curvature radius `r`: the principal curvatures `k1 >= k2` of a
+///   degree-2 jet fitted (`CGAL::Monge_via_jet_fitting`) to the vertices within
+///   `r * sqrt(area)` of each vertex, oriented by the vertex normal (negative on
+///   convex parts of an outward-oriented mesh, Monge's convention), their mean and product, made
+///   unitless by the radius; averaged over the face's vertices;
+/// - for each PCA radius: the eigenvalue ratios `l2/l1`, `l3/l1`, `l3/(l1+l2+l3)`
+///   of the covariance of the vertices in the ball; averaged over the vertices;
+/// - `agd`: the mean graph-geodesic distance from the face's vertices to
+///   `geodesic_sources` vertices chosen by farthest-point sampling, divided by
+///   `sqrt(area)`; `agd/min`: the same divided by its minimum over the mesh.
+/// Throws `std::invalid_argument` on a mesh that is not triangulated or has no area.
+template <typename TriangleMesh>
+std::vector<double> classical_face_features(const TriangleMesh& mesh,
+                                            const Classical_face_feature_options& options = Classical_face_feature_options())
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  typedef typename boost::property_map<TriangleMesh, vertex_point_t>::const_type Vpm;
+  typedef typename boost::property_traits<Vpm>::value_type Point;
+  typedef typename Kernel_traits<Point>::Kernel K;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+
+  if (!CGAL::is_triangle_mesh(mesh))
+    throw std::invalid_argument("classical face features need a triangle mesh");
+  const double area = CGAL::to_double(PMP::area(mesh));
+  if (!(area > 0) || !std::isfinite(area))
+    throw std::invalid_argument("classical face features need a mesh with a positive finite area");
+  const double scale = std::sqrt(area);
+
+  auto vertex_index = CGAL::get_initialized_vertex_index_map(mesh);
+  auto face_index = CGAL::get_initialized_face_index_map(mesh);
+  Vpm vpm = get(CGAL::vertex_point, mesh);
+  const std::size_t nv = num_vertices(mesh), nf = num_faces(mesh);
+
+  // Positions divided by sqrt(area): the radii are then plain fractions.
+  std::vector<Point> points(nv);
+  std::vector<typename K::Vector_3> normals(nv);
+  for (vertex_descriptor v : vertices(mesh)) {
+    const Point& p = get(vpm, v);
+    points[get(vertex_index, v)] = Point(p.x() / scale, p.y() / scale, p.z() / scale);
+    normals[get(vertex_index, v)] = PMP::compute_vertex_normal(v, mesh);
+  }
+
+  const std::size_t nc = options.curvature_radii.size(), np = options.pca_radii.size();
+  const std::size_t vertex_columns = 4 * nc + 3 * np + 1;
+  std::vector<double> per_vertex(nv * vertex_columns, 0.);
+  for (std::size_t i = 0; i < nc; ++i)
+    internal::neighbourhood_features(points, normals, options.curvature_radii[i], true, per_vertex, vertex_columns,
+                                     4 * i);
+  for (std::size_t i = 0; i < np; ++i)
+    internal::neighbourhood_features(points, normals, options.pca_radii[i], false, per_vertex, vertex_columns,
+                                     4 * nc + 3 * i);
+
+  // Average geodesic distance from farthest-point samples (graph distance;
+  // the farthest point from the sources chosen so far is the next source).
+  {
+    std::vector<double> sum(nv, 0.), nearest(nv, std::numeric_limits<double>::infinity()), d(nv);
+    auto distance_map = boost::make_iterator_property_map(d.begin(), vertex_index);
+    std::vector<vertex_descriptor> by_index(nv);
+    for (vertex_descriptor v : vertices(mesh)) by_index[get(vertex_index, v)] = v;
+    std::size_t source = 0;
+    const std::size_t sources = (std::min)(options.geodesic_sources, nv);
+    for (std::size_t s = 0; s < sources; ++s) {
+      geodesic_distances(mesh, by_index[source], distance_map);
+      std::size_t farthest = 0;
+      for (std::size_t v = 0; v < nv; ++v) {
+        const double dv = std::isfinite(d[v]) ? d[v] / scale : 0.; // other components count 0
+        sum[v] += dv;
+        nearest[v] = (std::min)(nearest[v], dv);
+        if (nearest[v] > nearest[farthest]) farthest = v;
+      }
+      source = farthest;
+    }
+    for (std::size_t v = 0; v < nv; ++v) per_vertex[v * vertex_columns + vertex_columns - 1] = sum[v] / double(sources);
+  }
+
+  // Shape diameter function, post-processed by CGAL, which returns the range
+  // it normalized from: that gives back the smoothed raw values.
+  std::vector<double> sdf(nf, 0.);
+  {
+    auto sdf_map = boost::make_iterator_property_map(sdf.begin(), face_index);
+    const std::pair<double, double> range =
+        CGAL::sdf_values(mesh, sdf_map, 2.0 / 3.0 * CGAL_PI, options.sdf_rays, true);
+    for (double& x : sdf) x = (range.first + x * (range.second - range.first)) / scale;
+  }
+
+  const std::vector<std::string> names = classical_face_feature_names(options);
+  const std::size_t columns = names.size();
+  std::vector<double> features(nf * columns, 0.);
+  double sdf_low = std::numeric_limits<double>::infinity(), sdf_high = -sdf_low;
+  for (double x : sdf) {
+    sdf_low = (std::min)(sdf_low, x);
+    sdf_high = (std::max)(sdf_high, x);
+  }
+  double agd_low = std::numeric_limits<double>::infinity();
+  for (face_descriptor f : faces(mesh)) {
+    const std::size_t fi = get(face_index, f);
+    double* row = &features[fi * columns];
+    row[0] = sdf[fi];
+    row[1] = sdf_high > sdf_low ? (sdf[fi] - sdf_low) / (sdf_high - sdf_low) : 0.;
+    std::size_t corners = 0;
+    for (vertex_descriptor v : vertices_around_face(halfedge(f, mesh), mesh)) {
+      const double* vrow = &per_vertex[get(vertex_index, v) * vertex_columns];
+      for (std::size_t c = 0; c < vertex_columns; ++c) row[2 + c] += vrow[c];
+      ++corners;
+    }
+    for (std::size_t c = 0; c < vertex_columns; ++c) row[2 + c] /= double(corners);
+    agd_low = (std::min)(agd_low, row[columns - 2]);
+  }
+  for (std::size_t fi = 0; fi < nf; ++fi)
+    features[fi * columns + columns - 1] = agd_low > 0 ? features[fi * columns + columns - 2] / agd_low : 1.;
+  return features;
+}
+
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_SEGMENTATION_CLASSICAL_FACE_FEATURES_H

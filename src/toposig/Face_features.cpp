@@ -1,0 +1,254 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "Face_features.h"
+
+#include "Array_writers.h"
+#include "Command_line.h"
+#include "Output_file.h"
+
+#include <CGAL/Topological_signatures_3.h>
+#include <CGAL/Topological_signatures_3/Segmentation/classical_face_features.h>
+#include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
+#include <CGAL/Topological_signatures_3/Segmentation/face_signatures.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace toposig {
+
+namespace TS = CGAL::Topological_signatures_3;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Bump when a feature's definition changes: old cache files are then ignored.
+const char* const classical_version = "classical-v1";
+const char* const signature_version = "vertex-signatures-v1:dijkstra:ecc:nolog:21";
+
+std::uint64_t fnv1a(const std::string& text)
+{
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// The cache file of one mesh and one kind of feature: named after the mesh
+// file, keyed by its absolute path, size and modification time, and the
+// definition of the features, so that a changed mesh is never read stale.
+std::string cache_file(const std::string& dir, const std::string& mesh_path, const std::string& what)
+{
+  std::error_code error;
+  const fs::path absolute = fs::absolute(mesh_path, error);
+  std::ostringstream key;
+  key << absolute.string() << '\n' << fs::file_size(mesh_path, error) << '\n';
+  const auto time = fs::last_write_time(mesh_path, error);
+  key << (error ? 0 : time.time_since_epoch().count()) << '\n' << what;
+  std::ostringstream name;
+  name << fs::path(mesh_path).stem().string() << '-' << std::hex << std::setw(16) << std::setfill('0')
+       << fnv1a(key.str()) << ".npy";
+  return (fs::path(dir) / name.str()).string();
+}
+
+void write_matrix(const std::string& path, const std::vector<double>& values, std::size_t columns)
+{
+  std::vector<std::vector<double> > rows(columns ? values.size() / columns : 0);
+  std::vector<const std::vector<double>*> pointers;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    rows[r].assign(values.begin() + r * columns, values.begin() + (r + 1) * columns);
+    pointers.push_back(&rows[r]);
+  }
+  Output_file out(path);
+  write_npy(out.stream(), pointers, columns);
+  out.commit();
+}
+
+// A cached matrix of the expected shape, or false (absent, or another shape:
+// then it is recomputed and overwritten).
+bool read_cached(const std::string& path, std::size_t rows, std::size_t columns, std::vector<double>& values)
+{
+  if (!fs::exists(path)) return false;
+  try {
+    std::size_t r = 0, c = 0;
+    values = read_npy_matrix(path, r, c);
+    return r == rows && c == columns;
+  } catch (const Usage_error&) {
+    return false;
+  }
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, std::size_t& columns)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Usage_error("cannot open NPY file " + path);
+  char magic[8];
+  if (!in.read(magic, 8) || std::memcmp(magic, "\x93NUMPY", 6) != 0)
+    throw Usage_error(path + ": not an NPY file");
+  std::size_t header_length = 0;
+  if (magic[6] == 1) {
+    unsigned char b[2];
+    if (!in.read(reinterpret_cast<char*>(b), 2)) throw Usage_error(path + ": truncated NPY header");
+    header_length = b[0] | (std::size_t(b[1]) << 8);
+  } else if (magic[6] == 2 || magic[6] == 3) {
+    unsigned char b[4];
+    if (!in.read(reinterpret_cast<char*>(b), 4)) throw Usage_error(path + ": truncated NPY header");
+    header_length = b[0] | (std::size_t(b[1]) << 8) | (std::size_t(b[2]) << 16) | (std::size_t(b[3]) << 24);
+  } else {
+    throw Usage_error(path + ": unknown NPY version");
+  }
+  if (header_length > 65536) throw Usage_error(path + ": NPY header too long");
+  std::string header(header_length, ' ');
+  if (!in.read(&header[0], static_cast<std::streamsize>(header_length))) throw Usage_error(path + ": truncated NPY header");
+  if (header.find("'descr': '<f8'") == std::string::npos) throw Usage_error(path + ": NPY data is not float64 little-endian");
+  if (header.find("'fortran_order': False") == std::string::npos) throw Usage_error(path + ": NPY data is not in C order");
+  const std::size_t shape = header.find("'shape': (");
+  if (shape == std::string::npos) throw Usage_error(path + ": NPY header without a shape");
+  std::istringstream dims(header.substr(shape + 10));
+  long long r = -1, c = -1;
+  char comma = 0;
+  if (!(dims >> r >> comma) || comma != ',' || !(dims >> c) || r < 0 || c < 0)
+    throw Usage_error(path + ": NPY array is not two-dimensional");
+  rows = static_cast<std::size_t>(r);
+  columns = static_cast<std::size_t>(c);
+  if (columns != 0 && rows > (std::size_t(1) << 34) / columns) throw Usage_error(path + ": NPY array too large");
+  std::vector<double> values(rows * columns);
+  for (double& x : values) {
+    unsigned char b[8];
+    if (!in.read(reinterpret_cast<char*>(b), 8)) throw Usage_error(path + ": NPY data shorter than its shape");
+    std::uint64_t bits = 0;
+    for (int i = 7; i >= 0; --i) bits = (bits << 8) | b[i];
+    std::memcpy(&x, &bits, 8);
+  }
+  return values;
+}
+
+std::vector<std::string> face_feature_names(const Feature_options& options)
+{
+  std::vector<std::string> names;
+  if (options.with_classical) names = TS::classical_face_feature_names(TS::Classical_face_feature_options());
+  if (options.with_signature) {
+    names.push_back("sig_ecc");
+    for (std::size_t i = 0; i < options.signature_dim; ++i) names.push_back("sig_" + std::to_string(i));
+  }
+  return names;
+}
+
+Face_features compute_face_features(const Mesh& mesh, const std::string& path, const Feature_options& options,
+                                    const std::string& vertex_signature_file)
+{
+  if (!CGAL::is_triangle_mesh(mesh)) throw Usage_error(path + ": the face features need a triangle mesh");
+  if (options.signature_dim > cached_signature_terms)
+    throw Usage_error("--signature-dim must be at most " + std::to_string(cached_signature_terms));
+  if (!options.cache_dir.empty()) {
+    std::error_code error;
+    fs::create_directories(options.cache_dir, error);
+    if (error) throw Usage_error("cannot create the cache folder " + options.cache_dir + ": " + error.message());
+  }
+  const std::size_t nf = mesh.number_of_faces(), nv = mesh.number_of_vertices();
+  Face_features result;
+  const TS::Face_adjacency adjacency = TS::face_adjacency(mesh);
+  result.face_areas = adjacency.face_areas;
+  result.adjacency = adjacency.edges;
+  result.adjacency_weights = adjacency.weights;
+  double area = 0;
+  for (double a : result.face_areas) area += a;
+  if (!(area > 0) || !std::isfinite(area)) throw Usage_error(path + ": the mesh has no area");
+
+  std::vector<double> classical;
+  std::size_t classical_columns = 0;
+  if (options.with_classical) {
+    const TS::Classical_face_feature_options classical_options;
+    classical_columns = TS::classical_face_feature_names(classical_options).size();
+    const std::string file =
+        options.cache_dir.empty() ? "" : cache_file(options.cache_dir, path, std::string(classical_version) + ".classical");
+    if (file.empty() || !read_cached(file, nf, classical_columns, classical)) {
+      const auto start = std::chrono::steady_clock::now();
+      classical = TS::classical_face_features(mesh, classical_options);
+      if (!options.quiet) std::cerr << path << ": classical features in " << seconds_since(start) << " s\n";
+      if (!file.empty()) write_matrix(file, classical, classical_columns);
+    }
+  }
+
+  std::vector<double> face_signature;
+  const std::size_t signature_columns = options.with_signature ? 1 + options.signature_dim : 0;
+  if (options.with_signature) {
+    const std::size_t terms = 1 + cached_signature_terms;
+    std::vector<double> vertex_signatures;
+    const std::string file =
+        options.cache_dir.empty() ? "" : cache_file(options.cache_dir, path, std::string(signature_version) + ".vsig");
+    if (!vertex_signature_file.empty()) {
+      std::size_t r = 0, c = 0;
+      vertex_signatures = read_npy_matrix(vertex_signature_file, r, c);
+      if (r != nv || c != terms)
+        throw Usage_error(vertex_signature_file + ": shape (" + std::to_string(r) + ", " + std::to_string(c) +
+                          ") where the vertex signatures of " + path + " have (" + std::to_string(nv) + ", " +
+                          std::to_string(terms) + "): compute them with toposig signatures MESH --dim 21 --ecc --no-log");
+      for (double x : vertex_signatures)
+        if (!std::isfinite(x)) throw Usage_error(vertex_signature_file + ": a value is not finite");
+      if (!file.empty()) write_matrix(file, vertex_signatures, terms);
+    } else if (file.empty() || !read_cached(file, nv, terms, vertex_signatures)) {
+      const auto start = std::chrono::steady_clock::now();
+      std::vector<std::vector<double> > per_vertex(nv);
+      auto map = boost::make_iterator_property_map(per_vertex.begin(), get(boost::vertex_index, mesh));
+      TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(
+          mesh, map,
+          TS::parameters::signature_dimension(terms)
+              .use_log_scaling(false)
+              .add_eccentricity_term(true)
+              .number_of_threads(options.threads));
+      vertex_signatures.assign(nv * terms, 0.);
+      for (std::size_t v = 0; v < nv; ++v)
+        for (std::size_t c = 0; c < terms; ++c) vertex_signatures[v * terms + c] = per_vertex[v][c];
+      if (!options.quiet) std::cerr << path << ": vertex signatures in " << seconds_since(start) << " s\n";
+      if (!file.empty()) write_matrix(file, vertex_signatures, terms);
+    }
+    // Raw distances divided by the mean eccentricity of the vertices: the
+    // signature of a scaled copy of the mesh is the same (without the log
+    // scaling the vector is homogeneous of degree 1 in the distances), and
+    // an intrinsic scale suits geodesic quantities better than sqrt(area)
+    // (measured on the benchmark: kNN accuracy up by 5-14 points on Hand,
+    // Bird, Airplane).
+    double scale = 0;
+    for (std::size_t v = 0; v < nv; ++v) scale += vertex_signatures[v * terms] / double(nv);
+    if (!(scale > 0)) throw Usage_error(path + ": every vertex has eccentricity 0");
+    std::vector<std::vector<double> > kept(nv), per_face(nf);
+    for (std::size_t v = 0; v < nv; ++v)
+      for (std::size_t c = 0; c < signature_columns; ++c) kept[v].push_back(vertex_signatures[v * terms + c] / scale);
+    TS::face_signatures(mesh, boost::make_iterator_property_map(kept.begin(), get(boost::vertex_index, mesh)),
+                        boost::make_iterator_property_map(per_face.begin(), get(boost::face_index, mesh)));
+    face_signature.resize(nf * signature_columns);
+    for (std::size_t f = 0; f < nf; ++f)
+      for (std::size_t c = 0; c < signature_columns; ++c) face_signature[f * signature_columns + c] = per_face[f][c];
+  }
+
+  result.columns = classical_columns + signature_columns;
+  result.values.resize(nf * result.columns);
+  for (std::size_t f = 0; f < nf; ++f) {
+    double* row = &result.values[f * result.columns];
+    for (std::size_t c = 0; c < classical_columns; ++c) row[c] = classical[f * classical_columns + c];
+    for (std::size_t c = 0; c < signature_columns; ++c)
+      row[classical_columns + c] = face_signature[f * signature_columns + c];
+  }
+  for (double x : result.values)
+    if (!std::isfinite(x)) throw std::runtime_error(path + ": a face feature is not finite (degenerate mesh?)");
+  return result;
+}
+
+} // namespace toposig

@@ -1,0 +1,62 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef TOPOSIG_FACE_FEATURES_H
+#define TOPOSIG_FACE_FEATURES_H
+
+// The per-face features of `toposig train`, `label` and `features`: the
+// classical descriptors and the topological signature of each face, cached
+// per mesh in a folder (the signatures of every vertex cost seconds to
+// minutes; the cache makes a second run over the same mesh immediate).
+
+#include "Mesh_io.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace toposig {
+
+/// The vertex signatures computed for the faces: no log scaling, the
+/// eccentricity first, then this many pair terms; the face features keep
+/// the first `signature_dim` of those terms.
+constexpr std::size_t cached_signature_terms = 20;
+
+struct Feature_options
+{
+  bool with_signature = true;      // the topological signature of the face
+  bool with_classical = true;      // SDF, curvatures, PCA, average geodesic distance
+  std::size_t signature_dim = 10;  // pair terms of the signature kept (eccentricity added)
+  int threads = 0;                 // 0: all cores
+  std::string cache_dir;           // "" : no cache
+  bool quiet = false;
+};
+
+/// The column names, in order: the classical features, then `sig_ecc`,
+/// `sig_0` ... `sig_<D-1>`.
+std::vector<std::string> face_feature_names(const Feature_options& options);
+
+struct Face_features
+{
+  std::vector<double> values; // row-major, one row per face (file order)
+  std::size_t columns = 0;
+  std::vector<double> face_areas;
+  std::vector<std::pair<std::size_t, std::size_t> > adjacency; // faces sharing an edge
+  std::vector<double> adjacency_weights;                        // the CRF's Potts weights
+};
+
+/// The features of every face of `mesh` (read from `path`), from the cache
+/// when there.  `vertex_signature_file`: an NPY of the vertex signatures
+/// computed earlier (`toposig signatures MESH --dim 21 --ecc --no-log`),
+/// checked and used instead of computing them.  Throws `Usage_error` for a
+/// mesh that is not made of triangles.
+Face_features compute_face_features(const Mesh& mesh, const std::string& path, const Feature_options& options,
+                                    const std::string& vertex_signature_file = "");
+
+/// Reads a float64 NPY file of two dimensions (C order); throws `Usage_error`
+/// naming the file when it is not one.
+std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, std::size_t& columns);
+
+} // namespace toposig
+
+#endif // TOPOSIG_FACE_FEATURES_H

@@ -1,0 +1,470 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// `toposig features`, `train`, `label` and `evaluate`: supervised labeling and
+// segmentation of meshes (the paper's Section 5.2, after Kalogerakis et al. 2010).
+
+#include "Array_writers.h"
+#include "Command_line.h"
+#include "Commands.h"
+#include "Face_features.h"
+#include "Labeling_model.h"
+#include "Mesh_io.h"
+#include "Output_file.h"
+#include "Xgboost_classifier.h"
+
+#include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
+#include <CGAL/Topological_signatures_3/Segmentation/knn_face_labeling.h>
+#include <CGAL/Topological_signatures_3/Segmentation/segmentation_evaluation.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+#include <sstream>
+
+namespace toposig {
+
+namespace TS = CGAL::Topological_signatures_3;
+
+namespace {
+
+const char* features_help =
+    "usage: toposig features MESH [MESH ...] [--cache DIR] [--vertex-signatures FILE.npy]\n"
+    "                        [--without-signature] [--signature-dim D] [-o FILE.npy] [--names]\n"
+    "                        [--threads N] [--quiet]\n"
+    "\n"
+    "Computes the per-face features of `train` and `label` (and keeps them in the\n"
+    "cache folder, where those commands find them): the classical descriptors\n"
+    "(shape diameter function, curvatures and PCA at several scales, average\n"
+    "geodesic distance) and the topological signature of each face (mean of its\n"
+    "vertices' signatures: eccentricity and D pair terms, raw distances divided\n"
+    "by the mean eccentricity of the mesh).  Triangle meshes only.\n"
+    "\n"
+    "  --cache DIR     folder of the cached features (created if needed)\n"
+    "  --vertex-signatures F  the vertex signatures computed earlier by\n"
+    "                  `toposig signatures MESH --dim 21 --ecc --no-log -o F.npy`\n"
+    "                  (one MESH only): checked and cached instead of recomputed\n"
+    "  --without-signature  classical features only\n"
+    "  --signature-dim D  signature pair terms kept (default 10, at most 20)\n"
+    "  -o FILE.npy     the feature matrix (faces x features, float64; one MESH only)\n"
+    "  --names         print the feature names, one per line\n"
+    "  --threads N     threads of the signature computation (default 0: all cores)\n"
+    "  --quiet         no timing lines on standard error\n";
+
+const char* train_help =
+    "usage: toposig train --output MODEL [--without-signature] [--classifier xgboost|knn]\n"
+    "                     [--signature-dim D] [--cache DIR] [--samples-per-shape N] [--rounds R]\n"
+    "                     [--smoothness L | --smoothness-grid L1,L2,...] [--threads N] [--quiet]\n"
+    "                     MESH LABELS [MESH LABELS ...]\n"
+    "\n"
+    "Trains a face labeler from meshes and their per-face labels (LABELS: one\n"
+    "whole number per line and face, in the face order of MESH, as the .lab files\n"
+    "of the Princeton benchmark).  xgboost (default): gradient-boosted trees give\n"
+    "label probabilities from the classical features plus the signature (or the\n"
+    "classical ones alone with --without-signature); `label` then smooths them\n"
+    "with a CRF whose weight is chosen here by leave-one-shape-out on the\n"
+    "training meshes (the weight of the grid with the lowest mean Rand index\n"
+    "error).  knn: the paper's baseline, the majority label of the 100 nearest\n"
+    "training faces in signature space, no smoothing.\n"
+    "\n"
+    "  --output MODEL  the model file (records labels, features and options)\n"
+    "  --without-signature  classical features only\n"
+    "  --classifier C  xgboost (default) or knn\n"
+    "  --signature-dim D  signature pair terms (default 10, at most 20)\n"
+    "  --cache DIR     folder of cached features (see toposig features)\n"
+    "  --samples-per-shape N  training faces drawn per mesh, at random with a fixed\n"
+    "                  seed (default 6000; all faces when fewer)\n"
+    "  --rounds R      boosting rounds (default 60; the leave-one-out models: half)\n"
+    "  --smoothness L  the CRF weight, instead of choosing it\n"
+    "  --smoothness-grid L1,...  the weights tried (default 0,0.02,0.05,0.1,0.2,0.5)\n"
+    "  --threads N     threads (default 0: all cores)\n"
+    "  --quiet         no progress on standard error\n";
+
+const char* label_help =
+    "usage: toposig label MODEL MESH --output LABELS [--cache DIR] [--smoothness L] [--no-crf]\n"
+    "                     [--probabilities FILE.npy] [--threads N] [--quiet]\n"
+    "\n"
+    "Labels every face of MESH with MODEL (from toposig train): one label per\n"
+    "line, in the face order, with the label indices of the training files.\n"
+    "\n"
+    "  --output LABELS the label file\n"
+    "  --cache DIR     folder of cached features (see toposig features)\n"
+    "  --smoothness L  the CRF weight instead of the model's\n"
+    "  --no-crf        the most probable label of each face, no smoothing\n"
+    "  --probabilities F  also write the classifier's probabilities (faces x labels, NPY)\n"
+    "  --threads N     threads (default 0: all cores)\n"
+    "  --quiet         no progress on standard error\n";
+
+const char* evaluate_help =
+    "usage: toposig evaluate MESH LABELS [--truth LABELS] [--seg SEG ...]\n"
+    "\n"
+    "Measures a face labeling: `accuracy`, the area-weighted fraction of faces\n"
+    "whose label is the --truth one; `rand_index_error`, 1 - Rand index (Chen et\n"
+    "al. 2009) between the segments of LABELS (connected components of equal\n"
+    "label) and each --seg segmentation (one segment id per face and line), their\n"
+    "mean; with --truth and no --seg, against the segments of the truth.\n"
+    "\n"
+    "  --truth LABELS  the true labels\n"
+    "  --seg SEG ...   segmentations (every file after --seg)\n";
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A deterministic generator (the same draws on every platform, unlike the
+// standard distributions): splitmix64.
+struct Random
+{
+  std::uint64_t state;
+  std::uint64_t next()
+  {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+};
+
+// `count` distinct face ids out of `n`, sorted (all when n <= count).
+std::vector<std::size_t> sample_faces(std::size_t n, std::size_t count, std::uint64_t seed)
+{
+  std::vector<std::size_t> ids(n);
+  std::iota(ids.begin(), ids.end(), std::size_t(0));
+  if (n <= count) return ids;
+  Random random{seed};
+  for (std::size_t i = 0; i < count; ++i) std::swap(ids[i], ids[i + random.next() % (n - i)]);
+  ids.resize(count);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+Feature_options feature_options(const Command_line& cl)
+{
+  Feature_options o;
+  o.with_signature = !cl.has("--without-signature");
+  o.signature_dim = static_cast<std::size_t>(cl.integer("--signature-dim", 10, 1, cached_signature_terms));
+  o.threads = static_cast<int>(cl.integer("--threads", 0, 0, 1024));
+  o.cache_dir = cl.value("--cache", "");
+  o.quiet = cl.has("--quiet");
+  return o;
+}
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& what)
+{
+  std::vector<double> values;
+  std::istringstream is(text);
+  for (std::string item; std::getline(is, item, ',');) {
+    std::size_t used = 0;
+    double x = -1;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !(x >= 0) || !std::isfinite(x))
+      throw Usage_error(what + " must be non-negative numbers separated by commas");
+    values.push_back(x);
+  }
+  if (values.empty()) throw Usage_error(what + " is empty");
+  return values;
+}
+
+double nonnegative_number(const Command_line& cl, const std::string& name)
+{
+  return parse_number_list(cl.value(name, ""), name).at(0);
+}
+
+struct Training_shape
+{
+  std::string mesh_path;
+  Face_features features;
+  std::vector<std::size_t> labels;
+  std::vector<std::size_t> sample; // the faces used for training
+};
+
+std::vector<float> rows_of(const Training_shape& s, const std::vector<std::size_t>& faces)
+{
+  std::vector<float> out;
+  out.reserve(faces.size() * s.features.columns);
+  for (std::size_t f : faces)
+    for (std::size_t c = 0; c < s.features.columns; ++c)
+      out.push_back(static_cast<float>(s.features.values[f * s.features.columns + c]));
+  return out;
+}
+
+// Trains on every `stride`-th face of the samples of `shapes` (the samples
+// are random, so a stride keeps a random subset).
+std::string train_xgboost(const std::vector<const Training_shape*>& shapes, std::size_t label_count,
+                          const Xgboost_parameters& parameters, std::size_t stride = 1)
+{
+  std::vector<float> x, y;
+  std::size_t columns = 0;
+  for (const Training_shape* s : shapes) {
+    std::vector<std::size_t> faces;
+    for (std::size_t i = 0; i < s->sample.size(); i += stride) faces.push_back(s->sample[i]);
+    const std::vector<float> rows = rows_of(*s, faces);
+    x.insert(x.end(), rows.begin(), rows.end());
+    for (std::size_t f : faces) y.push_back(static_cast<float>(s->labels[f]));
+    columns = s->features.columns;
+  }
+  return xgboost_train(x, columns, y, label_count, parameters);
+}
+
+std::vector<double> all_face_rows(const Face_features& features)
+{
+  return features.values;
+}
+
+std::vector<float> as_float(const std::vector<double>& values)
+{
+  return std::vector<float>(values.begin(), values.end());
+}
+
+TS::Face_adjacency adjacency_of(const Face_features& f)
+{
+  TS::Face_adjacency a;
+  a.edges = f.adjacency;
+  a.weights = f.adjacency_weights;
+  a.face_areas = f.face_areas;
+  return a;
+}
+
+} // namespace
+
+int run_features(const std::vector<std::string>& args)
+{
+  const Command_line cl(args, {"--cache", "--vertex-signatures", "--signature-dim", "-o", "--threads"},
+                        {"--without-signature", "--names", "--quiet", "--help", "-h"});
+  if (print_help_if_asked(cl, features_help)) return 0;
+  const Feature_options options = feature_options(cl);
+  if (cl.has("--names")) {
+    for (const std::string& n : face_feature_names(options)) std::cout << n << '\n';
+    if (cl.positional().empty()) return 0;
+  }
+  if (cl.positional().empty()) throw Usage_error("give at least one MESH (see --help)");
+  if ((cl.has("-o") || cl.has("--vertex-signatures")) && cl.positional().size() != 1)
+    throw Usage_error("-o and --vertex-signatures take one MESH");
+  for (const std::string& path : cl.positional()) {
+    const Mesh mesh = read_mesh(path);
+    require_vertices_and_edges(mesh, path);
+    const auto start = std::chrono::steady_clock::now();
+    const Face_features f = compute_face_features(mesh, path, options, cl.value("--vertex-signatures", ""));
+    if (!options.quiet)
+      std::cerr << path << ": " << mesh.number_of_faces() << " faces, " << f.columns << " features in "
+                << seconds_since(start) << " s\n";
+    if (cl.has("-o")) {
+      std::vector<std::vector<double> > rows(mesh.number_of_faces());
+      std::vector<const std::vector<double>*> pointers;
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        rows[r].assign(f.values.begin() + r * f.columns, f.values.begin() + (r + 1) * f.columns);
+        pointers.push_back(&rows[r]);
+      }
+      Output_file out(cl.value("-o", ""));
+      write_npy(out.stream(), pointers, f.columns);
+      out.commit();
+    }
+  }
+  return 0;
+}
+
+int run_train(const std::vector<std::string>& args)
+{
+  const Command_line cl(args,
+                        {"--output", "-o", "--classifier", "--signature-dim", "--cache", "--samples-per-shape", "--rounds",
+                         "--smoothness", "--smoothness-grid", "--threads"},
+                        {"--without-signature", "--quiet", "--help", "-h"});
+  if (print_help_if_asked(cl, train_help)) return 0;
+  const std::string output = cl.value("--output", cl.value("-o", ""));
+  if (output.empty()) throw Usage_error("--output MODEL is required");
+  const std::vector<std::string>& files = cl.positional();
+  if (files.empty() || files.size() % 2 != 0) throw Usage_error("give pairs of MESH LABELS (see --help)");
+  Labeling_model model;
+  model.classifier = cl.value("--classifier", "xgboost");
+  if (model.classifier != "xgboost" && model.classifier != "knn")
+    throw Usage_error("--classifier must be xgboost or knn");
+  model.features = feature_options(cl);
+  if (model.classifier == "knn") {
+    if (cl.has("--without-signature")) throw Usage_error("the knn classifier works on the signature: no --without-signature");
+    model.features.with_classical = false;
+    if (cl.has("--smoothness") || cl.has("--smoothness-grid")) throw Usage_error("the knn classifier has no CRF smoothness");
+  }
+  if (cl.has("--smoothness") && cl.has("--smoothness-grid")) throw Usage_error("--smoothness and --smoothness-grid exclude each other");
+  model.feature_names = face_feature_names(model.features);
+  const std::size_t per_shape = static_cast<std::size_t>(cl.integer("--samples-per-shape", 6000, 1, 100000000));
+  Xgboost_parameters xgb;
+  xgb.rounds = static_cast<int>(cl.integer("--rounds", 60, 1, 100000));
+  xgb.threads = model.features.threads;
+  const std::vector<double> grid =
+      cl.has("--smoothness") ? std::vector<double>{nonnegative_number(cl, "--smoothness")}
+                             : parse_number_list(cl.value("--smoothness-grid", "0,0.02,0.05,0.1,0.2,0.5"), "--smoothness-grid");
+
+  std::vector<Training_shape> shapes(files.size() / 2);
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    Training_shape& s = shapes[i];
+    s.mesh_path = files[2 * i];
+    const Mesh mesh = read_mesh(s.mesh_path);
+    require_vertices_and_edges(mesh, s.mesh_path);
+    s.labels = read_face_labels(files[2 * i + 1], mesh.number_of_faces());
+    s.features = compute_face_features(mesh, s.mesh_path, model.features);
+    s.sample = sample_faces(mesh.number_of_faces(), per_shape, 1000 + i);
+    for (std::size_t l : s.labels) model.label_count = (std::max)(model.label_count, l + 1);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  if (model.classifier == "knn") {
+    std::vector<double> rows;
+    std::vector<std::size_t> labels;
+    for (const Training_shape& s : shapes)
+      for (std::size_t f : s.sample) {
+        rows.insert(rows.end(), s.features.values.begin() + f * s.features.columns,
+                    s.features.values.begin() + (f + 1) * s.features.columns);
+        labels.push_back(s.labels[f]);
+      }
+    model.payload = pack_knn_payload(rows, model.feature_names.size(), labels);
+  } else {
+    // The CRF weight: leave one training shape out, label it with a model of
+    // the others (half the faces and rounds), keep the weight of the grid with the lowest mean Rand index
+    // error against its labels' segments.
+    model.smoothness = grid.front();
+    if (grid.size() > 1 && shapes.size() > 1) {
+      std::vector<double> error(grid.size(), 0.);
+      for (std::size_t out = 0; out < shapes.size(); ++out) {
+        std::vector<const Training_shape*> others;
+        for (std::size_t i = 0; i < shapes.size(); ++i)
+          if (i != out) others.push_back(&shapes[i]);
+        // Half the faces and rounds: the weight is chosen on models a quarter
+        // as costly as the final one, which leaves its choice nearly unchanged.
+        Xgboost_parameters half = xgb;
+        half.rounds = (std::max)(10, xgb.rounds / 2);
+        const std::string fold = train_xgboost(others, model.label_count, half, 2);
+        const Training_shape& s = shapes[out];
+        const std::vector<double> p = xgboost_predict(fold, as_float(all_face_rows(s.features)), s.features.columns,
+                                                      model.label_count, xgb.threads);
+        const TS::Face_adjacency adjacency = adjacency_of(s.features);
+        const std::vector<std::size_t> truth = TS::label_connected_components(s.labels, s.features.adjacency);
+        for (std::size_t g = 0; g < grid.size(); ++g) {
+          const std::vector<std::size_t> labels = TS::crf_face_labeling(p, model.label_count, adjacency, grid[g]);
+          const double e = TS::rand_index_error(TS::label_connected_components(labels, s.features.adjacency), truth);
+          error[g] += e / double(shapes.size());
+        }
+        if (!model.features.quiet)
+          std::cerr << "toposig train: fold " << out + 1 << "/" << shapes.size() << " done (" << seconds_since(start)
+                    << " s)\n";
+      }
+      std::size_t best = 0;
+      for (std::size_t g = 1; g < grid.size(); ++g)
+        if (error[g] < error[best]) best = g;
+      model.smoothness = grid[best];
+      if (!model.features.quiet) {
+        std::cerr << "toposig train: smoothness";
+        for (std::size_t g = 0; g < grid.size(); ++g) std::cerr << ' ' << grid[g] << ":" << error[g];
+        std::cerr << " -> " << model.smoothness << '\n';
+      }
+    }
+    std::vector<const Training_shape*> all;
+    for (const Training_shape& s : shapes) all.push_back(&s);
+    model.payload = train_xgboost(all, model.label_count, xgb);
+  }
+  if (!model.features.quiet) std::cerr << "toposig train: trained in " << seconds_since(start) << " s\n";
+  write_model(output, model);
+  return 0;
+}
+
+int run_label(const std::vector<std::string>& args)
+{
+  const Command_line cl(args, {"--output", "-o", "--cache", "--smoothness", "--probabilities", "--threads"},
+                        {"--no-crf", "--quiet", "--help", "-h"});
+  if (print_help_if_asked(cl, label_help)) return 0;
+  if (cl.positional().size() != 2) throw Usage_error("give MODEL and MESH (see --help)");
+  const std::string output = cl.value("--output", cl.value("-o", ""));
+  if (output.empty()) throw Usage_error("--output LABELS is required");
+  if (cl.has("--no-crf") && cl.has("--smoothness")) throw Usage_error("--no-crf and --smoothness exclude each other");
+  Labeling_model model = read_model(cl.positional()[0]);
+  const std::string path = cl.positional()[1];
+  const Mesh mesh = read_mesh(path);
+  require_vertices_and_edges(mesh, path);
+  Feature_options options = model.features;
+  options.threads = static_cast<int>(cl.integer("--threads", 0, 0, 1024));
+  options.cache_dir = cl.value("--cache", "");
+  options.quiet = cl.has("--quiet");
+  if (face_feature_names(options) != model.feature_names)
+    throw Usage_error(cl.positional()[0] + ": the model was trained on other features than this toposig computes "
+                                           "(train it again with this version)");
+  Output_file out(output);
+  const Face_features features = compute_face_features(mesh, path, options);
+  std::vector<std::size_t> labels;
+  if (model.classifier == "knn") {
+    if (cl.has("--smoothness") || cl.has("--probabilities")) throw Usage_error("a knn model has no smoothness nor probabilities");
+    std::vector<double> rows;
+    std::vector<std::size_t> training_labels;
+    unpack_knn_payload(model.payload, features.columns, rows, training_labels);
+    for (std::size_t l : training_labels)
+      if (l >= model.label_count) throw Usage_error(cl.positional()[0] + ": a kNN training label exceeds the label count");
+    const TS::Knn_index index(std::move(rows), features.columns);
+    labels = TS::knn_labels(index, training_labels, features.values, features.columns, model.neighbours);
+  } else {
+    const std::vector<double> p =
+        xgboost_predict(model.payload, as_float(features.values), features.columns, model.label_count, options.threads);
+    if (cl.has("--probabilities")) {
+      std::vector<std::vector<double> > rows(mesh.number_of_faces());
+      std::vector<const std::vector<double>*> pointers;
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        rows[r].assign(p.begin() + r * model.label_count, p.begin() + (r + 1) * model.label_count);
+        pointers.push_back(&rows[r]);
+      }
+      Output_file probabilities(cl.value("--probabilities", ""));
+      write_npy(probabilities.stream(), pointers, model.label_count);
+      probabilities.commit();
+    }
+    const double smoothness =
+        cl.has("--no-crf") ? 0. : cl.has("--smoothness") ? nonnegative_number(cl, "--smoothness") : model.smoothness;
+    labels = TS::crf_face_labeling(p, model.label_count, adjacency_of(features), smoothness);
+  }
+  for (std::size_t l : labels) out.stream() << l << '\n';
+  out.commit();
+  return 0;
+}
+
+int run_evaluate(const std::vector<std::string>& args)
+{
+  const Command_line cl(args, {"--truth", "--seg"}, {"--help", "-h"});
+  if (print_help_if_asked(cl, evaluate_help)) return 0;
+  const std::vector<std::string>& p = cl.positional();
+  if (p.size() < 2) throw Usage_error("give MESH and LABELS (see --help)");
+  if (p.size() > 2 && !cl.has("--seg")) throw Usage_error("unexpected argument " + p[2] + " (segmentations go after --seg)");
+  const Mesh mesh = read_mesh(p[0]);
+  const std::size_t nf = mesh.number_of_faces();
+  if (nf == 0) throw Usage_error(p[0] + ": the mesh has no faces");
+  const std::vector<std::size_t> labels = read_face_labels(p[1], nf);
+  const TS::Face_adjacency adjacency = TS::face_adjacency(mesh);
+  const std::vector<std::size_t> segments = TS::label_connected_components(labels, adjacency.edges);
+  std::cout << "faces " << nf << '\n'
+            << "segments " << (*std::max_element(segments.begin(), segments.end()) + 1) << '\n';
+  std::cout << std::setprecision(6);
+  std::vector<std::string> seg_files;
+  if (cl.has("--seg")) {
+    seg_files.push_back(cl.value("--seg", ""));
+    seg_files.insert(seg_files.end(), p.begin() + 2, p.end());
+  }
+  if (cl.has("--truth")) {
+    const std::vector<std::size_t> truth = read_face_labels(cl.value("--truth", ""), nf);
+    std::cout << "accuracy " << TS::labeling_accuracy(labels, truth, adjacency.face_areas) << '\n';
+    if (seg_files.empty())
+      std::cout << "rand_index_error "
+                << TS::rand_index_error(segments, TS::label_connected_components(truth, adjacency.edges)) << '\n';
+  }
+  if (!seg_files.empty()) {
+    double sum = 0;
+    for (const std::string& f : seg_files) sum += TS::rand_index_error(segments, read_face_labels(f, nf));
+    std::cout << "rand_index_error " << sum / double(seg_files.size()) << '\n'
+              << "segmentations " << seg_files.size() << '\n';
+  }
+  if (!cl.has("--truth") && seg_files.empty()) throw Usage_error("give --truth LABELS or --seg SEG ... to compare with");
+  return 0;
+}
+
+} // namespace toposig

@@ -1,0 +1,184 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "Labeling_model.h"
+
+#include "Command_line.h"
+#include "Output_file.h"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace toposig {
+
+namespace {
+
+const char* const magic = "toposig-labeling-model 1";
+
+void put_u64(std::string& out, std::uint64_t x)
+{
+  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((x >> (8 * i)) & 0xFF));
+}
+
+std::uint64_t get_u64(const std::string& in, std::size_t& at)
+{
+  if (at + 8 > in.size()) throw Usage_error("the model's kNN data is truncated");
+  std::uint64_t x = 0;
+  for (int i = 7; i >= 0; --i) x = (x << 8) | static_cast<unsigned char>(in[at + i]);
+  at += 8;
+  return x;
+}
+
+std::string join(const std::vector<std::string>& names)
+{
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
+  return s;
+}
+
+} // namespace
+
+void write_model(const std::string& path, const Labeling_model& m)
+{
+  Output_file out(path);
+  std::ostream& s = out.stream();
+  s << magic << '\n'
+    << "classifier " << m.classifier << '\n'
+    << "labels " << m.label_count << '\n'
+    << "with_signature " << (m.features.with_signature ? 1 : 0) << '\n'
+    << "with_classical " << (m.features.with_classical ? 1 : 0) << '\n'
+    << "signature_dim " << m.features.signature_dim << '\n'
+    << "features " << m.feature_names.size() << ' ' << join(m.feature_names) << '\n';
+  s.precision(17);
+  s << "smoothness " << m.smoothness << '\n'
+    << "neighbours " << m.neighbours << '\n'
+    << "payload " << m.payload.size() << '\n';
+  s.write(m.payload.data(), static_cast<std::streamsize>(m.payload.size()));
+  if (!s) throw std::runtime_error("cannot write the model file " + path);
+  out.commit();
+}
+
+Labeling_model read_model(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Usage_error("cannot open model file " + path);
+  std::string line;
+  if (!std::getline(in, line) || line != magic)
+    throw Usage_error(path + ": not a toposig labeling model (written by toposig train)");
+  Labeling_model m;
+  auto field = [&](const std::string& name) {
+    if (!std::getline(in, line) || line.compare(0, name.size() + 1, name + " ") != 0)
+      throw Usage_error(path + ": malformed model file (expected the field \"" + name + "\")");
+    return line.substr(name.size() + 1);
+  };
+  auto number = [&](const std::string& name, long long low, long long high) {
+    const std::string text = field(name);
+    std::istringstream is(text);
+    long long x = 0;
+    std::string rest;
+    if (!(is >> x) || (is >> rest) || x < low || x > high)
+      throw Usage_error(path + ": malformed model file (field \"" + name + "\" is \"" + text + "\")");
+    return x;
+  };
+  m.classifier = field("classifier");
+  if (m.classifier != "xgboost" && m.classifier != "knn")
+    throw Usage_error(path + ": unknown classifier \"" + m.classifier + "\" in the model");
+  m.label_count = static_cast<std::size_t>(number("labels", 1, 1 << 20));
+  m.features.with_signature = number("with_signature", 0, 1) == 1;
+  m.features.with_classical = number("with_classical", 0, 1) == 1;
+  m.features.signature_dim = static_cast<std::size_t>(number("signature_dim", 0, 1000));
+  {
+    std::istringstream is(field("features"));
+    std::size_t count = 0;
+    std::string list;
+    is >> count >> list;
+    std::istringstream names(list);
+    for (std::string name; std::getline(names, name, ',');) m.feature_names.push_back(name);
+    if (m.feature_names.size() != count || count == 0)
+      throw Usage_error(path + ": malformed model file (the feature list does not have its count)");
+  }
+  {
+    std::istringstream is(field("smoothness"));
+    if (!(is >> m.smoothness) || !(m.smoothness >= 0)) throw Usage_error(path + ": malformed model file (smoothness)");
+  }
+  m.neighbours = static_cast<std::size_t>(number("neighbours", 1, 1 << 20));
+  const std::size_t size = static_cast<std::size_t>(number("payload", 0, 1ll << 40));
+  m.payload.resize(size);
+  if (!in.read(&m.payload[0], static_cast<std::streamsize>(size)) || in.peek() != std::char_traits<char>::eof())
+    throw Usage_error(path + ": model file truncated or with trailing bytes (payload of " + std::to_string(size) +
+                      " bytes expected)");
+  return m;
+}
+
+std::string pack_knn_payload(const std::vector<double>& rows, std::size_t columns, const std::vector<std::size_t>& labels)
+{
+  std::string out;
+  put_u64(out, labels.size());
+  put_u64(out, columns);
+  for (double x : rows) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, 8);
+    put_u64(out, bits);
+  }
+  for (std::size_t l : labels) put_u64(out, l);
+  return out;
+}
+
+void unpack_knn_payload(const std::string& payload, std::size_t columns, std::vector<double>& rows,
+                        std::vector<std::size_t>& labels)
+{
+  std::size_t at = 0;
+  const std::uint64_t count = get_u64(payload, at), c = get_u64(payload, at);
+  if (c != columns) throw Usage_error("the model's kNN data has " + std::to_string(c) + " columns, its features " +
+                                      std::to_string(columns));
+  if (payload.size() != 16 + 8 * count * (columns + 1)) throw Usage_error("the model's kNN data has a bad size");
+  rows.resize(count * columns);
+  for (double& x : rows) {
+    const std::uint64_t bits = get_u64(payload, at);
+    std::memcpy(&x, &bits, 8);
+  }
+  labels.resize(count);
+  for (std::size_t& l : labels) l = static_cast<std::size_t>(get_u64(payload, at));
+}
+
+std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t expected)
+{
+  std::ifstream in(path);
+  if (!in) throw Usage_error("cannot open label file " + path);
+  std::vector<std::size_t> labels;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream is(line);
+    std::string word, rest;
+    if (!(is >> word)) continue;
+    if (is >> rest) throw Usage_error(path + ": line " + std::to_string(number) + ": one label per line expected");
+    std::size_t used = 0;
+    long long value = -1;
+    try {
+      value = std::stoll(word, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != word.size() || value < 0 || value > (1 << 20))
+      throw Usage_error(path + ": line " + std::to_string(number) + ": \"" + word +
+                        "\" is not a label (a whole number from 0)");
+    labels.push_back(static_cast<std::size_t>(value));
+  }
+  if (labels.size() != expected)
+    throw Usage_error(path + ": " + std::to_string(labels.size()) + " labels for a mesh of " + std::to_string(expected) +
+                      " faces (one label per face, in the file's face order)");
+  return labels;
+}
+
+void write_face_labels(const std::string& path, const std::vector<std::size_t>& labels)
+{
+  Output_file out(path);
+  for (std::size_t l : labels) out.stream() << l << '\n';
+  out.commit();
+}
+
+} // namespace toposig

@@ -1,0 +1,47 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef TOPOSIG_LABELING_MODEL_H
+#define TOPOSIG_LABELING_MODEL_H
+
+// The file written by `toposig train` and read by `toposig label`: a text
+// header that records everything the labeling must reproduce (classifier,
+// label count, feature names and options, CRF weight), then the classifier's
+// bytes.  Per-face label files: one whole number per line.
+
+#include "Face_features.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace toposig {
+
+struct Labeling_model
+{
+  std::string classifier;              // "xgboost" or "knn"
+  std::size_t label_count = 0;
+  Feature_options features;            // with_signature, with_classical, signature_dim
+  std::vector<std::string> feature_names;
+  double smoothness = 0;               // CRF weight (xgboost only)
+  std::size_t neighbours = 100;        // knn only
+  std::string payload;                 // XGBoost model bytes, or the kNN training set
+};
+
+void write_model(const std::string& path, const Labeling_model& model);
+/// Throws `Usage_error` naming the file and the problem.
+Labeling_model read_model(const std::string& path);
+
+/// The kNN payload: the training rows (row-major) and their labels.
+std::string pack_knn_payload(const std::vector<double>& rows, std::size_t columns, const std::vector<std::size_t>& labels);
+void unpack_knn_payload(const std::string& payload, std::size_t columns, std::vector<double>& rows,
+                        std::vector<std::size_t>& labels);
+
+/// One whole number >= 0 per line (blank lines and `#` comments skipped);
+/// throws `Usage_error` unless there are exactly `expected` of them.
+std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t expected);
+void write_face_labels(const std::string& path, const std::vector<std::size_t>& labels);
+
+} // namespace toposig
+
+#endif // TOPOSIG_LABELING_MODEL_H

@@ -1,0 +1,85 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "Xgboost_classifier.h"
+
+#include <xgboost/c_api.h>
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace toposig {
+
+namespace {
+
+void check(int status, const char* what)
+{
+  if (status != 0) throw std::runtime_error(std::string("XGBoost ") + what + ": " + XGBGetLastError());
+}
+
+// Owns the C handles, so that an exception frees them.
+struct Matrix
+{
+  DMatrixHandle handle = nullptr;
+  Matrix(const std::vector<float>& features, std::size_t columns)
+  {
+    if (columns == 0 || features.size() % columns != 0) throw std::invalid_argument("feature matrix of a bad shape");
+    check(XGDMatrixCreateFromMat(features.data(), features.size() / columns, columns, std::numeric_limits<float>::quiet_NaN(), &handle),
+          "matrix");
+  }
+  ~Matrix() { XGDMatrixFree(handle); }
+};
+
+struct Booster
+{
+  BoosterHandle handle = nullptr;
+  Booster(const DMatrixHandle* cache, bst_ulong count) { check(XGBoosterCreate(cache, count, &handle), "booster"); }
+  ~Booster() { XGBoosterFree(handle); }
+  void set(const char* name, const std::string& value) { check(XGBoosterSetParam(handle, name, value.c_str()), name); }
+};
+
+} // namespace
+
+std::string xgboost_train(const std::vector<float>& features, std::size_t columns, const std::vector<float>& labels,
+                          std::size_t label_count, const Xgboost_parameters& p)
+{
+  Matrix train(features, columns);
+  if (labels.size() != features.size() / columns) throw std::invalid_argument("one label per training row needed");
+  check(XGDMatrixSetFloatInfo(train.handle, "label", labels.data(), labels.size()), "labels");
+  Booster booster(&train.handle, 1);
+  booster.set("objective", "multi:softprob");
+  booster.set("num_class", std::to_string(label_count));
+  booster.set("tree_method", "hist");
+  booster.set("max_depth", std::to_string(p.max_depth));
+  booster.set("eta", std::to_string(p.learning_rate));
+  booster.set("subsample", std::to_string(p.subsample));
+  booster.set("colsample_bytree", std::to_string(p.column_sample));
+  booster.set("nthread", std::to_string(p.threads));
+  booster.set("seed", std::to_string(p.seed));
+  booster.set("verbosity", "0");
+  for (int round = 0; round < p.rounds; ++round) check(XGBoosterUpdateOneIter(booster.handle, round, train.handle), "training");
+  bst_ulong length = 0;
+  const char* bytes = nullptr;
+  check(XGBoosterSaveModelToBuffer(booster.handle, "{\"format\": \"ubj\"}", &length, &bytes), "saving");
+  return std::string(bytes, bytes + length);
+}
+
+std::vector<double> xgboost_predict(const std::string& model, const std::vector<float>& features, std::size_t columns,
+                                    std::size_t label_count, int threads)
+{
+  Matrix data(features, columns);
+  Booster booster(nullptr, 0);
+  check(XGBoosterLoadModelFromBuffer(booster.handle, model.data(), model.size()), "loading the model");
+  booster.set("nthread", std::to_string(threads));
+  bst_ulong length = 0;
+  const float* result = nullptr;
+  check(XGBoosterPredict(booster.handle, data.handle, 0, 0, 0, &length, &result), "prediction");
+  const std::size_t rows = features.size() / columns;
+  if (length != rows * label_count)
+    throw std::runtime_error("XGBoost prediction: " + std::to_string(length) + " values for " + std::to_string(rows) +
+                             " rows of " + std::to_string(label_count) + " labels (the model has another label count)");
+  return std::vector<double>(result, result + length);
+}
+
+} // namespace toposig

@@ -1,0 +1,40 @@
+#!/bin/bash
+# End-to-end labeling on a small carried mesh: labels carved on elephant.off
+# by coordinates (three slabs along the longest axis), a rotated, translated and
+# scaled copy of it, `toposig train` on the mesh and the copy, `label` of a
+# third, differently moved copy, `evaluate` against the carved labels.  The
+# features are invariant under similarities, so the labeling must find the
+# slabs again.  Prints "accuracy A rand_index_error R" and fails below
+# accuracy 0.85 or above error 0.25.
+set -euo pipefail
+TOOL=$1 MESH=$2 WORK=$3
+mkdir -p "$WORK"
+rm -f "$WORK"/*.lab "$WORK"/model "$WORK"/cache/* 2>/dev/null || true
+# The mesh without its blank and comment lines: then line 2 is the counts.
+grep -v -e '^[[:space:]]*$' -e '^#' "$2" > "$WORK/mesh.off"
+MESH=$WORK/mesh.off
+# Vertices: lines 3 .. 2+V; faces after.  The label of a face: the slab of its
+# first vertex along x (the elephant's longest axis), cut at its 40 % and 70 %.
+awk -v out="$WORK" '
+  NR == 2 { v = $1; f = $2; next }
+  NR > 2 && NR <= 2 + v { x[NR - 3] = $1; y[NR - 3] = $2; z[NR - 3] = $3; if (NR == 3 || $1 < lo) lo = $1; if (NR == 3 || $1 > hi) hi = $1; next }
+  NR > 2 + v && NF >= 4 { c = (x[$2] + x[$3] + x[$4]) / 3; t = (c - lo) / (hi - lo); print (t < 0.4 ? 0 : (t < 0.7 ? 1 : 2)) > (out "/truth.lab") }
+  END {}' "$MESH"
+# Two similar copies: rotation about z by 30 or 75 degrees, scaling, translation.
+move() {
+  awk -v a="$2" -v s="$3" 'NR == 2 { v = $1 } NR > 2 && NR <= 2 + v { c = cos(a); d = sin(a); printf "%.17g %.17g %.17g\n", s * (c * $1 - d * $2) + 1, s * (d * $1 + c * $2) - 2, s * $3 + 0.5; next } { print }' "$MESH" > "$1"
+}
+move "$WORK/copy1.off" 0.5236 3.0
+move "$WORK/copy2.off" 1.309 0.25
+"$TOOL" train --output "$WORK/model" --cache "$WORK/cache" --quiet --rounds 30 --samples-per-shape 3000 \
+  "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
+"$TOOL" label "$WORK/model" "$WORK/copy2.off" --output "$WORK/predicted.lab" --cache "$WORK/cache" --quiet
+"$TOOL" evaluate "$WORK/copy2.off" "$WORK/predicted.lab" --truth "$WORK/truth.lab" > "$WORK/evaluation.txt"
+accuracy=$(awk '$1 == "accuracy" { print $2 }' "$WORK/evaluation.txt")
+error=$(awk '$1 == "rand_index_error" { print $2 }' "$WORK/evaluation.txt")
+echo "accuracy $accuracy rand_index_error $error"
+awk -v a="$accuracy" -v e="$error" 'BEGIN { exit !(a >= 0.85 && e <= 0.25) }'
+# The kNN baseline runs through the same commands.
+"$TOOL" train --classifier knn --output "$WORK/knn.model" --cache "$WORK/cache" --quiet "$MESH" "$WORK/truth.lab"
+"$TOOL" label "$WORK/knn.model" "$WORK/copy2.off" --output "$WORK/knn.lab" --cache "$WORK/cache" --quiet
+"$TOOL" evaluate "$WORK/copy2.off" "$WORK/knn.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "knn accuracy " $2; exit !($2 >= 0.6) }'

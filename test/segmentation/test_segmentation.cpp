@@ -1,0 +1,332 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// The segmentation tools against independent oracles: the Rand index against
+// the enumeration of all face pairs, the connected components against a
+// breadth-first search, the kd-tree against a brute-force search, the CRF
+// against its energy, the features against rigid motions and scaling.
+
+#define BOOST_TEST_MODULE segmentation
+#include <boost/test/included/unit_test.hpp>
+
+#include <CGAL/Topological_signatures_3/Segmentation/classical_face_features.h>
+#include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
+#include <CGAL/Topological_signatures_3/Segmentation/face_signatures.h>
+#include <CGAL/Topological_signatures_3/Segmentation/knn_face_labeling.h>
+#include <CGAL/Topological_signatures_3/Segmentation/segmentation_evaluation.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <queue>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace TS = CGAL::Topological_signatures_3;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+namespace {
+
+Mesh read(const std::string& name)
+{
+  Mesh mesh;
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(std::string(TOPOSIG_TEST_DATA) + "/" + name, mesh));
+  return mesh;
+}
+
+double brute_force_rand_index_error(const std::vector<int>& a, const std::vector<int>& b)
+{
+  double disagree = 0, pairs = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = i + 1; j < a.size(); ++j) {
+      pairs += 1;
+      disagree += ((a[i] == a[j]) != (b[i] == b[j]));
+    }
+  return pairs > 0 ? disagree / pairs : 0.;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(evaluation)
+
+BOOST_AUTO_TEST_CASE(rand_index_matches_pair_enumeration)
+{
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 500; ++trial) {
+    const std::size_t n = 1 + rng() % 60;
+    const int ka = 1 + rng() % 6, kb = 1 + rng() % 6;
+    std::vector<int> a(n), b(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      a[i] = static_cast<int>(rng() % ka) * 17 - 3; // arbitrary ids
+      b[i] = (trial % 3 == 0) ? a[i] * 5 + 1 : static_cast<int>(rng() % kb);
+    }
+    const double expected = brute_force_rand_index_error(a, b);
+    BOOST_CHECK_SMALL(TS::rand_index_error(a, b) - expected, 1e-12);
+    if (trial % 3 == 0) BOOST_CHECK_EQUAL(TS::rand_index_error(a, b), 0.); // a renaming of segments
+  }
+  // Closed form: one segment against all singletons disagrees on every pair.
+  std::vector<int> one(10, 4), all(10);
+  for (int i = 0; i < 10; ++i) all[i] = i;
+  BOOST_CHECK_EQUAL(TS::rand_index_error(one, all), 1.);
+  BOOST_CHECK_THROW(TS::rand_index_error(one, std::vector<int>(3)), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(components_match_breadth_first_search)
+{
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t n = 1 + rng() % 40;
+    std::vector<int> labels(n);
+    for (int& l : labels) l = rng() % 3;
+    std::vector<std::pair<std::size_t, std::size_t> > edges;
+    for (std::size_t e = 0; e < 2 * n; ++e) edges.emplace_back(rng() % n, rng() % n);
+    const std::vector<std::size_t> segments = TS::label_connected_components(labels, edges);
+    // Oracle: BFS over edges of equal label.
+    std::vector<std::vector<std::size_t> > adjacent(n);
+    for (const auto& e : edges)
+      if (labels[e.first] == labels[e.second]) {
+        adjacent[e.first].push_back(e.second);
+        adjacent[e.second].push_back(e.first);
+      }
+    std::vector<std::size_t> component(n, n);
+    std::size_t count = 0;
+    for (std::size_t s = 0; s < n; ++s) {
+      if (component[s] != n) continue;
+      std::queue<std::size_t> q;
+      q.push(s);
+      component[s] = count;
+      while (!q.empty()) {
+        const std::size_t x = q.front();
+        q.pop();
+        for (std::size_t y : adjacent[x])
+          if (component[y] == n) {
+            component[y] = count;
+            q.push(y);
+          }
+      }
+      ++count;
+    }
+    // Same partition, and ids numbered by smallest face: then they are equal.
+    BOOST_CHECK(segments == component);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(accuracy_is_area_weighted)
+{
+  const std::vector<int> truth{0, 1, 1, 2}, predicted{0, 1, 2, 2};
+  BOOST_CHECK_CLOSE(TS::labeling_accuracy(predicted, truth, std::vector<double>{1, 2, 3, 4}), 0.7, 1e-9);
+  BOOST_CHECK_CLOSE(TS::labeling_accuracy(predicted, truth, std::vector<double>(4, 0.)), 0.75, 1e-9);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(nearest_neighbours)
+
+BOOST_AUTO_TEST_CASE(kd_tree_matches_brute_force)
+{
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::size_t d = 1 + rng() % 10, n = 1 + rng() % 500, k = 1 + rng() % 120;
+    std::vector<double> points(n * d);
+    // Coarse coordinates on half the trials: many exact ties.
+    for (double& x : points) x = (trial % 2) ? double(rng() % 4) : std::uniform_real_distribution<double>(0, 1)(rng);
+    const TS::Knn_index index(points, d);
+    for (int q = 0; q < 20; ++q) {
+      std::vector<double> query(d);
+      for (double& x : query) x = (trial % 2) ? double(rng() % 4) : std::uniform_real_distribution<double>(0, 1)(rng);
+      std::vector<std::pair<double, std::size_t> > all;
+      for (std::size_t p = 0; p < n; ++p) {
+        double d2 = 0;
+        for (std::size_t a = 0; a < d; ++a) d2 += (points[p * d + a] - query[a]) * (points[p * d + a] - query[a]);
+        all.emplace_back(d2, p);
+      }
+      std::sort(all.begin(), all.end());
+      std::vector<std::size_t> expected;
+      for (std::size_t i = 0; i < (std::min)(k, n); ++i) expected.push_back(all[i].second);
+      BOOST_CHECK(index.nearest(query.data(), k) == expected);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(majority_label)
+{
+  // Points on a line: 0..9 labelled 0, 10..19 labelled 1.
+  std::vector<double> points;
+  std::vector<std::size_t> labels;
+  for (int i = 0; i < 20; ++i) {
+    points.push_back(i);
+    labels.push_back(i < 10 ? 0 : 1);
+  }
+  const TS::Knn_index index(points, 1);
+  const std::vector<std::size_t> result = TS::knn_labels(index, labels, std::vector<double>{0., 8.4, 11., 19.}, 1, 5);
+  BOOST_CHECK(result == (std::vector<std::size_t>{0, 0, 1, 1}));
+  // 8.4: neighbours 8, 9, 7, 10, 6: three of label 0.
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(crf)
+
+double energy(const std::vector<double>& p, std::size_t labels, const TS::Face_adjacency& a, double smoothness,
+              const std::vector<std::size_t>& x)
+{
+  double mean_area = 0;
+  for (double s : a.face_areas) mean_area += s;
+  mean_area /= double(a.face_areas.size());
+  double e = 0;
+  for (std::size_t f = 0; f < x.size(); ++f)
+    e += a.face_areas[f] / mean_area * -std::log((std::max)(p[f * labels + x[f]], 1e-6));
+  for (std::size_t i = 0; i < a.edges.size(); ++i)
+    if (x[a.edges[i].first] != x[a.edges[i].second]) e += smoothness * a.weights[i];
+  return e;
+}
+
+BOOST_AUTO_TEST_CASE(alpha_expansion_lowers_the_energy)
+{
+  const Mesh mesh = read("sphere.off");
+  const TS::Face_adjacency a = TS::face_adjacency(mesh);
+  BOOST_CHECK_EQUAL(a.edges.size(), mesh.number_of_edges()); // closed mesh: every edge between two faces
+  for (double w : a.weights) BOOST_CHECK(w >= 0);
+  std::mt19937 rng(5);
+  const std::size_t labels = 3, nf = mesh.number_of_faces();
+  std::vector<double> p(nf * labels);
+  for (std::size_t f = 0; f < nf; ++f) {
+    double sum = 0;
+    for (std::size_t l = 0; l < labels; ++l) sum += (p[f * labels + l] = 0.05 + std::uniform_real_distribution<double>(0, 1)(rng));
+    for (std::size_t l = 0; l < labels; ++l) p[f * labels + l] /= sum;
+  }
+  const std::vector<std::size_t> argmax = TS::crf_face_labeling(p, labels, a, 0.);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (std::size_t l = 0; l < labels; ++l) BOOST_CHECK(p[f * labels + argmax[f]] >= p[f * labels + l]);
+  for (double smoothness : {0.1, 1., 10.}) {
+    const std::vector<std::size_t> x = TS::crf_face_labeling(p, labels, a, smoothness);
+    BOOST_CHECK(energy(p, labels, a, smoothness, x) <= energy(p, labels, a, smoothness, argmax) + 1e-9);
+    // No single-face change lowers the energy (alpha-expansion's local optimum is stronger).
+    const double e = energy(p, labels, a, smoothness, x);
+    for (std::size_t f = 0; f < nf; f += 7) {
+      std::vector<std::size_t> y = x;
+      for (std::size_t l = 0; l < labels; ++l) {
+        y[f] = l;
+        BOOST_CHECK(energy(p, labels, a, smoothness, y) >= e - 1e-9);
+      }
+    }
+  }
+  // A huge weight on a connected mesh: one label everywhere.
+  const std::vector<std::size_t> flat = TS::crf_face_labeling(p, labels, a, 1e6);
+  BOOST_CHECK(std::all_of(flat.begin(), flat.end(), [&](std::size_t l) { return l == flat[0]; }));
+}
+
+BOOST_AUTO_TEST_CASE(tetrahedron_edge_weights)
+{
+  // The corner tetrahedron (0,0,0), e_x, e_y, e_z: 3 edges of length 1 on the
+  // axes, exterior dihedral angle pi/2; 3 of length sqrt 2 around the slanted
+  // face, exterior angle pi - acos(1/sqrt 3).  The file's faces turn inwards,
+  // so every edge looks concave; reversed, every edge is convex (theta / 5).
+  Mesh mesh = read("tetrahedron.off");
+  const double mean_length = (3 + 3 * std::sqrt(2.)) / 6;
+  auto expected = [&](double length, double theta, bool convex) {
+    return -std::log(theta / (convex ? 5 : 1) / CGAL_PI) * length / mean_length;
+  };
+  for (bool convex : {false, true}) {
+    if (convex) CGAL::Polygon_mesh_processing::reverse_face_orientations(mesh);
+    const TS::Face_adjacency a = TS::face_adjacency(mesh);
+    BOOST_REQUIRE_EQUAL(a.edges.size(), 6u);
+    std::multiset<double> got(a.weights.begin(), a.weights.end()), want;
+    for (int i = 0; i < 3; ++i) {
+      want.insert(expected(1, CGAL_PI / 2, convex));
+      want.insert(expected(std::sqrt(2.), CGAL_PI - std::acos(1 / std::sqrt(3.)), convex));
+    }
+    auto g = got.begin();
+    for (double w : want) BOOST_CHECK_CLOSE(*g++, w, 1e-9);
+    for (double area : a.face_areas) BOOST_CHECK(std::abs(area - 0.5) < 1e-12 || std::abs(area - std::sqrt(3.) / 2) < 1e-12);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(features)
+
+BOOST_AUTO_TEST_CASE(face_signature_is_the_vertex_mean)
+{
+  const Mesh mesh = read("tetrahedron.off");
+  std::vector<std::vector<double> > vertex(mesh.number_of_vertices()), face(mesh.number_of_faces());
+  for (std::size_t v = 0; v < vertex.size(); ++v) vertex[v] = {double(v), double(v * v)};
+  TS::face_signatures(mesh, CGAL::make_property_map(vertex), CGAL::make_property_map(face));
+  for (Mesh::Face_index f : mesh.faces()) {
+    double s0 = 0, s1 = 0;
+    for (Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh)) {
+      s0 += double(v);
+      s1 += double(v) * double(v);
+    }
+    BOOST_CHECK_CLOSE(face[f][0], s0 / 3, 1e-12);
+    BOOST_CHECK_CLOSE(face[f][1], s1 / 3, 1e-12);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(invariant_under_rigid_motion_and_scaling)
+{
+  const Mesh mesh = read("elephant.off");
+  Mesh moved = mesh;
+  // A rotation about a generic axis, a translation and a scaling by 7.3.
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  for (Mesh::Vertex_index v : moved.vertices()) {
+    const K::Point_3 p = mesh.point(v);
+    const double x = c * p.x() - s * p.z(), z = s * p.x() + c * p.z(), y = p.y();
+    const double y2 = c * y - s * z, z2 = s * y + c * z;
+    moved.point(v) = K::Point_3(7.3 * x + 3, 7.3 * y2 - 1, 7.3 * z2 + 2);
+  }
+  const TS::Classical_face_feature_options options;
+  const std::vector<std::string> names = TS::classical_face_feature_names(options);
+  const std::vector<double> f = TS::classical_face_features(mesh, options), g = TS::classical_face_features(moved, options);
+  const std::size_t nf = mesh.number_of_faces(), columns = names.size();
+  BOOST_REQUIRE_EQUAL(f.size(), nf * columns);
+  BOOST_REQUIRE_EQUAL(g.size(), nf * columns);
+  for (double x : f) BOOST_REQUIRE(std::isfinite(x));
+  // Per column: the mean absolute difference is tiny against the column's
+  // spread (a neighbour exactly on a ball's boundary may flip with rounding).
+  for (std::size_t col = 0; col < columns; ++col) {
+    double difference = 0, low = f[col], high = f[col];
+    for (std::size_t r = 0; r < nf; ++r) {
+      difference += std::abs(f[r * columns + col] - g[r * columns + col]) / double(nf);
+      low = (std::min)(low, f[r * columns + col]);
+      high = (std::max)(high, f[r * columns + col]);
+    }
+    BOOST_TEST_MESSAGE(names[col] << ": range " << low << " .. " << high << ", mean difference " << difference);
+    BOOST_CHECK_MESSAGE(high > low, names[col] << " is constant");
+    // CGAL's SDF cuts its rays at a length from the axis-aligned bounding box,
+    // which a rotation changes: a looser bound there.
+    const double tolerance = names[col].compare(0, 3, "sdf") == 0 ? 0.02 : 1e-3;
+    BOOST_CHECK_MESSAGE(difference <= tolerance * (high - low), names[col] << " changes under a similarity: " << difference);
+  }
+  // The names: unique.
+  BOOST_CHECK_EQUAL(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+}
+
+BOOST_AUTO_TEST_CASE(sphere_curvature_and_pca)
+{
+  // On a sphere every point is alike: k1 ~ k2 ~ 1/R (times the radius used),
+  // negative (convex with outward normals, in Monge's convention).
+  const Mesh mesh = read("sphere.off");
+  const TS::Classical_face_feature_options options;
+  const std::vector<std::string> names = TS::classical_face_feature_names(options);
+  const std::vector<double> f = TS::classical_face_features(mesh, options);
+  const std::size_t columns = names.size();
+  // sqrt(area) = sqrt(4 pi) R: a radius fraction r is r sqrt(4 pi) R, so k * radius = r sqrt(4 pi).
+  const std::size_t k1_col = std::find(names.begin(), names.end(), "k1@0.100") - names.begin();
+  BOOST_REQUIRE(k1_col < columns);
+  for (std::size_t r = 0; r < mesh.number_of_faces(); ++r) {
+    // (A quadratic fitted to a wide cap of a coarse sphere overestimates a little.)
+    BOOST_CHECK_CLOSE(f[r * columns + k1_col], -0.1 * std::sqrt(4 * CGAL_PI), 20.);
+    BOOST_CHECK_CLOSE(f[r * columns + k1_col + 1], -0.1 * std::sqrt(4 * CGAL_PI), 20.);
+    BOOST_CHECK(f[r * columns + k1_col] >= f[r * columns + k1_col + 1]);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
