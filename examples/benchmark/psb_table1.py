@@ -15,7 +15,8 @@ beside the paper's columns, and the times.
 The data are unpacked into the build folder (never into the sources):
   examples/benchmark/psb_table1.py --toposig build/src/toposig --work build/psb_bench
 Options: --categories A,B (a subset), --jobs N (categories run in parallel),
---threads N (per toposig), --vertex-signatures DIR (NPY files DIR/<Cat>/<id>.npy
+--threads N (per toposig), --smoothness-grid L1,L2,... (passed to train),
+--runs NAME (the subfolder of the results), --vertex-signatures DIR (NPY files DIR/<Cat>/<id>.npy
 from `toposig signatures MESH --dim 21 --ecc --no-log`, imported instead of
 recomputed), --markdown FILE (the table as markdown).
 """
@@ -56,7 +57,7 @@ def evaluate(args, mesh, labels, truth, segs, log):
 
 def category_run(args, category, ids):
     psb = os.path.join(args.work, "psb", category)
-    out_dir = os.path.join(args.work, "runs", category)
+    out_dir = os.path.join(args.work, args.runs, category)
     done = os.path.join(out_dir, "result.txt")
     if args.reuse and os.path.exists(done):
         with open(done) as f:
@@ -84,8 +85,9 @@ def category_run(args, category, ids):
             pairs = []
             for i in train:
                 pairs += [os.path.join(psb, "%s.off" % i), os.path.join(psb, "%s.lab" % i)]
+            grid = ["--smoothness-grid", args.smoothness_grid] if args.smoothness_grid and name != "knn" else []
             run([args.toposig, "train", "--output", model, "--signature-dim", str(args.signature_dim)]
-                + options + common + pairs, log)
+                + options + grid + common + pairs, log)
             train_time = time.time() - t0
             t0 = time.time()
             acc, rie = [], []
@@ -117,6 +119,8 @@ def main():
     parser.add_argument("--signature-dim", type=int, default=10)
     parser.add_argument("--vertex-signatures", default="")
     parser.add_argument("--markdown", default="")
+    parser.add_argument("--smoothness-grid", default="", help="CRF weights tried by train (default: its own)")
+    parser.add_argument("--runs", default="runs", help="subfolder of --work for the models, labels and results")
     parser.add_argument("--reuse", action="store_true", help="take the categories already run from their result.txt")
     args = parser.parse_args()
     args.toposig = os.path.abspath(args.toposig)

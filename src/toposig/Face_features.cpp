@@ -223,8 +223,8 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
     // signature of a scaled copy of the mesh is the same (without the log
     // scaling the vector is homogeneous of degree 1 in the distances), and
     // an intrinsic scale suits geodesic quantities better than sqrt(area)
-    // (measured on the benchmark: kNN accuracy up by 5-14 points on Hand,
-    // Bird, Airplane).
+    // (measured on the benchmark: kNN accuracy up by 10-14 points on Hand,
+    // Bird, Airplane, down by 3-6 on Table, FourLeg).
     double scale = 0;
     for (std::size_t v = 0; v < nv; ++v) scale += vertex_signatures[v * terms] / double(nv);
     if (!(scale > 0)) throw Usage_error(path + ": every vertex has eccentricity 0");
