@@ -25,6 +25,12 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 find_package(Boost 1.70 REQUIRED)
+# Spectra (header-only, Debian: libspectra-dev): the sparse eigensolver of the
+# Laplace-Beltrami basis for shape matching.
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h)
+if(NOT SPECTRA_INCLUDE_DIR)
+  message(FATAL_ERROR "Spectra not found (Debian: libspectra-dev)")
+endif()
 # TBB runs the base vertices in parallel (CGAL::Parallel_tag); optional.
 find_package(TBB QUIET)
 include(CGAL_TBB_support)
@@ -36,6 +42,7 @@ target_include_directories(Topological_signatures_3 INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(Topological_signatures_3 INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::boost)
+target_include_directories(Topological_signatures_3 SYSTEM INTERFACE $<BUILD_INTERFACE:${SPECTRA_INCLUDE_DIR}>)
 target_compile_features(Topological_signatures_3 INTERFACE cxx_std_17)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(Topological_signatures_3 INTERFACE CGAL::TBB_support)

@@ -10,6 +10,7 @@ add_executable(toposig
   toposig/Stability_commands.cpp
   toposig/Plot_command.cpp
   toposig/Render_command.cpp
+  toposig/Matching_commands.cpp
   toposig/Sampling.cpp
   toposig/Progress.cpp)
 target_link_libraries(toposig PRIVATE CGAL::Topological_signatures_3)

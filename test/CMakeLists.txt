@@ -17,6 +17,7 @@ endfunction()
 
 toposig_add_test_executable(test_persistence persistence/test_persistence.cpp persistence/test_bottleneck.cpp)
 toposig_add_test_executable(test_mesh_signatures meshes/test_mesh_signatures.cpp)
+toposig_add_test_executable(test_matching matching/test_matching.cpp)
 
 add_subdirectory(cli)
 

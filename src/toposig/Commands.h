@@ -17,6 +17,8 @@ int run_bottleneck(const std::vector<std::string>& args);
 int run_stability(const std::vector<std::string>& args);
 int run_plot_diagram(const std::vector<std::string>& args);
 int run_render(const std::vector<std::string>& args); // an error when built without cairo
+int run_match(const std::vector<std::string>& args);
+int run_evaluate_map(const std::vector<std::string>& args);
 
 } // namespace toposig
 

@@ -30,6 +30,9 @@ const char* general_help =
     "  stability    checks the stability theorems on a mesh and a perturbed copy\n"
     "  plot-diagram the persistence diagram of one base vertex as an SVG picture\n"
     "  render       the mesh coloured by a signature component, as a PNG picture\n"
+    "  match        a point-to-point map between two meshes (functional maps with\n"
+    "               the signature, HKS and WKS as probe functions, ZoomOut)\n"
+    "  evaluate-map geodesic errors of a map against a ground truth (TOSCA .vts)\n"
     "\n"
     "With no mesh argument, a command runs on the mesh carried with the package.\n";
 
@@ -52,6 +55,8 @@ int main(int argc, char** argv)
       {"stability", toposig::run_stability},
       {"plot-diagram", toposig::run_plot_diagram},
       {"render", toposig::run_render},
+      {"match", toposig::run_match},
+      {"evaluate-map", toposig::run_evaluate_map},
   };
   auto command = commands.find(args[0]);
   if (command == commands.end()) {

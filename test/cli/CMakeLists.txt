@@ -178,3 +178,28 @@ cli_test(progress_same_output success "^identical\\n$"
 # Ctrl-C: the temporary output file is removed and the exit status is 130.
 cli_test(interrupt_removes_temporary success "^1 temporary\\ntoposig: interrupted\\nstatus 130\\n0 left\\n$"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/elephant.off --distance exact --quiet -o ${OUT}/int.csv & p=$! \n sleep 2 \n echo $(ls ${OUT}/int.csv.part* | wc -l) temporary \n kill -INT $p \n wait $p \n echo status $? \n echo $(ls ${OUT}/ | grep -c '^int.csv') left")
+
+# Shape matching: a mesh and a rigidly moved, re-indexed copy, whose true map
+# is known; the pipeline must find it (every vertex, so the mean error is 0),
+# and evaluate-map must give 0 for the true map.
+set(MOVED ${CMAKE_CURRENT_BINARY_DIR}/elephant_moved)
+set(MAKE_MOVED "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_moved_copy.py ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED}")
+cli_test(match_help success "usage: toposig match SOURCE TARGET --output MAP" ${TOOL} match --help)
+cli_test(evaluate_map_help success "usage: toposig evaluate-map" ${TOOL} evaluate-map -h)
+cli_test(match_moved_copy success "map [^ ]*elephant_moved.map: mean 0 symmetry-aware 0. within 0.05: 1 .*\\nmap [^ ]*truth.txt: mean 0 "
+         bash -c "${MAKE_MOVED} && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED}.off --output ${MOVED}.map --basis-size 60 --fmap-size 30 --icp 5 --quiet && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED}.off ${MOVED}.map ${MOVED}.truth.txt --truth ${MOVED}.src.vts ${MOVED}.tgt.vts")
+cli_test(match_one_mesh failure "a SOURCE and a TARGET mesh are needed" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off --output x.txt)
+cli_test(match_no_output failure "--output MAP is needed" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off)
+cli_test(match_quads failure "not a triangle" ${TOOL} match ${TOPOSIG_TEST_DATA}/torus_quad.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
+cli_test(match_small_mesh failure "--basis-size 120 needs meshes of more vertices \\(4\\)" ${TOOL} match ${TOPOSIG_TEST_DATA}/tetrahedron.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
+cli_test(match_bad_alpha failure "--alpha must be a non-negative number" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --alpha -1)
+cli_test(match_bad_mesh failure "cannot read .*nan_coordinate" ${TOOL} match ${BAD}/nan_coordinate.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
+cli_test(evaluate_no_truth failure "--truth SRC.vts TGT.vts is needed" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+cli_test(evaluate_truth_one_file failure "--truth needs two files" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off x.txt --truth a.vts)
+cli_test(evaluate_bad_map failure "line 1: not a vertex index" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh --truth a.vts b.vts)
+cli_test(evaluate_short_map failure "has 5 lines for the 2080 source vertices"
+         bash -c "printf '0\\n1\\n2\\n3\\n4\\n' > ${CMAKE_CURRENT_BINARY_DIR}/short.map && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_BINARY_DIR}/short.map --truth a.vts b.vts")
+cli_test(evaluate_vts_out_of_range failure "line 2: vertex id 9999 is out of range \\(1-based, 2080 vertices\\)"
+         bash -c "seq 0 2079 > ${CMAKE_CURRENT_BINARY_DIR}/id.map && printf '1\\n9999\\n' > ${CMAKE_CURRENT_BINARY_DIR}/bad.vts && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_BINARY_DIR}/id.map --truth ${CMAKE_CURRENT_BINARY_DIR}/bad.vts ${CMAKE_CURRENT_BINARY_DIR}/bad.vts")
+cli_test(evaluate_vts_counts_differ failure "different numbers of points \\(2, 3\\)"
+         bash -c "seq 0 2079 > ${CMAKE_CURRENT_BINARY_DIR}/id2.map && printf '1\\n2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/two.vts && printf '1\\n2\\n3\\n' > ${CMAKE_CURRENT_BINARY_DIR}/three.vts && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_BINARY_DIR}/id2.map --truth ${CMAKE_CURRENT_BINARY_DIR}/two.vts ${CMAKE_CURRENT_BINARY_DIR}/three.vts")

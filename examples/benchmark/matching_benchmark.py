@@ -1,0 +1,207 @@
+#!/usr/bin/python3
+# Copyright (c) 2026 The Topological_signatures_3 authors.
+# SPDX-License-Identifier: LGPL-3.0-or-later
+"""Shape matching on the TOSCA pairs (the paper's Figure 10), through toposig.
+
+For each pair of pairs.tsv: `toposig match` with and without the signature
+(the map before refinement and after ZoomOut), `toposig evaluate-map` on the
+four maps; then per class the mean error, the fractions within 0.05 and 0.1,
+strict and symmetry-aware, the timings, and the averaged cumulative curves as
+SVG.  TOSCA is read from its folder and never copied into the repository; all
+outputs go to OUT (in the build folder).
+
+usage: matching_benchmark.py TOPOSIG OUT [--data DIR] [--classes a,b] [--limit N]
+                             [--match-args "..."] [--timing-pair A B]
+"""
+import argparse
+import csv
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+parser = argparse.ArgumentParser()
+parser.add_argument("toposig")
+parser.add_argument("out")
+parser.add_argument("--data", default="/work/shared/data/tosca_5k")
+parser.add_argument("--classes", default="")
+parser.add_argument("--limit", type=int, default=0, help="at most N pairs per class (0: all)")
+parser.add_argument("--match-args", default="", help="more options for toposig match")
+parser.add_argument("--timing-pair", nargs=2, default=["cat0", "cat2"],
+                    help="a pair matched once more without the cache, for the timing")
+args = parser.parse_args()
+
+os.makedirs(args.out, exist_ok=True)
+maps_dir = os.path.join(args.out, "maps")
+cache_dir = os.path.join(args.out, "cache")
+os.makedirs(maps_dir, exist_ok=True)
+os.makedirs(cache_dir, exist_ok=True)
+extra = args.match_args.split()
+
+
+def mesh(name):
+    return os.path.join(args.data, name + ".off")
+
+
+def vts(name, sym=False):
+    return os.path.join(args.data, "corres", name + (".sym.vts" if sym else ".vts"))
+
+
+def run(command):
+    start = time.monotonic()
+    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        sys.exit("failed: " + " ".join(command) + "\n" + done.stderr)
+    return done.stdout, time.monotonic() - start
+
+
+def class_of(name):
+    return re.sub(r"\d+$", "", name)
+
+
+pairs = []
+with open(os.path.join(args.data, "pairs.tsv")) as f:
+    for line in f:
+        if line.strip():
+            a, b = line.split()
+            pairs.append((a, b))
+classes = sorted({class_of(a) for a, _ in pairs})
+if args.classes:
+    classes = [c for c in classes if c in args.classes.split(",")]
+chosen = []
+for c in classes:
+    in_class = [p for p in pairs if class_of(p[0]) == c]
+    chosen += in_class[: args.limit] if args.limit else in_class
+
+VARIANTS = [("with", []), ("without", ["--without-signature"])]
+STAGES = ["initial", "refined"]
+line_re = re.compile(r"map (\S+): mean (\S+) symmetry-aware (\S+); within 0.05: (\S+) symmetry-aware (\S+); "
+                     r"within 0.1: (\S+) symmetry-aware (\S+)")
+results = []
+for a, b in chosen:
+    files, timings = [], {}
+    for variant, flags in VARIANTS:
+        stem = os.path.join(maps_dir, "%s_%s_%s" % (a, b, variant))
+        out, seconds = run([args.toposig, "match", mesh(a), mesh(b), "--output", stem + ".refined.txt",
+                            "--initial-output", stem + ".initial.txt", "--cache", cache_dir] + flags + extra)
+        m = re.search(r"functional map and refinement in (\S+) s", out)
+        timings[variant] = {"wall": seconds, "matching": float(m.group(1)) if m else None}
+        files += [stem + ".initial.txt", stem + ".refined.txt"]
+    curve_file = os.path.join(maps_dir, "%s_%s.curve.csv" % (a, b))
+    out, _ = run([args.toposig, "evaluate-map", mesh(a), mesh(b)] + files +
+                 ["--truth", vts(a), vts(b), "--sym", vts(b, True), "--curve", curve_file])
+    numbers = [line_re.search(l) for l in out.splitlines() if l.startswith("map ")]
+    record = {"pair": [a, b], "class": class_of(a), "timings": timings, "errors": {}}
+    with open(curve_file) as f:
+        rows = list(csv.reader(f))
+    radii = [float(r[0]) for r in rows[1:]]
+    for index, (variant, _) in enumerate(VARIANTS):
+        for s_index, stage in enumerate(STAGES):
+            m = numbers[2 * index + s_index]
+            column = 2 * (2 * index + s_index)
+            record["errors"]["%s/%s" % (variant, stage)] = {
+                "mean": float(m.group(2)), "mean_sym": float(m.group(3)),
+                "within005": float(m.group(4)), "within005_sym": float(m.group(5)),
+                "within01": float(m.group(6)), "within01_sym": float(m.group(7)),
+                "curve": [float(r[1 + column]) for r in rows[1:]],
+                "curve_sym": [float(r[2 + column]) for r in rows[1:]]}
+    results.append(record)
+    e = record["errors"]
+    print("%-10s %-10s sym mean: with %.4f -> %.4f, without %.4f -> %.4f; sym <= 0.05 with refined %.3f"
+          % (a, b, e["with/initial"]["mean_sym"], e["with/refined"]["mean_sym"], e["without/initial"]["mean_sym"],
+             e["without/refined"]["mean_sym"], e["with/refined"]["within005_sym"]), flush=True)
+
+# The timing of one pair end to end, from the mesh files to the map written,
+# signature included, without the cache.
+ta, tb = args.timing_pair
+_, cold = run([args.toposig, "match", mesh(ta), mesh(tb), "--output", os.path.join(args.out, "timing_map.txt")] + extra)
+
+
+def average(values):
+    return sum(values) / len(values) if values else float("nan")
+
+
+keys = ["%s/%s" % (v, s) for v, _ in VARIANTS for s in STAGES]
+table = ["| class | pairs | signature | stage | mean error | sym. mean error | <= 0.05 | sym. <= 0.05 | <= 0.1 | "
+         "sym. <= 0.1 | match time (s) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+summary = {"classes": {}, "timing_pair": [ta, tb], "timing_pair_seconds": cold}
+improved = 0
+for c in classes + ["all"]:
+    rs = [r for r in results if c == "all" or r["class"] == c]
+    if not rs:
+        continue
+    summary["classes"][c] = {}
+    for key in keys:
+        variant, stage = key.split("/")
+        agg = {f: average([r["errors"][key][f] for r in rs])
+               for f in ["mean", "mean_sym", "within005", "within005_sym", "within01", "within01_sym"]}
+        agg["curve"] = [average(x) for x in zip(*[r["errors"][key]["curve"] for r in rs])]
+        agg["curve_sym"] = [average(x) for x in zip(*[r["errors"][key]["curve_sym"] for r in rs])]
+        summary["classes"][c][key] = agg
+        t = average([r["timings"][variant]["matching"] for r in rs])
+        table.append("| %s | %d | %s | %s | %.4f | %.4f | %.3f | %.3f | %.3f | %.3f | %.2f |" % (
+            c, len(rs), variant, "before refinement" if stage == "initial" else "ZoomOut", agg["mean"],
+            agg["mean_sym"], agg["within005"], agg["within005_sym"], agg["within01"], agg["within01_sym"], t))
+    if c != "all" and summary["classes"][c]["with/initial"]["mean_sym"] < summary["classes"][c]["without/initial"]["mean_sym"]:
+        improved += 1
+summary["classes_improved_before_refinement"] = improved
+summary["number_of_classes"] = len(classes)
+summary["refined_with_signature_sym_within005_over_pairs"] = summary["classes"]["all"]["with/refined"]["within005_sym"]
+
+
+# The curves: one SVG per class, symmetry-aware (solid) and strict (dashed).
+def svg_curves(path, title, curves):
+    w, h, left, bottom, top, right = 360, 260, 48, 36, 28, 12
+    pw, ph = w - left - right, h - top - bottom
+    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" font-size="11">'
+           % (w, h), '<rect width="100%" height="100%" fill="white"/>',
+           '<text x="%d" y="16" text-anchor="middle" font-size="13">%s</text>' % (w // 2, title)]
+    for i in range(6):
+        y = top + ph - ph * i / 5
+        x = left + pw * i / 5
+        out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#ddd"/>' % (left, y, left + pw, y))
+        out.append('<text x="%d" y="%.1f" text-anchor="end">%d</text>' % (left - 4, y + 4, 20 * i))
+        out.append('<text x="%.1f" y="%d" text-anchor="middle">%.2f</text>' % (x, top + ph + 14, 0.05 * i))
+    out.append('<rect x="%d" y="%d" width="%d" height="%d" fill="none" stroke="black"/>' % (left, top, pw, ph))
+    out.append('<text x="%d" y="%d" text-anchor="middle">geodesic error / sqrt(area)</text>' % (left + pw // 2, h - 4))
+    out.append('<text x="12" y="%d" transform="rotate(-90 12 %d)" text-anchor="middle">%% of points</text>'
+               % (top + ph // 2, top + ph // 2))
+    for k, (label, colour, dash, ys) in enumerate(curves):
+        pts = " ".join("%.1f,%.1f" % (left + pw * r / 0.25, top + ph - ph * y) for r, y in zip(radii, ys))
+        out.append('<polyline points="%s" fill="none" stroke="%s" stroke-width="1.6"%s/>'
+                   % (pts, colour, ' stroke-dasharray="4 3"' if dash else ""))
+        out.append('<line x1="%d" y1="%d" x2="%d" y2="%d" stroke="%s" stroke-width="1.6"%s/>'
+                   % (left + pw - 150, top + ph - 12 - 13 * k, left + pw - 130, top + ph - 12 - 13 * k, colour,
+                      ' stroke-dasharray="4 3"' if dash else ""))
+        out.append('<text x="%d" y="%d">%s</text>' % (left + pw - 126, top + ph - 8 - 13 * k, label))
+    out.append("</svg>")
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
+for c in summary["classes"]:
+    s = summary["classes"][c]
+    svg_curves(os.path.join(args.out, "curves_%s.svg" % c), "%s (%d pairs), before refinement" % (
+        c, len([r for r in results if c == "all" or r["class"] == c])), [
+        ("with signature, sym.", "#d62728", False, s["with/initial"]["curve_sym"]),
+        ("without, sym.", "#e6a800", False, s["without/initial"]["curve_sym"]),
+        ("with signature, strict", "#d62728", True, s["with/initial"]["curve"]),
+        ("without, strict", "#e6a800", True, s["without/initial"]["curve"])])
+    svg_curves(os.path.join(args.out, "curves_%s_zoomout.svg" % c), "%s, after ZoomOut" % c, [
+        ("with signature, sym.", "#d62728", False, s["with/refined"]["curve_sym"]),
+        ("without, sym.", "#e6a800", False, s["without/refined"]["curve_sym"]),
+        ("with signature, strict", "#d62728", True, s["with/refined"]["curve"]),
+        ("without, strict", "#e6a800", True, s["without/refined"]["curve"])])
+
+with open(os.path.join(args.out, "table.md"), "w") as f:
+    f.write("\n".join(table) + "\n")
+with open(os.path.join(args.out, "summary.json"), "w") as f:
+    json.dump({"summary": summary, "pairs": results, "radii": radii}, f)
+print("\n".join(table))
+print("classes where the signature lowers the symmetry-aware mean error before refinement: %d of %d"
+      % (improved, len(classes)))
+print("after ZoomOut, with the signature, fraction of points with symmetry-aware error <= 0.05 (mean over pairs): %.4f"
+      % summary["refined_with_signature_sym_within005_over_pairs"])
+print("pair %s -> %s without cache, signature included, load to map written: %.2f s" % (ta, tb, cold))

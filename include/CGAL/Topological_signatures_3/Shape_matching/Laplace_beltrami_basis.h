@@ -1,0 +1,201 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_LAPLACE_BELTRAMI_BASIS_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_LAPLACE_BELTRAMI_BASIS_H
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/MatOp/SymShiftInvert.h>
+#include <Spectra/SymGEigsShiftSolver.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_signatures_3 {
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The discrete Laplace-Beltrami operator of a triangle mesh: the cotangent
+/// stiffness matrix `S` (symmetric, positive semi-definite, rows summing to 0)
+/// and the lumped mass matrix `M` (diagonal, a third of the area of the incident
+/// triangles), so that `S f = lambda M f` is the eigenproblem of `-Delta`.
+struct Laplace_beltrami_operator
+{
+  Eigen::SparseMatrix<double> stiffness;
+  Eigen::SparseMatrix<double> mass;
+  double area = 0;                   ///< total area of the non-degenerate triangles
+  std::size_t degenerate_triangles = 0; ///< triangles left out of `stiffness`
+};
+
+/// The first eigenpairs of a `Laplace_beltrami_operator`, in increasing order of
+/// eigenvalue; the eigenvectors (columns) are `M`-orthonormal.
+struct Laplace_beltrami_basis
+{
+  Eigen::VectorXd eigenvalues;
+  Eigen::MatrixXd eigenvectors; ///< vertices x basis size
+  Eigen::SparseMatrix<double> mass;
+  double area = 0;
+  std::size_t size() const { return static_cast<std::size_t>(eigenvalues.size()); }
+};
+
+namespace internal {
+
+/// The area of a triangle from its edge lengths, by Kahan's stable form of
+/// Heron's formula (exact for needles, where the naive form cancels); 0 when the
+/// lengths violate the triangle inequality.
+inline double triangle_area_from_lengths(double a, double b, double c)
+{
+  std::array<double, 3> l = {a, b, c};
+  std::sort(l.begin(), l.end(), [](double x, double y) { return x > y; });
+  const double p = (l[0] + (l[1] + l[2])) * (l[2] - (l[0] - l[1])) * (l[2] + (l[0] - l[1])) *
+                   (l[0] + (l[1] - l[2]));
+  return p > 0 ? 0.25 * std::sqrt(p) : 0.;
+}
+
+/// The Euclidean distance of two points of any kernel, in doubles.
+template <typename Point>
+double point_distance(const Point& p, const Point& q)
+{
+  const double dx = CGAL::to_double(p.x()) - CGAL::to_double(q.x()), dy = CGAL::to_double(p.y()) - CGAL::to_double(q.y()),
+               dz = CGAL::to_double(p.z()) - CGAL::to_double(q.z());
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+} // namespace internal
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// Builds the cotangent Laplacian of a triangle mesh from its edge lengths only
+/// (the intrinsic formula: `cot` of the angle opposite edge `a` is
+/// `(b^2 + c^2 - a^2) / (4 area)`), with the barycentric lumped mass.
+/// A triangle whose area is below `1e-12` times its longest edge squared is
+/// degenerate: it adds nothing to the stiffness and the mass (a cotangent there
+/// would be infinite); such triangles are counted.  A vertex with no mass left
+/// (isolated, or on degenerate triangles only) gets a tiny positive mass so that
+/// `M` stays positive definite.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
+/// \param np `vertex_point_map`, `vertex_index_map` (CGAL's defaults).
+/// \throws std::invalid_argument for a face that is not a triangle, or a mesh
+///         without a non-degenerate triangle.
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+Laplace_beltrami_operator cotangent_laplacian(const TriangleMesh& mesh,
+                                              const NamedParameters& np = parameters::default_values())
+{
+  const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, ::CGAL::internal_np::vertex_point),
+                                                get_const_property_map(vertex_point, mesh));
+  const auto vim = CGAL::get_initialized_vertex_index_map(mesh, np);
+  const std::size_t n = static_cast<std::size_t>(num_vertices(mesh));
+  std::vector<Eigen::Triplet<double>> entries;
+  std::vector<double> lumped(n, 0.);
+  Laplace_beltrami_operator op;
+  for (auto f : make_range(faces(mesh))) {
+    std::array<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, 3> vd;
+    std::size_t count = 0;
+    for (auto h : make_range(halfedges_around_face(halfedge(f, mesh), mesh))) {
+      if (count == 3) throw std::invalid_argument("the Laplace-Beltrami basis needs a triangle mesh");
+      vd[count++] = target(h, mesh);
+    }
+    if (count != 3) throw std::invalid_argument("the Laplace-Beltrami basis needs a triangle mesh");
+    std::array<std::size_t, 3> v;
+    std::array<double, 3> len; // len[i]: the edge opposite v[i]
+    for (int i = 0; i < 3; ++i) {
+      v[i] = static_cast<std::size_t>(get(vim, vd[i]));
+      len[i] = internal::point_distance(get(vpm, vd[(i + 1) % 3]), get(vpm, vd[(i + 2) % 3]));
+    }
+    const double longest = std::max({len[0], len[1], len[2]});
+    const double area = internal::triangle_area_from_lengths(len[0], len[1], len[2]);
+    if (!(area > 1e-12 * longest * longest)) {
+      ++op.degenerate_triangles;
+      continue;
+    }
+    op.area += area;
+    for (int i = 0; i < 3; ++i) {
+      lumped[v[i]] += area / 3;
+      const int j = (i + 1) % 3, k = (i + 2) % 3;
+      // Half the cotangent of the angle at v[i], the weight of the opposite edge (v[j], v[k]).
+      const double w = (len[j] * len[j] + len[k] * len[k] - len[i] * len[i]) / (8 * area);
+      entries.emplace_back(v[j], v[k], -w);
+      entries.emplace_back(v[k], v[j], -w);
+      entries.emplace_back(v[j], v[j], w);
+      entries.emplace_back(v[k], v[k], w);
+    }
+  }
+  if (!(op.area > 0)) throw std::invalid_argument("the mesh has no non-degenerate triangle");
+  const double floor_mass = 1e-9 * op.area / static_cast<double>(n);
+  std::vector<Eigen::Triplet<double>> mass_entries;
+  for (std::size_t i = 0; i < n; ++i) mass_entries.emplace_back(i, i, std::max(lumped[i], floor_mass));
+  op.stiffness.resize(n, n);
+  op.stiffness.setFromTriplets(entries.begin(), entries.end());
+  op.mass.resize(n, n);
+  op.mass.setFromTriplets(mass_entries.begin(), mass_entries.end());
+  return op;
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The `k` smallest eigenpairs of `S f = lambda M f`, by Spectra's shift-and-invert
+/// Lanczos solver with a small negative shift (the matrix `S - sigma M` is then
+/// positive definite, and the zero eigenvalue of each component is found).
+/// \throws std::invalid_argument when `k` is not in [1, vertices - 1], or
+///         std::runtime_error when the solver does not converge.
+inline Laplace_beltrami_basis laplace_beltrami_basis(const Laplace_beltrami_operator& op, std::size_t k)
+{
+  const Eigen::Index n = op.stiffness.rows();
+  if (k < 1 || static_cast<Eigen::Index>(k) >= n)
+    throw std::invalid_argument("the basis size " + std::to_string(k) + " must be between 1 and the number of vertices - 1 (" +
+                                std::to_string(n - 1) + ")");
+  typedef Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse> Shift_invert;
+  typedef Spectra::SparseSymMatProd<double> Mass_product;
+  Shift_invert op_a(op.stiffness, op.mass);
+  Mass_product op_b(op.mass);
+  // The shift: a small fraction of the scale of the spectrum (lambda_1 is of the
+  // order of 1/area), so that S - sigma M is well conditioned.
+  const double sigma = -1e-3 / op.area;
+  // Krylov methods find a multiple eigenvalue's copies only through rounding:
+  // asking for a margin of extra eigenpairs (kept out of the result) keeps a
+  // copy from being missed and replaced by the next eigenvalue.
+  const Eigen::Index wanted = static_cast<Eigen::Index>(k);
+  const Eigen::Index nev = std::min<Eigen::Index>(n - 1, wanted + std::max<Eigen::Index>(10, wanted / 5));
+  const Eigen::Index ncv = std::min<Eigen::Index>(n, 2 * nev + 1);
+  Spectra::SymGEigsShiftSolver<Shift_invert, Mass_product, Spectra::GEigsMode::ShiftInvert> solver(
+      op_a, op_b, nev, ncv, sigma);
+  solver.init();
+  solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
+  if (solver.info() != Spectra::CompInfo::Successful)
+    throw std::runtime_error("the Laplace-Beltrami eigensolver did not converge");
+  const Eigen::VectorXd values = solver.eigenvalues();
+  const Eigen::MatrixXd vectors = solver.eigenvectors();
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(values.size()));
+  std::iota(order.begin(), order.end(), Eigen::Index(0));
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return values[a] < values[b]; });
+  Laplace_beltrami_basis basis;
+  basis.eigenvalues.resize(wanted);
+  basis.eigenvectors.resize(n, wanted);
+  for (Eigen::Index i = 0; i < wanted; ++i) {
+    basis.eigenvalues[i] = std::max(0., values[order[static_cast<std::size_t>(i)]]);
+    basis.eigenvectors.col(i) = vectors.col(order[static_cast<std::size_t>(i)]);
+    // A sign convention, so that the basis does not depend on the solver's start:
+    // the largest-magnitude entry positive.
+    Eigen::Index at;
+    basis.eigenvectors.col(i).cwiseAbs().maxCoeff(&at);
+    if (basis.eigenvectors(at, i) < 0) basis.eigenvectors.col(i) *= -1;
+  }
+  basis.mass = op.mass;
+  basis.area = op.area;
+  return basis;
+}
+
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_LAPLACE_BELTRAMI_BASIS_H

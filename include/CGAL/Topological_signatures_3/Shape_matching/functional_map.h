@@ -1,0 +1,236 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_FUNCTIONAL_MAP_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_FUNCTIONAL_MAP_H
+
+// Functional maps (Ovsjanikov et al. 2012) between a source S and a target T.
+// Convention: a point-to-point map pi: S -> T pulls functions on T back to S,
+// f -> f o pi; in the truncated bases this is the functional map C (k_S x k_T)
+// with Phi_S C ~ Pi Phi_T, where Pi is the n_S x n_T matrix of pi.  Hence
+// C = Phi_S^T M_S Pi Phi_T for a known pi, and, since C is close to orthogonal
+// for a near-isometry, Phi_S ~ Pi Phi_T C^T: pi(x) is the nearest row of
+// Phi_T C^T to the row x of Phi_S.
+
+#include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SVD>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_signatures_3 {
+
+/// A point-to-point map: entry `x` is the index of the image of source vertex `x`.
+typedef std::vector<std::size_t> Point_to_point_map;
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The coefficients of functions (columns of `f`) on the first `k` basis
+/// functions: `Phi_k^T M f`, the `M`-orthogonal projection.
+inline Eigen::MatrixXd spectral_coefficients(const Laplace_beltrami_basis& basis, Eigen::Index k,
+                                             const Eigen::MatrixXd& f)
+{
+  return basis.eigenvectors.leftCols(k).transpose() * (basis.mass * f);
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The functional map `C` (`k x k`) minimizing
+/// `||C B - A||^2 + alpha sum_ij (mu_j - lambda_i)^2 C_ij^2`: descriptor
+/// preservation (`A`, `B`: the coefficients of corresponding probe functions on
+/// the source and the target, `k x q`) and commutativity with the Laplacians
+/// (`lambda`, `mu`: the source and target eigenvalues, here divided by
+/// `lambda_k` of the source so that `alpha` does not depend on the scale or `k`).
+/// Both terms split over the rows of `C`: row `i` solves the `k x k` system
+/// `(B B^T + alpha diag((mu_j - lambda_i)^2)) c_i = B a_i`, exactly.  With
+/// `beta > 0` and the multiplication operators `X_f` (source) and `Y_f`
+/// (target) of probe functions (see `multiplication_operator()`), the
+/// descriptor-commutativity term `beta sum_f ||C Y_f - X_f C||^2` is added.
+inline Eigen::MatrixXd estimate_functional_map(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                               const Eigen::VectorXd& source_eigenvalues,
+                                               const Eigen::VectorXd& target_eigenvalues, double alpha,
+                                               const std::vector<Eigen::MatrixXd>& source_operators = {},
+                                               const std::vector<Eigen::MatrixXd>& target_operators = {},
+                                               double beta = 0)
+{
+  const Eigen::Index k = A.rows();
+  if (B.rows() != k || A.cols() != B.cols() || source_eigenvalues.size() < k || target_eigenvalues.size() < k ||
+      source_operators.size() != target_operators.size())
+    throw std::invalid_argument("estimate_functional_map: inconsistent sizes");
+  const double scale = source_eigenvalues[k - 1] > 0 ? source_eigenvalues[k - 1] : 1.;
+  const Eigen::VectorXd lambda = source_eigenvalues.head(k) / scale, mu = target_eigenvalues.head(k) / scale;
+  const Eigen::MatrixXd BBt = B * B.transpose();
+  const Eigen::MatrixXd BAt = B * A.transpose(); // column i: B a_i
+  std::vector<Eigen::LDLT<Eigen::MatrixXd>> rows;
+  Eigen::MatrixXd C(k, k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    Eigen::MatrixXd system = BBt;
+    system.diagonal() += alpha * (mu.array() - lambda[i]).square().matrix();
+    // Tikhonov floor: keeps the system definite when the probes do not span the basis.
+    system.diagonal().array() += 1e-12 * std::max(1., BBt.diagonal().maxCoeff());
+    rows.emplace_back(system);
+    C.row(i) = rows.back().solve(BAt.col(i)).transpose();
+  }
+  if (beta <= 0 || source_operators.empty()) return C;
+
+  // With the descriptor-commutativity term beta sum_f ||C Y_f - X_f C||^2
+  // (Nogneng, Ovsjanikov 2017; X_f, Y_f symmetric) the rows couple: conjugate
+  // gradients on the normal equations H(C) = A B^T, preconditioned by the exact
+  // inverse of the separable part, from the separable solution.
+  Eigen::MatrixXd W(k, k);
+  for (Eigen::Index i = 0; i < k; ++i) W.row(i) = alpha * (mu.array() - lambda[i]).square().matrix().transpose();
+  auto H = [&](const Eigen::MatrixXd& V) {
+    Eigen::MatrixXd out = V * BBt + W.cwiseProduct(V);
+    for (std::size_t f = 0; f < source_operators.size(); ++f) {
+      const Eigen::MatrixXd R = V * target_operators[f] - source_operators[f] * V;
+      out += beta * (R * target_operators[f] - source_operators[f] * R);
+    }
+    return out;
+  };
+  auto precondition = [&](const Eigen::MatrixXd& R) {
+    Eigen::MatrixXd Z(k, k);
+    for (Eigen::Index i = 0; i < k; ++i) Z.row(i) = rows[static_cast<std::size_t>(i)].solve(R.row(i).transpose()).transpose();
+    return Z;
+  };
+  const Eigen::MatrixXd G = A * B.transpose();
+  Eigen::MatrixXd R = G - H(C), Z = precondition(R), P = Z;
+  double rz = (R.array() * Z.array()).sum();
+  // A relative residual of 1e-6 in the preconditioned norm: far below what moves
+  // the point-to-point map, in a few dozen iterations.
+  const double target = 1e-12 * std::max(1e-300, (G.array() * precondition(G).array()).sum());
+  for (int it = 0; it < 500 && rz > target; ++it) {
+    const Eigen::MatrixXd HP = H(P);
+    const double step = rz / (P.array() * HP.array()).sum();
+    C += step * P;
+    R -= step * HP;
+    Z = precondition(R);
+    const double rz_next = (R.array() * Z.array()).sum();
+    P = Z + (rz_next / rz) * P;
+    rz = rz_next;
+  }
+  return C;
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The multiplication operator of a function `f` in the first `k` basis
+/// functions: `Phi_k^T M diag(f) Phi_k` (symmetric), for the
+/// descriptor-commutativity term of `estimate_functional_map()`.
+inline Eigen::MatrixXd multiplication_operator(const Laplace_beltrami_basis& basis, Eigen::Index k,
+                                               const Eigen::VectorXd& f)
+{
+  const Eigen::VectorXd weights = basis.mass.diagonal().cwiseProduct(f);
+  return basis.eigenvectors.leftCols(k).transpose() * (weights.asDiagonal() * basis.eigenvectors.leftCols(k));
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// For each row of `query`, the index of the nearest row of `points`
+/// (Euclidean), ties to the smallest index.  Brute force by blocks of matrix
+/// products in single precision (`|q|^2 - 2 q.p + |p|^2`), in parallel with TBB:
+/// in 30 to 200 dimensions a kd-tree prunes little.
+inline Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen::MatrixXd& points)
+{
+  if (query.cols() != points.cols()) throw std::invalid_argument("nearest_rows: dimensions differ");
+  const Eigen::MatrixXf P = points.cast<float>();
+  const Eigen::VectorXf p_norms = P.rowwise().squaredNorm();
+  const Eigen::MatrixXf Q = query.cast<float>();
+  const Eigen::Index n = Q.rows(), block = 256;
+  Point_to_point_map result(static_cast<std::size_t>(n));
+  auto run = [&](Eigen::Index begin, Eigen::Index end) {
+    const Eigen::MatrixXf d = (-2.f * (Q.middleRows(begin, end - begin) * P.transpose())).rowwise() +
+                              p_norms.transpose();
+    for (Eigen::Index r = 0; r < d.rows(); ++r) {
+      Eigen::Index at;
+      d.row(r).minCoeff(&at);
+      result[static_cast<std::size_t>(begin + r)] = static_cast<std::size_t>(at);
+    }
+  };
+  const Eigen::Index blocks = (n + block - 1) / block;
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, blocks), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    for (Eigen::Index b = r.begin(); b != r.end(); ++b) run(b * block, std::min(n, (b + 1) * block));
+  });
+#else
+  for (Eigen::Index b = 0; b < blocks; ++b) run(b * block, std::min(n, (b + 1) * block));
+#endif
+  return result;
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The point-to-point map `S -> T` of a functional map `C` (`k_S x k_T`):
+/// `pi(x)` is the target vertex whose row of `Phi_T C^T` is nearest to the row `x`
+/// of `Phi_S`.
+inline Point_to_point_map point_to_point_map(const Laplace_beltrami_basis& source,
+                                             const Laplace_beltrami_basis& target, const Eigen::MatrixXd& C)
+{
+  return nearest_rows(source.eigenvectors.leftCols(C.rows()), target.eigenvectors.leftCols(C.cols()) * C.transpose());
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The functional map (`k x k`) of a point-to-point map: `Phi_S^T M_S Pi Phi_T`.
+inline Eigen::MatrixXd functional_map_of(const Laplace_beltrami_basis& source, const Laplace_beltrami_basis& target,
+                                         const Point_to_point_map& map, Eigen::Index k)
+{
+  if (map.size() != static_cast<std::size_t>(source.eigenvectors.rows()))
+    throw std::invalid_argument("functional_map_of: the map does not have one entry per source vertex");
+  Eigen::MatrixXd pulled(static_cast<Eigen::Index>(map.size()), k);
+  for (std::size_t x = 0; x < map.size(); ++x) pulled.row(static_cast<Eigen::Index>(x)) = target.eigenvectors.row(
+      static_cast<Eigen::Index>(map[x])).head(k);
+  return spectral_coefficients(source, k, pulled);
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// Iterative closest point in the spectral domain (Ovsjanikov et al. 2012,
+/// Section 6.1): alternates the point-to-point map of `C` and the orthogonal `C`
+/// nearest to it (Procrustes: `C^T = U V^T` for `Phi_T[pi]^T M_S Phi_S = U S V^T`),
+/// `iterations` times or until the map stops changing.  `C` is square.
+inline Eigen::MatrixXd icp_refine(const Laplace_beltrami_basis& source, const Laplace_beltrami_basis& target,
+                                  Eigen::MatrixXd C, int iterations)
+{
+  const Eigen::Index k = C.rows();
+  Point_to_point_map previous;
+  for (int it = 0; it < iterations; ++it) {
+    const Point_to_point_map map = point_to_point_map(source, target, C);
+    if (map == previous) break;
+    const Eigen::MatrixXd cross = functional_map_of(source, target, map, k).transpose(); // Phi_T[pi]^T M_S Phi_S
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(cross, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    C = (svd.matrixU() * svd.matrixV().transpose()).transpose();
+    previous = map;
+  }
+  return C;
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// ZoomOut (Melzi et al. 2019): from a square functional map of size `k0`
+/// (the top-left block of `C`), alternately takes the point-to-point map and the
+/// functional map of that map one `step` larger, up to `k_max`; returns the
+/// point-to-point map of the last, `k_max x k_max`, functional map.
+inline Point_to_point_map zoomout_refine(const Laplace_beltrami_basis& source, const Laplace_beltrami_basis& target,
+                                         const Eigen::MatrixXd& C, Eigen::Index k0, Eigen::Index k_max,
+                                         Eigen::Index step)
+{
+  if (k0 < 1 || k0 > std::min(C.rows(), C.cols()) || step < 1 ||
+      k_max > std::min<Eigen::Index>(source.eigenvectors.cols(), target.eigenvectors.cols()))
+    throw std::invalid_argument("zoomout_refine: sizes out of range");
+  Eigen::MatrixXd current = C.topLeftCorner(k0, k0);
+  for (Eigen::Index k = k0; k < k_max;) {
+    const Point_to_point_map map = point_to_point_map(source, target, current);
+    k = std::min(k_max, k + step);
+    current = functional_map_of(source, target, map, k);
+  }
+  return point_to_point_map(source, target, current);
+}
+
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_FUNCTIONAL_MAP_H

@@ -1,0 +1,235 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_MAP_EVALUATION_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_MAP_EVALUATION_H
+
+#include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/functional_map.h>
+#include <CGAL/Topological_signatures_3/internal/for_each_base_vertex.h>
+#include <CGAL/Topological_signatures_3/parameters.h>
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_signatures_3 {
+
+/// The errors of one map at the ground-truth points, in units of `sqrt(area)`
+/// of the target.
+struct Map_errors
+{
+  std::vector<double> strict;         ///< distance from the image to the true image
+  std::vector<double> symmetry_aware; ///< the smaller of that and the distance to the symmetric true image
+};
+
+/// Selects the distance of `evaluate_maps()`: Dijkstra on the edges and on the
+/// unfolded diagonals of pairs of adjacent triangles (the default, see
+/// `evaluate_maps()`), or one of the package's backends through the
+/// `distance_backend` named parameter.
+struct Unfolded_dijkstra_distance
+{};
+
+namespace internal {
+
+/// The edges of a triangle mesh plus, for each interior edge `ab` with opposite
+/// vertices `c` and `d`, the edge `cd` whose length is the straight segment in the
+/// two triangles unfolded into the plane, when that segment crosses `ab` (then it
+/// is a path on the surface).  Dijkstra on this graph overestimates geodesic
+/// distances much less than on the edges alone.
+struct Unfolded_edge_graph
+{
+  std::vector<std::size_t> offsets;
+  std::vector<std::pair<std::size_t, double>> arcs;
+
+  template <typename TriangleMesh, typename NamedParameters>
+  Unfolded_edge_graph(const TriangleMesh& mesh, const NamedParameters& np)
+  {
+    const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, ::CGAL::internal_np::vertex_point),
+                                                  get_const_property_map(vertex_point, mesh));
+    const auto vim = CGAL::get_initialized_vertex_index_map(mesh, np);
+    const std::size_t n = static_cast<std::size_t>(num_vertices(mesh));
+    auto length = [&](auto u, auto v) { return point_distance(get(vpm, u), get(vpm, v)); };
+    std::vector<std::vector<std::pair<std::size_t, double>>> adjacency(n);
+    auto add = [&](auto u, auto v, double w) {
+      const std::size_t i = static_cast<std::size_t>(get(vim, u)), j = static_cast<std::size_t>(get(vim, v));
+      adjacency[i].emplace_back(j, w);
+      adjacency[j].emplace_back(i, w);
+    };
+    for (auto e : make_range(edges(mesh))) {
+      const auto h = halfedge(e, mesh);
+      const auto a = source(h, mesh), b = target(h, mesh);
+      const double ab = length(a, b);
+      add(a, b, ab);
+      if (is_border_edge(h, mesh)) continue;
+      const auto c = target(next(h, mesh), mesh), d = target(next(opposite(h, mesh), mesh), mesh);
+      if (c == d) continue;
+      // Unfold: a = (0, 0), b = (ab, 0), c above the axis, d below it.
+      const double ac = length(a, c), bc = length(b, c), ad = length(a, d), bd = length(b, d);
+      if (!(ab > 0)) continue;
+      const double cx = (ac * ac - bc * bc + ab * ab) / (2 * ab), dx = (ad * ad - bd * bd + ab * ab) / (2 * ab);
+      const double cy = std::sqrt(std::max(0., ac * ac - cx * cx)), dy = -std::sqrt(std::max(0., ad * ad - dx * dx));
+      if (!(cy > 0) || !(dy < 0)) continue;
+      const double x = cx + (dx - cx) * cy / (cy - dy); // where cd crosses the axis
+      if (x <= 0 || x >= ab) continue;
+      add(c, d, std::sqrt((cx - dx) * (cx - dx) + (cy - dy) * (cy - dy)));
+    }
+    offsets.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + adjacency[i].size();
+    arcs.reserve(offsets[n]);
+    for (const auto& list : adjacency) arcs.insert(arcs.end(), list.begin(), list.end());
+  }
+
+  /// Single-source Dijkstra into `d` (resized; +infinity where unreachable).
+  void distances(std::size_t s, std::vector<double>& d) const
+  {
+    const std::size_t n = offsets.size() - 1;
+    d.assign(n, std::numeric_limits<double>::infinity());
+    typedef std::pair<double, std::size_t> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    d[s] = 0;
+    queue.emplace(0., s);
+    while (!queue.empty()) {
+      const auto [du, u] = queue.top();
+      queue.pop();
+      if (du > d[u]) continue;
+      for (std::size_t k = offsets[u]; k < offsets[u + 1]; ++k) {
+        const double dv = du + arcs[k].second;
+        if (dv < d[arcs[k].first]) {
+          d[arcs[k].first] = dv;
+          queue.emplace(dv, arcs[k].first);
+        }
+      }
+    }
+  }
+};
+
+} // namespace internal
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The geodesic errors of point-to-point maps `S -> T` at ground-truth points
+/// (Kim, Lipman, Funkhouser 2011): point `k` is source vertex `source_points[k]`,
+/// whose true image is `target_points[k]`, and `symmetric_points[k]` under the
+/// left-right symmetry of the target (empty: the symmetry-aware errors are the
+/// strict ones).  The error is the distance on the target from the computed image
+/// to the true one, divided by `sqrt(area(T))`.  Distances: one single-source
+/// run from each distinct true image, in parallel, of Dijkstra on the
+/// `Unfolded_edge_graph` of the target by default (exact geodesics cost about a
+/// second per source on 5,000 vertices; Dijkstra on the edges alone
+/// overestimates them by several percent, which moves the fraction of errors
+/// under 0.05 by several points), or of the package's backend given by the
+/// named parameter `distance_backend`.  Several maps are evaluated with the same runs.
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+std::vector<Map_errors> evaluate_maps(const TriangleMesh& target, const std::vector<Point_to_point_map>& maps,
+                                      const std::vector<std::size_t>& source_points,
+                                      const std::vector<std::size_t>& target_points,
+                                      const std::vector<std::size_t>& symmetric_points,
+                                      const NamedParameters& np = parameters::default_values())
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  const std::size_t n = static_cast<std::size_t>(num_vertices(target)), points = source_points.size();
+  if (target_points.size() != points || (!symmetric_points.empty() && symmetric_points.size() != points))
+    throw std::invalid_argument("the ground-truth files do not have the same number of points");
+  for (std::size_t t : target_points)
+    if (t >= n) throw std::invalid_argument("a ground-truth target vertex is out of range");
+  for (std::size_t t : symmetric_points)
+    if (t >= n) throw std::invalid_argument("a symmetric ground-truth vertex is out of range");
+  for (const Point_to_point_map& map : maps) {
+    for (std::size_t s : source_points)
+      if (s >= map.size()) throw std::invalid_argument("a ground-truth source vertex is out of range of the map");
+    for (std::size_t t : map)
+      if (t >= n) throw std::invalid_argument("the map sends a vertex out of the target");
+  }
+  const double area = cotangent_laplacian(target, np).area;
+  const double unit = std::sqrt(area);
+
+  // Which points each source of distances serves: as the true image (slot 0) or
+  // as the symmetric one (slot 1).
+  std::vector<std::vector<std::pair<std::size_t, int>>> served(n);
+  for (std::size_t k = 0; k < points; ++k) {
+    served[target_points[k]].emplace_back(k, 0);
+    if (!symmetric_points.empty()) served[symmetric_points[k]].emplace_back(k, 1);
+  }
+  std::vector<vertex_descriptor> sources;
+  std::vector<vertex_descriptor> all(vertices(target).begin(), vertices(target).end());
+  auto vim = CGAL::get_initialized_vertex_index_map(target, np);
+  for (vertex_descriptor v : all)
+    if (!served[static_cast<std::size_t>(get(vim, v))].empty()) sources.push_back(v);
+
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> to_true(maps.size(), std::vector<double>(points, inf)), to_symmetric = to_true;
+  // Each point is written by the one source that serves it in that slot: no race.
+  auto record = [&](std::size_t s, const std::vector<double>& d) {
+    for (const auto& [k, slot] : served[s])
+      for (std::size_t m = 0; m < maps.size(); ++m)
+        (slot == 0 ? to_true : to_symmetric)[m][k] = d[maps[m][source_points[k]]] / unit;
+  };
+  if constexpr (parameters::is_default_parameter<NamedParameters, internal_np::distance_backend_t>::value) {
+    const internal::Unfolded_edge_graph graph(target, np);
+    auto run = [&](std::size_t begin, std::size_t end) {
+      std::vector<double> d;
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::size_t s = static_cast<std::size_t>(get(vim, sources[i]));
+        graph.distances(s, d);
+        record(s, d);
+      }
+    };
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
+#else
+    run(0, sources.size());
+#endif
+  } else {
+    auto np_sources = np.base_vertices(sources);
+    typedef internal::Base_vertex_pipeline<TriangleMesh, decltype(np_sources)> Pipeline;
+    internal::for_each_base_vertex<CGAL::Parallel_if_available_tag>(
+        target, np_sources, [&](Pipeline& pipeline, std::size_t, vertex_descriptor v) {
+          const std::size_t s = pipeline.index_of(v);
+          record(s, pipeline.distances(s));
+        });
+  }
+  std::vector<Map_errors> result(maps.size());
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    result[m].strict = to_true[m];
+    result[m].symmetry_aware = to_true[m];
+    if (!symmetric_points.empty())
+      for (std::size_t k = 0; k < points; ++k)
+        result[m].symmetry_aware[k] = std::min(to_true[m][k], to_symmetric[m][k]);
+  }
+  return result;
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The cumulative curve of errors: for each threshold `r` of `thresholds`, the
+/// fraction of the errors that are at most `r`.
+inline std::vector<double> cumulative_error_curve(const std::vector<double>& errors,
+                                                  const std::vector<double>& thresholds)
+{
+  std::vector<double> sorted = errors;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> curve;
+  for (double r : thresholds)
+    curve.push_back(sorted.empty() ? 0.
+                                   : double(std::upper_bound(sorted.begin(), sorted.end(), r) - sorted.begin()) /
+                                         double(sorted.size()));
+  return curve;
+}
+
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_MAP_EVALUATION_H

@@ -1,0 +1,418 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// `toposig match` (functional maps with the signature as probe functions) and
+// `toposig evaluate-map` (geodesic errors against a ground truth).
+
+#include "Command_line.h"
+#include "Commands.h"
+#include "Mesh_io.h"
+#include "Output_file.h"
+
+#include <CGAL/Topological_signatures_3/Shape_matching/map_evaluation.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/match_shapes.h>
+#include <CGAL/Topological_signatures_3/distance_backends.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace toposig {
+
+namespace TS = CGAL::Topological_signatures_3;
+
+namespace {
+
+const char* match_help =
+    "usage: toposig match SOURCE TARGET --output MAP [--without-signature] [--initial-output MAP0]\n"
+    "                     [--basis-size K] [--fmap-size K] [--alpha A] [--beta B] [--signature-weight W]\n"
+    "                     [--signature-dim D] [--icp N] [--no-zoomout] [--zoomout-start K]\n"
+    "                     [--zoomout-step S] [--refine-map F] [--cache DIR] [--quiet]\n"
+    "\n"
+    "Computes a point-to-point map from SOURCE to TARGET (triangle meshes) with a\n"
+    "functional map: both meshes are scaled to unit area; the probe functions are\n"
+    "the heat and wave kernel signatures (every 4th of 100 times / energies) and the\n"
+    "D components of the topological signature, each of unit L2 norm; the map of\n"
+    "size --fmap-size preserves them and commutes with the Laplace-Beltrami\n"
+    "operators; its point-to-point map is refined by spectral ICP (--icp N\n"
+    "iterations, default 0) and ZoomOut (from --zoomout-start up to --basis-size by\n"
+    "--zoomout-step).  MAP: one line per source vertex, the 0-based index of its\n"
+    "image on TARGET.  Timings go to standard output.\n"
+    "\n"
+    "  --output MAP          the refined map (also -o)\n"
+    "  --initial-output F    also the map before refinement (ICP and ZoomOut)\n"
+    "  --without-signature   HKS and WKS only\n"
+    "  --basis-size K        Laplace-Beltrami eigenpairs per shape (default 120)\n"
+    "  --fmap-size K         size of the estimated functional map (default 30)\n"
+    "  --alpha A             weight of the commutativity with the Laplacians, on\n"
+    "                        eigenvalues divided by lambda_K of SOURCE (default 1)\n"
+    "  --beta B              weight of the descriptor-commutativity term (every\n"
+    "                        2nd probe's multiplication operator; default 0.1)\n"
+    "  --signature-weight W  weight of each signature probe (default 1)\n"
+    "  --signature-dim D     components of the signature (default 10)\n"
+    "  --icp N               spectral ICP iterations before ZoomOut (default 0)\n"
+    "  --no-zoomout          no ZoomOut\n"
+    "  --zoomout-start K     ZoomOut starts from the K x K block (default 20)\n"
+    "  --zoomout-step S      ZoomOut step (default 5)\n"
+    "  --refine-map F        no estimation: refine the map in file F (as written by\n"
+    "                        match) from its functional map of size --fmap-size\n"
+    "  --cache DIR           keep each shape's basis and descriptors in DIR and\n"
+    "                        reuse them when the mesh file and parameters are the same\n"
+    "  --quiet               no timings\n";
+
+const char* evaluate_help =
+    "usage: toposig evaluate-map SOURCE TARGET MAP [MAP...] --truth SRC.vts TGT.vts [--sym TGT.sym.vts]\n"
+    "                            [--distance unfolded|dijkstra|exact|heat] [--curve FILE.csv]\n"
+    "\n"
+    "Geodesic errors of maps from SOURCE to TARGET (files as `match` writes them)\n"
+    "at the ground-truth points: point k of the truth files (1-based vertex ids,\n"
+    "one per line, as in TOSCA's .vts) is source vertex SRC[k], whose true image is\n"
+    "TGT[k].  The error is the distance on TARGET (--distance) from the\n"
+    "image to TGT[k], divided by sqrt(area(TARGET)); with --sym, the\n"
+    "symmetry-aware error is the smaller of that and the distance to TGT.sym[k],\n"
+    "the same point under the left-right symmetry.  Prints, for each map, the mean\n"
+    "error and the fractions of points within 0.05 and 0.1 (strict, then\n"
+    "symmetry-aware).\n"
+    "\n"
+    "  --truth SRC TGT   the ground-truth files (two values)\n"
+    "  --sym F           the symmetric ground truth on TARGET\n"
+    "  --distance B      unfolded (default: Dijkstra on the edges and on the\n"
+    "                    diagonals of adjacent triangles unfolded flat, within\n"
+    "                    about 1 % of exact), dijkstra (the edges only: a few %\n"
+    "                    longer), exact (polyhedral geodesics, about 1 s per\n"
+    "                    true image on 5,000 vertices) or heat (heat method)\n"
+    "  --curve FILE.csv  the cumulative curves, r from 0 to 0.25 by 0.0025: columns\n"
+    "                    r, then strict and symmetry-aware fractions of each map\n";
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string file_contents(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Usage_error("cannot open " + path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// --- the per-shape cache: raw doubles behind a header that names what they are.
+
+const std::uint64_t cache_magic = 0x31504d4d53544f54ull; // "TOTSMMP1"
+
+void write_matrix(std::ostream& out, const Eigen::MatrixXd& m)
+{
+  const std::int64_t rows = m.rows(), cols = m.cols();
+  out.write(reinterpret_cast<const char*>(&rows), sizeof rows);
+  out.write(reinterpret_cast<const char*>(&cols), sizeof cols);
+  out.write(reinterpret_cast<const char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size()));
+}
+
+bool read_matrix(std::istream& in, Eigen::MatrixXd& m)
+{
+  std::int64_t rows = 0, cols = 0;
+  if (!in.read(reinterpret_cast<char*>(&rows), sizeof rows) || !in.read(reinterpret_cast<char*>(&cols), sizeof cols) ||
+      rows < 0 || cols < 0 || rows > (1 << 26) || cols > (1 << 20))
+    return false;
+  m.resize(rows, cols);
+  return static_cast<bool>(
+      in.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size())));
+}
+
+std::string cache_path(const std::string& dir, const std::string& mesh_path, const TS::Matching_parameters& p,
+                       std::uint64_t key)
+{
+  std::string name = mesh_path.substr(mesh_path.find_last_of('/') + 1);
+  std::ostringstream s;
+  s << dir << '/' << name << ".k" << p.basis_size << ".h" << p.hks_times << ".w" << p.wks_energies << ".d"
+    << p.signature_dimension << '.' << std::hex << key << ".bin";
+  return s.str();
+}
+
+bool load_cached(const std::string& path, std::uint64_t key, TS::Matching_shape& shape, bool need_signature)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::uint64_t magic = 0, stored = 0;
+  if (!in.read(reinterpret_cast<char*>(&magic), sizeof magic) || magic != cache_magic ||
+      !in.read(reinterpret_cast<char*>(&stored), sizeof stored) || stored != key)
+    return false;
+  Eigen::MatrixXd values, vectors, mass, scalars;
+  if (!read_matrix(in, values) || !read_matrix(in, vectors) || !read_matrix(in, mass) || !read_matrix(in, scalars) ||
+      !read_matrix(in, shape.hks) || !read_matrix(in, shape.wks) || !read_matrix(in, shape.signatures) ||
+      scalars.size() != 2 || values.cols() != 1 || mass.cols() != 1 || vectors.rows() != mass.rows())
+    return false;
+  if (need_signature && shape.signatures.size() == 0) return false;
+  shape.basis.eigenvalues = values.col(0);
+  shape.basis.eigenvectors = vectors;
+  shape.basis.mass.resize(mass.rows(), mass.rows());
+  std::vector<Eigen::Triplet<double>> diagonal;
+  for (Eigen::Index i = 0; i < mass.rows(); ++i) diagonal.emplace_back(i, i, mass(i, 0));
+  shape.basis.mass.setFromTriplets(diagonal.begin(), diagonal.end());
+  shape.basis.area = scalars(0, 0);
+  shape.original_area = scalars(1, 0);
+  return true;
+}
+
+void store_cached(const std::string& path, std::uint64_t key, const TS::Matching_shape& shape)
+{
+  Output_file file(path);
+  std::ostream& out = file.stream();
+  out.write(reinterpret_cast<const char*>(&cache_magic), sizeof cache_magic);
+  out.write(reinterpret_cast<const char*>(&key), sizeof key);
+  write_matrix(out, shape.basis.eigenvalues);
+  write_matrix(out, shape.basis.eigenvectors);
+  write_matrix(out, Eigen::VectorXd(shape.basis.mass.diagonal()));
+  write_matrix(out, Eigen::Vector2d(shape.basis.area, shape.original_area));
+  write_matrix(out, shape.hks);
+  write_matrix(out, shape.wks);
+  write_matrix(out, shape.signatures);
+  if (!out) throw std::runtime_error("cannot write the cache file " + path);
+  file.commit();
+}
+
+Mesh read_triangle_mesh(const std::string& path)
+{
+  Mesh mesh = read_mesh(path);
+  require_vertices_and_edges(mesh, path);
+  for (auto f : mesh.faces())
+    if (mesh.degree(f) != 3) throw Usage_error("the mesh " + path + " has a face that is not a triangle: match needs triangles");
+  return mesh;
+}
+
+TS::Matching_shape shape_of(const std::string& path, const Mesh& mesh, const TS::Matching_parameters& p,
+                            const std::string& cache_dir, bool quiet, const char* role)
+{
+  const auto start = std::chrono::steady_clock::now();
+  TS::Matching_shape shape;
+  std::string cached;
+  std::uint64_t key = 0;
+  if (!cache_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(cache_dir, error);
+    if (error) throw Usage_error("cannot create the cache folder " + cache_dir + ": " + error.message());
+    key = std::hash<std::string>()(file_contents(path));
+    cached = cache_path(cache_dir, path, p, key);
+    if (load_cached(cached, key, shape, p.use_signature)) {
+      if (!quiet) std::cout << role << ": " << mesh.number_of_vertices() << " vertices, from the cache in "
+                            << seconds_since(start) << " s\n";
+      return shape;
+    }
+  }
+  shape = TS::prepare_matching_shape(mesh, p, p.use_signature);
+  if (!cached.empty()) store_cached(cached, key, shape);
+  if (!quiet) std::cout << role << ": " << mesh.number_of_vertices() << " vertices, basis and descriptors"
+                        << (p.use_signature ? " and signatures" : "") << " in " << seconds_since(start) << " s\n";
+  return shape;
+}
+
+void write_map(const std::string& path, const TS::Point_to_point_map& map)
+{
+  Output_file file(path);
+  for (std::size_t t : map) file.stream() << t << '\n';
+  file.commit();
+}
+
+double positive_number(const Command_line& cl, const std::string& name, double fallback)
+{
+  if (!cl.has(name)) return fallback;
+  const std::string text = cl.value(name, "");
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(x) || x < 0)
+    throw Usage_error(name + " must be a non-negative number, not \"" + text + "\"");
+  return x;
+}
+
+// One 1-based vertex id per line (TOSCA's .vts), as 0-based indices < `limit`.
+std::vector<std::size_t> read_vts(const std::string& path, std::size_t limit)
+{
+  std::ifstream in(path);
+  if (!in) throw Usage_error("cannot open ground-truth file " + path);
+  std::vector<std::size_t> ids;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    std::istringstream s(line);
+    long long id;
+    std::string rest;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (!(s >> id) || (s >> rest))
+      throw Usage_error(path + " line " + std::to_string(number) + ": not a vertex id");
+    if (id < 1 || static_cast<unsigned long long>(id) > limit)
+      throw Usage_error(path + " line " + std::to_string(number) + ": vertex id " + std::to_string(id) +
+                        " is out of range (1-based, " + std::to_string(limit) + " vertices)");
+    ids.push_back(static_cast<std::size_t>(id - 1));
+  }
+  if (ids.empty()) throw Usage_error("the ground-truth file " + path + " has no vertex id");
+  return ids;
+}
+
+// One 0-based target index per line, one line per source vertex.
+TS::Point_to_point_map read_map(const std::string& path, std::size_t source_vertices, std::size_t target_vertices)
+{
+  std::ifstream in(path);
+  if (!in) throw Usage_error("cannot open map file " + path);
+  TS::Point_to_point_map map;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    std::istringstream s(line);
+    long long t;
+    std::string rest;
+    if (!(s >> t) || (s >> rest))
+      throw Usage_error(path + " line " + std::to_string(number) + ": not a vertex index");
+    if (t < 0 || static_cast<unsigned long long>(t) >= target_vertices)
+      throw Usage_error(path + " line " + std::to_string(number) + ": target vertex " + std::to_string(t) +
+                        " is out of range (" + std::to_string(target_vertices) + " vertices)");
+    map.push_back(static_cast<std::size_t>(t));
+  }
+  if (map.size() != source_vertices)
+    throw Usage_error(path + " has " + std::to_string(map.size()) + " lines for the " +
+                      std::to_string(source_vertices) + " source vertices");
+  return map;
+}
+
+double mean(const std::vector<double>& v)
+{
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0 : s / double(v.size());
+}
+
+} // namespace
+
+int run_match(const std::vector<std::string>& args)
+{
+  Command_line cl(args,
+                  {"--output", "-o", "--initial-output", "--basis-size", "--fmap-size", "--alpha", "--signature-weight",
+                   "--signature-dim", "--icp", "--zoomout-start", "--zoomout-step", "--cache", "--refine-map", "--beta"},
+                  {"--help", "-h", "--without-signature", "--no-zoomout", "--quiet"});
+  if (print_help_if_asked(cl, match_help)) return 0;
+  const auto start = std::chrono::steady_clock::now();
+  if (cl.positional().size() != 2) throw Usage_error("a SOURCE and a TARGET mesh are needed (see --help)");
+  if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");
+  const std::string output = cl.has("-o") ? cl.value("-o", "") : cl.value("--output", "");
+  if (output.empty()) throw Usage_error("--output MAP is needed");
+  TS::Matching_parameters p;
+  p.use_signature = !cl.has("--without-signature");
+  p.basis_size = static_cast<int>(cl.integer("--basis-size", p.basis_size, 3, 1000));
+  p.fmap_size = static_cast<int>(cl.integer("--fmap-size", p.fmap_size, 2, p.basis_size));
+  p.commutativity_weight = positive_number(cl, "--alpha", p.commutativity_weight);
+  p.signature_weight = positive_number(cl, "--signature-weight", p.signature_weight);
+  p.descriptor_commutativity_weight = positive_number(cl, "--beta", p.descriptor_commutativity_weight);
+  p.signature_dimension = static_cast<int>(cl.integer("--signature-dim", p.signature_dimension, 1, 1000));
+  p.icp_iterations = static_cast<int>(cl.integer("--icp", 0, 0, 1000));
+  p.zoomout = !cl.has("--no-zoomout");
+  p.zoomout_start = static_cast<int>(cl.integer("--zoomout-start", p.zoomout_start, 2, p.basis_size));
+  p.zoomout_step = static_cast<int>(cl.integer("--zoomout-step", p.zoomout_step, 1, p.basis_size));
+  if (p.use_signature && p.signature_weight == 0) p.use_signature = false;
+  const bool quiet = cl.has("--quiet");
+  const std::string cache_dir = cl.value("--cache", "");
+
+  const std::string source_path = cl.positional()[0], target_path = cl.positional()[1];
+  const Mesh source_mesh = read_triangle_mesh(source_path), target_mesh = read_triangle_mesh(target_path);
+  for (const Mesh* m : {&source_mesh, &target_mesh})
+    if (m->number_of_vertices() <= static_cast<std::size_t>(p.basis_size))
+      throw Usage_error("--basis-size " + std::to_string(p.basis_size) + " needs meshes of more vertices (" +
+                        std::to_string(m->number_of_vertices()) + ")");
+  const TS::Matching_shape source = shape_of(source_path, source_mesh, p, cache_dir, quiet, "source");
+  const TS::Matching_shape target = shape_of(target_path, target_mesh, p, cache_dir, quiet, "target");
+  const auto matching = std::chrono::steady_clock::now();
+  const TS::Matching_result result =
+      cl.has("--refine-map")
+          ? TS::refine_point_to_point_map(source, target, read_map(cl.value("--refine-map", ""), source_mesh.number_of_vertices(),
+                                                                   target_mesh.number_of_vertices()), p)
+          : TS::match_shapes(source, target, p);
+  if (!quiet) std::cout << "functional map and refinement in " << seconds_since(matching) << " s\n";
+  if (cl.has("--initial-output")) write_map(cl.value("--initial-output", ""), result.initial);
+  write_map(output, result.final_map());
+  if (!quiet) std::cout << "total " << seconds_since(start) << " s\n";
+  return 0;
+}
+
+int run_evaluate_map(const std::vector<std::string>& args)
+{
+  // --truth takes two values: the parser knows one, so the second is the first positional after it.
+  std::vector<std::string> rest;
+  std::vector<std::string> truth;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--truth") {
+      if (i + 2 >= args.size() || args[i + 1].rfind("--", 0) == 0 || args[i + 2].rfind("--", 0) == 0)
+        throw Usage_error("--truth needs two files, SRC.vts TGT.vts");
+      truth = {args[i + 1], args[i + 2]};
+      i += 2;
+    } else {
+      rest.push_back(args[i]);
+    }
+  }
+  Command_line cl(rest, {"--sym", "--curve", "--distance"}, {"--help", "-h"});
+  if (print_help_if_asked(cl, evaluate_help)) return 0;
+  if (cl.positional().size() < 3) throw Usage_error("SOURCE, TARGET and at least one MAP are needed (see --help)");
+  if (truth.empty()) throw Usage_error("--truth SRC.vts TGT.vts is needed");
+  const Mesh source = read_mesh(cl.positional()[0]);
+  const Mesh target = read_triangle_mesh(cl.positional()[1]);
+  std::vector<TS::Point_to_point_map> maps;
+  for (std::size_t i = 2; i < cl.positional().size(); ++i)
+    maps.push_back(read_map(cl.positional()[i], source.number_of_vertices(), target.number_of_vertices()));
+  const auto source_points = read_vts(truth[0], source.number_of_vertices());
+  const auto target_points = read_vts(truth[1], target.number_of_vertices());
+  std::vector<std::size_t> symmetric;
+  if (cl.has("--sym")) symmetric = read_vts(cl.value("--sym", ""), target.number_of_vertices());
+  if (target_points.size() != source_points.size() || (!symmetric.empty() && symmetric.size() != source_points.size()))
+    throw Usage_error("the ground-truth files have different numbers of points (" +
+                      std::to_string(source_points.size()) + ", " + std::to_string(target_points.size()) +
+                      (symmetric.empty() ? "" : ", " + std::to_string(symmetric.size())) + ")");
+  const std::string distance = cl.value("--distance", "unfolded") == "unfolded"
+                                   ? std::string("unfolded")
+                                   : distance_option(cl, {"unfolded", "dijkstra", "exact", "heat"});
+  std::vector<TS::Map_errors> errors;
+  if (distance == "exact")
+    errors = TS::evaluate_maps(target, maps, source_points, target_points, symmetric,
+                               TS::parameters::distance_backend(TS::Exact_geodesic_distance()));
+  else if (distance == "heat")
+    errors = TS::evaluate_maps(target, maps, source_points, target_points, symmetric,
+                               TS::parameters::distance_backend(TS::Heat_method_distance<>()));
+  else if (distance == "dijkstra")
+    errors = TS::evaluate_maps(target, maps, source_points, target_points, symmetric,
+                               TS::parameters::distance_backend(TS::Dijkstra_distance()));
+  else
+    errors = TS::evaluate_maps(target, maps, source_points, target_points, symmetric);
+  std::vector<double> radii;
+  for (int i = 0; i <= 100; ++i) radii.push_back(0.0025 * i);
+  std::cout << "points: " << source_points.size() << '\n';
+  std::vector<std::vector<double>> curves;
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const auto strict = TS::cumulative_error_curve(errors[m].strict, {0.05, 0.1});
+    const auto sym = TS::cumulative_error_curve(errors[m].symmetry_aware, {0.05, 0.1});
+    std::printf("map %s: mean %.6g symmetry-aware %.6g; within 0.05: %.6g symmetry-aware %.6g; within 0.1: %.6g "
+                "symmetry-aware %.6g\n",
+                cl.positional()[m + 2].c_str(), mean(errors[m].strict), mean(errors[m].symmetry_aware), strict[0],
+                sym[0], strict[1], sym[1]);
+    curves.push_back(TS::cumulative_error_curve(errors[m].strict, radii));
+    curves.push_back(TS::cumulative_error_curve(errors[m].symmetry_aware, radii));
+  }
+  std::cout.flush();
+  if (cl.has("--curve")) {
+    Output_file file(cl.value("--curve", ""));
+    file.stream() << "r";
+    for (std::size_t m = 0; m < maps.size(); ++m) file.stream() << ",strict" << m << ",sym" << m;
+    file.stream() << '\n';
+    for (std::size_t i = 0; i < radii.size(); ++i) {
+      file.stream() << radii[i];
+      for (const auto& c : curves) file.stream() << ',' << c[i];
+      file.stream() << '\n';
+    }
+    file.commit();
+  }
+  return 0;
+}
+
+} // namespace toposig

@@ -1,0 +1,340 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// Shape matching: the Laplace-Beltrami basis against closed forms (sphere,
+// Neumann square), the descriptors' invariances, the separable functional map
+// against the global least-squares problem, the nearest-neighbour search against
+// brute force, the evaluation against direct distances, and the whole pipeline
+// on a mesh and a rigidly moved, re-indexed copy, where the true map is known.
+
+#define BOOST_TEST_MODULE matching
+#include <boost/test/included/unit_test.hpp>
+
+#include <CGAL/Topological_signatures_3/Shape_matching/map_evaluation.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/match_shapes.h>
+#include <CGAL/Topological_signatures_3/distance_backends.h>
+#include <CGAL/Topological_signatures_3/geodesic_distances.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/subdivision_method_3.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace TS = CGAL::Topological_signatures_3;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef Mesh::Vertex_index Vertex;
+const double pi = 3.14159265358979323846;
+
+std::string data(const std::string& name) { return std::string(TOPOSIG_TEST_DATA) + "/" + name; }
+
+Mesh read(const std::string& path)
+{
+  Mesh m;
+  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, m), "cannot read " << path);
+  return m;
+}
+
+// The unit sphere: an icosahedron, Loop-subdivided `levels` times, projected.
+Mesh unit_sphere(int levels)
+{
+  Mesh m;
+  CGAL::make_icosahedron(m, Point(0, 0, 0), 1.0);
+  CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(levels));
+  for (Vertex v : m.vertices()) {
+    const K::Vector_3 d = m.point(v) - CGAL::ORIGIN;
+    m.point(v) = CGAL::ORIGIN + d / std::sqrt(d.squared_length());
+  }
+  return m;
+}
+
+// The unit square [0,1]^2 on an n x n grid of squares, each cut in two.
+Mesh unit_square(int n)
+{
+  Mesh m;
+  std::vector<Vertex> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) v.push_back(m.add_vertex(Point(double(i) / n, double(j) / n, 0)));
+  auto at = [&](int i, int j) { return v[static_cast<std::size_t>(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      // Alternate the diagonals so that the mesh has no preferred direction.
+      if ((i + j) % 2 == 0) {
+        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      } else {
+        m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  return m;
+}
+
+// A rigid motion of `m` with its vertices in the order of a random permutation;
+// `new_index[i]` is the index of old vertex i in the copy.
+Mesh moved_reindexed_copy(const Mesh& m, std::vector<std::size_t>& new_index, unsigned seed)
+{
+  const std::size_t n = m.number_of_vertices();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::mt19937 random(seed);
+  std::shuffle(order.begin(), order.end(), random);
+  new_index.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k) new_index[order[k]] = k;
+  const double a = 0.7, b = -1.1; // rotation angles about z and x, then a translation
+  auto move = [&](const Point& p) {
+    const double x = std::cos(a) * p.x() - std::sin(a) * p.y(), y = std::sin(a) * p.x() + std::cos(a) * p.y();
+    const double y2 = std::cos(b) * y - std::sin(b) * p.z(), z2 = std::sin(b) * y + std::cos(b) * p.z();
+    return Point(x + 3, y2 - 1, z2 + 0.5);
+  };
+  Mesh copy;
+  std::vector<Vertex> vertices(n);
+  for (std::size_t k = 0; k < n; ++k) vertices[k] = copy.add_vertex(move(m.point(Vertex(static_cast<Mesh::size_type>(order[k])))));
+  for (auto f : m.faces()) {
+    std::vector<Vertex> corners;
+    for (Vertex v : m.vertices_around_face(m.halfedge(f))) corners.push_back(vertices[new_index[v.idx()]]);
+    BOOST_REQUIRE(copy.add_face(corners) != Mesh::null_face());
+  }
+  return copy;
+}
+
+BOOST_AUTO_TEST_SUITE(laplace_beltrami)
+
+BOOST_AUTO_TEST_CASE(sphere_spectrum_is_l_l_plus_1_with_multiplicities_1_3_5_7)
+{
+  const Mesh sphere = unit_sphere(4); // 2562 vertices
+  const TS::Laplace_beltrami_operator op = TS::cotangent_laplacian(sphere);
+  BOOST_CHECK_CLOSE(op.area, 4 * pi, 0.5);
+  const TS::Laplace_beltrami_basis basis = TS::laplace_beltrami_basis(op, 16);
+  BOOST_CHECK_SMALL(basis.eigenvalues[0], 1e-8);
+  int index = 1;
+  for (int l = 1; l <= 3; ++l)
+    for (int m = 0; m < 2 * l + 1; ++m, ++index)
+      BOOST_CHECK_CLOSE(basis.eigenvalues[index], l * (l + 1), 1.0); // within 1 %
+}
+
+BOOST_AUTO_TEST_CASE(square_matches_the_neumann_closed_form)
+{
+  const Mesh square = unit_square(40);
+  const TS::Laplace_beltrami_basis basis = TS::laplace_beltrami_basis(TS::cotangent_laplacian(square), 10);
+  // Neumann eigenvalues of the unit square: pi^2 (a^2 + b^2), a, b >= 0.
+  std::vector<double> closed;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) closed.push_back(pi * pi * (a * a + b * b));
+  std::sort(closed.begin(), closed.end());
+  BOOST_CHECK_SMALL(basis.eigenvalues[0], 1e-8);
+  for (int i = 1; i < 10; ++i) BOOST_CHECK_CLOSE(basis.eigenvalues[i], closed[static_cast<std::size_t>(i)], 1.0);
+}
+
+BOOST_AUTO_TEST_CASE(first_eigenvector_is_constant_and_basis_is_mass_orthonormal)
+{
+  const Mesh m = read(data("elephant.off"));
+  const TS::Laplace_beltrami_basis basis = TS::laplace_beltrami_basis(TS::cotangent_laplacian(m), 30);
+  const Eigen::VectorXd first = basis.eigenvectors.col(0);
+  BOOST_CHECK_SMALL(first.maxCoeff() - first.minCoeff(), 1e-6 * std::abs(first.mean()));
+  BOOST_CHECK_CLOSE(std::abs(first.mean()), 1 / std::sqrt(basis.area), 1e-6);
+  const Eigen::MatrixXd gram = basis.eigenvectors.transpose() * (basis.mass * basis.eigenvectors);
+  BOOST_CHECK_SMALL((gram - Eigen::MatrixXd::Identity(30, 30)).cwiseAbs().maxCoeff(), 1e-8);
+  for (int i = 1; i < 30; ++i) BOOST_CHECK_GE(basis.eigenvalues[i], basis.eigenvalues[i - 1]);
+}
+
+BOOST_AUTO_TEST_CASE(degenerate_triangles_are_left_out_and_counted)
+{
+  // A square of two triangles and a zero-area triangle on its edge.
+  Mesh m;
+  const Vertex a = m.add_vertex(Point(0, 0, 0)), b = m.add_vertex(Point(1, 0, 0)), c = m.add_vertex(Point(1, 1, 0)),
+               d = m.add_vertex(Point(0, 1, 0)), e = m.add_vertex(Point(0.5, 0, 0));
+  m.add_face(a, e, c);
+  m.add_face(e, b, c);
+  m.add_face(a, c, d);
+  m.add_face(a, b, e); // collinear: zero area, opposite orientation on the edge a-b
+  const TS::Laplace_beltrami_operator op = TS::cotangent_laplacian(m);
+  BOOST_CHECK_EQUAL(op.degenerate_triangles, 1u);
+  BOOST_CHECK_CLOSE(op.area, 1.0, 1e-9);
+  BOOST_CHECK(Eigen::MatrixXd(op.stiffness).allFinite());
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(5);
+  BOOST_CHECK_SMALL((op.stiffness * ones).cwiseAbs().maxCoeff(), 1e-12);
+  // A needle: its area from Kahan's formula, where the naive Heron formula cancels.
+  BOOST_CHECK_CLOSE(TS::internal::triangle_area_from_lengths(1, 1, 1e-9), 0.5e-9, 1e-6);
+  BOOST_CHECK_EQUAL(TS::internal::triangle_area_from_lengths(1, 1, 3), 0.);
+}
+
+BOOST_AUTO_TEST_CASE(a_basis_larger_than_the_mesh_is_refused)
+{
+  const Mesh m = read(data("tetrahedron.off"));
+  BOOST_CHECK_THROW(TS::laplace_beltrami_basis(TS::cotangent_laplacian(m), 4), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(descriptors)
+
+BOOST_AUTO_TEST_CASE(hks_and_wks_are_rigid_and_permutation_invariant_and_constant_on_the_sphere)
+{
+  const Mesh m = read(data("bunny.off"));
+  std::vector<std::size_t> new_index;
+  const Mesh copy = moved_reindexed_copy(m, new_index, 3);
+  const auto b1 = TS::laplace_beltrami_basis(TS::cotangent_laplacian(m), 40);
+  const auto b2 = TS::laplace_beltrami_basis(TS::cotangent_laplacian(copy), 40);
+  const Eigen::MatrixXd h1 = TS::heat_kernel_signatures(b1, 16), h2 = TS::heat_kernel_signatures(b2, 16);
+  const Eigen::MatrixXd w1 = TS::wave_kernel_signatures(b1, 16), w2 = TS::wave_kernel_signatures(b2, 16);
+  double hks_difference = 0, wks_difference = 0;
+  for (std::size_t i = 0; i < new_index.size(); ++i) {
+    const auto j = static_cast<Eigen::Index>(new_index[i]);
+    hks_difference = std::max(hks_difference, (h1.row(static_cast<Eigen::Index>(i)) - h2.row(j)).cwiseAbs().maxCoeff());
+    wks_difference = std::max(wks_difference, (w1.row(static_cast<Eigen::Index>(i)) - w2.row(j)).cwiseAbs().maxCoeff());
+  }
+  BOOST_CHECK_SMALL(hks_difference, 1e-6 * h1.cwiseAbs().maxCoeff());
+  BOOST_CHECK_SMALL(wks_difference, 1e-6 * w1.cwiseAbs().maxCoeff());
+  // On the sphere, whose eigenspaces are complete (the basis ends at l = 3), the
+  // sum of phi_i^2 over an eigenspace is (2l + 1) / area everywhere.
+  const auto sphere = TS::laplace_beltrami_basis(TS::cotangent_laplacian(unit_sphere(3)), 16);
+  const Eigen::MatrixXd hs = TS::heat_kernel_signatures(sphere, 5);
+  for (Eigen::Index j = 0; j < hs.cols(); ++j)
+    BOOST_CHECK_SMALL(hs.col(j).maxCoeff() - hs.col(j).minCoeff(), 0.02 * hs.col(j).mean());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(functional_maps)
+
+BOOST_AUTO_TEST_CASE(row_by_row_solution_is_the_global_least_squares_minimum)
+{
+  // The energy ||C B - A||^2 + alpha sum (mu_j - lambda_i)^2 C_ij^2 as one
+  // least-squares problem in vec(C) (row-major), solved densely.
+  const int k = 6, q = 9;
+  std::mt19937 random(11);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd A(k, q), B(k, q);
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < q; ++j) A(i, j) = normal(random), B(i, j) = normal(random);
+  Eigen::VectorXd lambda(k), mu(k);
+  for (int i = 0; i < k; ++i) lambda[i] = i + 0.3 * normal(random), mu[i] = i + 0.3 * normal(random);
+  lambda = lambda.cwiseAbs(), mu = mu.cwiseAbs();
+  std::sort(lambda.data(), lambda.data() + k);
+  const double alpha = 0.7;
+  const Eigen::MatrixXd C = TS::estimate_functional_map(A, B, lambda, mu, alpha);
+  const double scale = lambda[k - 1];
+  Eigen::MatrixXd design = Eigen::MatrixXd::Zero(k * q + k * k, k * k);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(k * q + k * k);
+  for (int i = 0; i < k; ++i)
+    for (int p = 0; p < q; ++p) {
+      for (int j = 0; j < k; ++j) design(i * q + p, i * k + j) = B(j, p);
+      rhs[i * q + p] = A(i, p);
+    }
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) design(k * q + i * k + j, i * k + j) = std::sqrt(alpha) * (mu[j] - lambda[i]) / scale;
+  const Eigen::VectorXd x = design.colPivHouseholderQr().solve(rhs);
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) BOOST_CHECK_SMALL(C(i, j) - x[i * k + j], 1e-8);
+}
+
+BOOST_AUTO_TEST_CASE(nearest_rows_agree_with_brute_force)
+{
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  Eigen::MatrixXd Q(700, 12), P(600, 12);
+  for (Eigen::Index i = 0; i < Q.size(); ++i) Q.data()[i] = uniform(random);
+  for (Eigen::Index i = 0; i < P.size(); ++i) P.data()[i] = uniform(random);
+  const TS::Point_to_point_map nn = TS::nearest_rows(Q, P);
+  int disagreements = 0;
+  for (Eigen::Index i = 0; i < Q.rows(); ++i) {
+    Eigen::Index best;
+    (P.rowwise() - Q.row(i)).rowwise().squaredNorm().minCoeff(&best);
+    const double d_best = (P.row(best) - Q.row(i)).squaredNorm();
+    const double d_found = (P.row(static_cast<Eigen::Index>(nn[static_cast<std::size_t>(i)])) - Q.row(i)).squaredNorm();
+    // Single precision may swap two rows at the same distance to 1e-5, no more.
+    if (static_cast<std::size_t>(best) != nn[static_cast<std::size_t>(i)] && d_found > d_best + 1e-5) ++disagreements;
+  }
+  BOOST_CHECK_EQUAL(disagreements, 0);
+}
+
+BOOST_AUTO_TEST_CASE(evaluation_agrees_with_direct_distances)
+{
+  const Mesh m = read(data("knot.off"));
+  const std::size_t n = m.number_of_vertices();
+  TS::Point_to_point_map identity(n), shifted(n);
+  std::iota(identity.begin(), identity.end(), std::size_t(0));
+  for (std::size_t i = 0; i < n; ++i) shifted[i] = (i * 7 + 3) % n;
+  const std::vector<std::size_t> src = {0, 10, 200, 1500}, tgt = {0, 10, 200, 1500}, sym = {5, 10, 100, 1600};
+  const auto errors = TS::evaluate_maps(m, {identity, shifted}, src, tgt, sym,
+                                        TS::parameters::distance_backend(TS::Dijkstra_distance()));
+  const double unit = std::sqrt(TS::cotangent_laplacian(m).area);
+  for (std::size_t k = 0; k < src.size(); ++k) {
+    BOOST_CHECK_EQUAL(errors[0].strict[k], 0.);
+    std::vector<double> d(n), e(n);
+    TS::geodesic_distances(m, Vertex(static_cast<Mesh::size_type>(tgt[k])), boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, m)));
+    TS::geodesic_distances(m, Vertex(static_cast<Mesh::size_type>(sym[k])), boost::make_iterator_property_map(e.begin(), get(boost::vertex_index, m)));
+    BOOST_CHECK_CLOSE(errors[1].strict[k] + 1, d[shifted[src[k]]] / unit + 1, 1e-9);
+    BOOST_CHECK_CLOSE(errors[1].symmetry_aware[k] + 1, std::min(d[shifted[src[k]]], e[shifted[src[k]]]) / unit + 1, 1e-9);
+  }
+  // The default distance, Dijkstra with unfolded diagonals, on a flat square
+  // where geodesics are straight: never shorter than Euclidean, never longer
+  // than Dijkstra on the edges, and closer to Euclidean on average.
+  const Mesh square = unit_square(30);
+  const std::size_t corners = square.number_of_vertices();
+  std::vector<std::size_t> everything(corners), zero(corners, 0);
+  std::iota(everything.begin(), everything.end(), std::size_t(0));
+  const auto unfolded = TS::evaluate_maps(square, {everything}, everything, zero, {});
+  const auto edges = TS::evaluate_maps(square, {everything}, everything, zero, {},
+                                       TS::parameters::distance_backend(TS::Dijkstra_distance()));
+  double excess_unfolded = 0, excess_edges = 0;
+  for (std::size_t i = 1; i < corners; ++i) {
+    const Point& q = square.point(Vertex(static_cast<Mesh::size_type>(i)));
+    const double euclid = std::sqrt(q.x() * q.x() + q.y() * q.y()); // the area is 1
+    BOOST_CHECK_GE(unfolded[0].strict[i], euclid * (1 - 1e-12));
+    BOOST_CHECK_LE(unfolded[0].strict[i], edges[0].strict[i] * (1 + 1e-12));
+    excess_unfolded += (unfolded[0].strict[i] / euclid - 1) / double(corners - 1);
+    excess_edges += (edges[0].strict[i] / euclid - 1) / double(corners - 1);
+  }
+  BOOST_TEST_MESSAGE("flat square, mean excess over Euclidean: unfolded " << excess_unfolded << ", edges "
+                                                                          << excess_edges);
+  BOOST_CHECK_LT(excess_unfolded, excess_edges);
+  const auto curve = TS::cumulative_error_curve({0.01, 0.02, 0.2, 0.3}, {0, 0.015, 0.02, 0.25});
+  BOOST_CHECK(curve == std::vector<double>({0, 0.25, 0.5, 0.75}));
+}
+
+BOOST_AUTO_TEST_CASE(pipeline_recovers_the_map_of_a_moved_reindexed_copy)
+{
+  const Mesh m = read(data("elephant.off"));
+  std::vector<std::size_t> truth;
+  const Mesh copy = moved_reindexed_copy(m, truth, 7);
+  TS::Matching_parameters p;
+  p.basis_size = 60;
+  p.fmap_size = 30;
+  p.zoomout_start = 20;
+  p.icp_iterations = 5;
+  const TS::Matching_shape s = TS::prepare_matching_shape(m, p, true);
+  const TS::Matching_shape t = TS::prepare_matching_shape(copy, p, true);
+  BOOST_CHECK_CLOSE(s.original_area, t.original_area, 1e-9);
+  BOOST_CHECK_CLOSE(s.basis.area, 1.0, 1e-9);
+  const TS::Matching_result r = TS::match_shapes(s, t, p);
+  auto exact_fraction = [&](const TS::Point_to_point_map& map) {
+    std::size_t exact = 0;
+    for (std::size_t i = 0; i < map.size(); ++i) exact += map[i] == truth[i];
+    return double(exact) / double(map.size());
+  };
+  BOOST_TEST_MESSAGE("exact: initial " << exact_fraction(r.initial) << ", icp " << exact_fraction(r.icp)
+                                       << ", zoomout " << exact_fraction(r.refined));
+  BOOST_CHECK_GE(exact_fraction(r.refined), 0.99);
+  std::vector<std::size_t> all(m.number_of_vertices());
+  std::iota(all.begin(), all.end(), std::size_t(0));
+  const auto errors = TS::evaluate_maps(copy, {r.refined, truth}, all, truth, {});
+  BOOST_CHECK_EQUAL(*std::max_element(errors[1].strict.begin(), errors[1].strict.end()), 0.);
+  const double mean = std::accumulate(errors[0].strict.begin(), errors[0].strict.end(), 0.) / double(all.size());
+  BOOST_TEST_MESSAGE("mean error of the recovered map: " << mean);
+  BOOST_CHECK_LT(mean, 1e-3);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
