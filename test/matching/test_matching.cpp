@@ -59,8 +59,9 @@ Mesh unit_sphere(int levels)
   return m;
 }
 
-// The unit square [0,1]^2 on an n x n grid of squares, each cut in two.
-Mesh unit_square(int n)
+// The unit square [0,1]^2 on an n x n grid of squares, each cut in two, along
+// alternating diagonals or all along the same one.
+Mesh unit_square(int n, bool alternate = true)
 {
   Mesh m;
   std::vector<Vertex> v;
@@ -70,7 +71,7 @@ Mesh unit_square(int n)
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       // Alternate the diagonals so that the mesh has no preferred direction.
-      if ((i + j) % 2 == 0) {
+      if (!alternate || (i + j) % 2 == 0) {
         m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
         m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
       } else {
@@ -280,19 +281,22 @@ BOOST_AUTO_TEST_CASE(evaluation_agrees_with_direct_distances)
     BOOST_CHECK_CLOSE(errors[1].symmetry_aware[k] + 1, std::min(d[shifted[src[k]]], e[shifted[src[k]]]) / unit + 1, 1e-9);
   }
   // The default distance, Dijkstra with unfolded diagonals, on a flat square
-  // where geodesics are straight: never shorter than Euclidean, never longer
-  // than Dijkstra on the edges, and closer to Euclidean on average.
-  const Mesh square = unit_square(30);
-  const std::size_t corners = square.number_of_vertices();
-  std::vector<std::size_t> everything(corners), zero(corners, 0);
+  // where geodesics are straight, from its centre: never shorter than
+  // Euclidean, never longer than Dijkstra on the edges, and much closer on
+  // average (all the diagonals go one way: the edges alone miss the other
+  // direction, the unfolding adds it).
+  const Mesh square = unit_square(30, false);
+  const std::size_t corners = square.number_of_vertices(), centre = 15 * 31 + 15;
+  std::vector<std::size_t> everything(corners), from_centre(corners, centre);
   std::iota(everything.begin(), everything.end(), std::size_t(0));
-  const auto unfolded = TS::evaluate_maps(square, {everything}, everything, zero, {});
-  const auto edges = TS::evaluate_maps(square, {everything}, everything, zero, {},
+  const auto unfolded = TS::evaluate_maps(square, {everything}, everything, from_centre, {});
+  const auto edges = TS::evaluate_maps(square, {everything}, everything, from_centre, {},
                                        TS::parameters::distance_backend(TS::Dijkstra_distance()));
   double excess_unfolded = 0, excess_edges = 0;
-  for (std::size_t i = 1; i < corners; ++i) {
+  for (std::size_t i = 0; i < corners; ++i) {
+    if (i == centre) continue;
     const Point& q = square.point(Vertex(static_cast<Mesh::size_type>(i)));
-    const double euclid = std::sqrt(q.x() * q.x() + q.y() * q.y()); // the area is 1
+    const double euclid = std::sqrt((q.x() - 0.5) * (q.x() - 0.5) + (q.y() - 0.5) * (q.y() - 0.5)); // area 1
     BOOST_CHECK_GE(unfolded[0].strict[i], euclid * (1 - 1e-12));
     BOOST_CHECK_LE(unfolded[0].strict[i], edges[0].strict[i] * (1 + 1e-12));
     excess_unfolded += (unfolded[0].strict[i] / euclid - 1) / double(corners - 1);
@@ -300,7 +304,7 @@ BOOST_AUTO_TEST_CASE(evaluation_agrees_with_direct_distances)
   }
   BOOST_TEST_MESSAGE("flat square, mean excess over Euclidean: unfolded " << excess_unfolded << ", edges "
                                                                           << excess_edges);
-  BOOST_CHECK_LT(excess_unfolded, excess_edges);
+  BOOST_CHECK_LT(excess_unfolded, 0.5 * excess_edges);
   const auto curve = TS::cumulative_error_curve({0.01, 0.02, 0.2, 0.3}, {0, 0.015, 0.02, 0.25});
   BOOST_CHECK(curve == std::vector<double>({0, 0.25, 0.5, 0.75}));
 }
