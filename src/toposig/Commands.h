@@ -21,6 +21,8 @@ int run_features(const std::vector<std::string>& args);
 int run_train(const std::vector<std::string>& args);
 int run_label(const std::vector<std::string>& args);
 int run_evaluate(const std::vector<std::string>& args);
+int run_match(const std::vector<std::string>& args);
+int run_evaluate_map(const std::vector<std::string>& args);
 
 } // namespace toposig
 

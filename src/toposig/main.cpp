@@ -34,6 +34,9 @@ const char* general_help =
     "  train        trains a face labeler from meshes and their per-face labels\n"
     "  label        labels the faces of a mesh with a trained model (CRF-smoothed)\n"
     "  evaluate     accuracy and Rand index error of a face labeling\n"
+    "  match        a point-to-point map between two meshes (functional maps with\n"
+    "               the signature, HKS and WKS as probe functions, ZoomOut)\n"
+    "  evaluate-map geodesic errors of a map against a ground truth (TOSCA .vts)\n"
     "\n"
     "With no mesh argument, a command runs on the mesh carried with the package.\n";
 
@@ -60,6 +63,8 @@ int main(int argc, char** argv)
       {"train", toposig::run_train},
       {"label", toposig::run_label},
       {"evaluate", toposig::run_evaluate},
+      {"match", toposig::run_match},
+      {"evaluate-map", toposig::run_evaluate_map},
   };
   auto command = commands.find(args[0]);
   if (command == commands.end()) {
