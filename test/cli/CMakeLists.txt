@@ -191,21 +191,21 @@ cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.
          ${CMAKE_CURRENT_BINARY_DIR}/labeling)
 set_tests_properties(cli_labeling_end_to_end PROPERTIES TIMEOUT 300)
 cli_test(evaluate_itself success "^faces 4\\nsegments 2\\naccuracy 1\\nrand_index_error 0\\n$"
-         ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.lab --truth ${LABELING}/tetrahedron.lab)
+         ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --truth ${LABELING}/tetrahedron.labels)
 cli_test(evaluate_seg success "rand_index_error 0\\nsegmentations 2\\n$"
-         ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.lab --seg ${LABELING}/tetrahedron.lab ${LABELING}/tetrahedron.lab)
+         ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --seg ${LABELING}/tetrahedron.labels ${LABELING}/tetrahedron.labels)
 cli_test(feature_names success "^sdf\\nsdf_normalized\\nk1@0.010\\n(.*\\n)*sig_ecc\\nsig_0\\n(.*\\n)*sig_9\\n$" ${TOOL} features --names)
-cli_test(evaluate_nothing_to_compare failure "give --truth LABELS or --seg" ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.lab)
-cli_test(labels_too_few failure "too_few.lab: 2 labels for a mesh of 4 faces"
-         ${TOOL} evaluate ${TETRA} ${LABELING}/too_few.lab --truth ${LABELING}/tetrahedron.lab)
-cli_test(labels_not_a_number failure "not_a_number.lab: line 3: \"x\" is not a label"
-         ${TOOL} evaluate ${TETRA} ${LABELING}/not_a_number.lab --truth ${LABELING}/tetrahedron.lab)
+cli_test(evaluate_nothing_to_compare failure "give --truth LABELS or --seg" ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(labels_too_few failure "too_few.labels: 2 labels for a mesh of 4 faces"
+         ${TOOL} evaluate ${TETRA} ${LABELING}/too_few.labels --truth ${LABELING}/tetrahedron.labels)
+cli_test(labels_not_a_number failure "not_a_number.labels: line 3: \"x\" is not a label"
+         ${TOOL} evaluate ${TETRA} ${LABELING}/not_a_number.labels --truth ${LABELING}/tetrahedron.labels)
 cli_test(labels_negative failure "line 2: \"-1\" is not a label"
-         ${TOOL} train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TETRA} ${LABELING}/negative.lab)
+         ${TOOL} train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TETRA} ${LABELING}/negative.labels)
 cli_test(train_odd_arguments failure "give pairs of MESH LABELS" ${TOOL} train --output x.model ${TETRA})
-cli_test(train_no_output failure "--output MODEL is required" ${TOOL} train ${TETRA} ${LABELING}/tetrahedron.lab)
+cli_test(train_no_output failure "--output MODEL is required" ${TOOL} train ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_bad_classifier failure "--classifier must be xgboost or knn"
-         ${TOOL} train --output x.model --classifier svm ${TETRA} ${LABELING}/tetrahedron.lab)
+         ${TOOL} train --output x.model --classifier svm ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_quads failure "the face features need a triangle mesh"
          bash -c "yes 0 | head -n 25 > ${CMAKE_CURRENT_BINARY_DIR}/quads.lab && $<TARGET_FILE:toposig> train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TOPOSIG_TEST_DATA}/torus_quad.off ${CMAKE_CURRENT_BINARY_DIR}/quads.lab")
 cli_test(label_not_a_model failure "not a toposig labeling model"
