@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <fstream>
@@ -55,6 +56,17 @@ std::string Command_line::value(const std::string& name, const std::string& fall
 {
   auto it = m_values.find(name);
   return it == m_values.end() ? fallback : it->second;
+}
+
+double Command_line::non_negative_number(const std::string& name, double fallback) const
+{
+  if (!has(name)) return fallback;
+  const std::string text = value(name, "");
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(x) || x < 0)
+    throw Usage_error(name + " must be a non-negative number, not \"" + text + "\"");
+  return x;
 }
 
 bool print_help_if_asked(const Command_line& cl, const char* help)

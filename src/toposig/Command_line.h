@@ -37,6 +37,8 @@ public:
   std::string value(const std::string& name, const std::string& fallback) const;
   /// A whole number in [low, high], or `fallback` when absent.
   long long integer(const std::string& name, long long fallback, long long low, long long high) const;
+  /// A finite number >= 0, or `fallback` when absent.
+  double non_negative_number(const std::string& name, double fallback) const;
   const std::vector<std::string>& positional() const { return m_positional; }
 };
 

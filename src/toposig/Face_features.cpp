@@ -5,6 +5,7 @@
 
 #include "Array_writers.h"
 #include "Command_line.h"
+#include "Progress.h"
 #include "Output_file.h"
 
 #include <CGAL/Topological_signatures_3.h>
@@ -85,11 +86,6 @@ bool read_cached(const std::string& path, std::size_t rows, std::size_t columns,
   } catch (const Usage_error&) {
     return false;
   }
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 } // namespace

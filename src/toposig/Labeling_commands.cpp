@@ -6,6 +6,7 @@
 
 #include "Array_writers.h"
 #include "Command_line.h"
+#include "Progress.h"
 #include "Commands.h"
 #include "Face_features.h"
 #include "Labeling_model.h"
@@ -110,11 +111,6 @@ const char* evaluate_help =
     "\n"
     "  --truth LABELS  the true labels\n"
     "  --seg SEG ...   segmentations (every file after --seg)\n";
-
-double seconds_since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // A deterministic generator (the same draws on every platform, unlike the
 // standard distributions): splitmix64.

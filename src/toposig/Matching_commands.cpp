@@ -5,6 +5,7 @@
 // `toposig evaluate-map` (geodesic errors against a ground truth).
 
 #include "Command_line.h"
+#include "Progress.h"
 #include "Commands.h"
 #include "Mesh_io.h"
 #include "Output_file.h"
@@ -92,11 +93,6 @@ const char* evaluate_help =
     "                    true image on 5,000 vertices) or heat (heat method)\n"
     "  --curve FILE.csv  the cumulative curves, r from 0 to 0.25 by 0.0025: columns\n"
     "                    r, then strict and symmetry-aware fractions of each map\n";
-
-double seconds_since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string file_contents(const std::string& path)
 {
@@ -222,17 +218,6 @@ void write_map(const std::string& path, const TS::Point_to_point_map& map)
   file.commit();
 }
 
-double positive_number(const Command_line& cl, const std::string& name, double fallback)
-{
-  if (!cl.has(name)) return fallback;
-  const std::string text = cl.value(name, "");
-  char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(x) || x < 0)
-    throw Usage_error(name + " must be a non-negative number, not \"" + text + "\"");
-  return x;
-}
-
 // One 1-based vertex id per line (TOSCA's .vts), as 0-based indices < `limit`.
 std::vector<std::size_t> read_vts(const std::string& path, std::size_t limit)
 {
@@ -305,9 +290,9 @@ int run_match(const std::vector<std::string>& args)
   p.use_signature = !cl.has("--without-signature");
   p.basis_size = static_cast<int>(cl.integer("--basis-size", p.basis_size, 3, 1000));
   p.fmap_size = static_cast<int>(cl.integer("--fmap-size", p.fmap_size, 2, p.basis_size));
-  p.commutativity_weight = positive_number(cl, "--alpha", p.commutativity_weight);
-  p.signature_weight = positive_number(cl, "--signature-weight", p.signature_weight);
-  p.descriptor_commutativity_weight = positive_number(cl, "--beta", p.descriptor_commutativity_weight);
+  p.commutativity_weight = cl.non_negative_number("--alpha", p.commutativity_weight);
+  p.signature_weight = cl.non_negative_number("--signature-weight", p.signature_weight);
+  p.descriptor_commutativity_weight = cl.non_negative_number("--beta", p.descriptor_commutativity_weight);
   p.signature_dimension = static_cast<int>(cl.integer("--signature-dim", p.signature_dimension, 1, 1000));
   p.icp_iterations = static_cast<int>(cl.integer("--icp", 0, 0, 1000));
   p.zoomout = !cl.has("--no-zoomout");

@@ -9,6 +9,11 @@
 
 namespace toposig {
 
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 namespace {
 
 std::string duration(double seconds)

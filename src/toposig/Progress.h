@@ -10,6 +10,9 @@
 
 namespace toposig {
 
+/// Seconds elapsed since `start`, for the timings the commands report.
+double seconds_since(std::chrono::steady_clock::time_point start);
+
 /// Progress of a computation over base vertices, on standard error (never on
 /// standard output, which may carry the results).  On a terminal: one bar
 /// rewritten with '\r'; otherwise a plain line every 10 % or 5 s.

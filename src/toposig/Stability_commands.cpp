@@ -137,14 +137,7 @@ int run_stability(const std::vector<std::string>& args)
   const std::size_t n = mesh.number_of_vertices();
   require_vertices_and_edges(mesh, path);
 
-  double noise = 0.05;
-  if (cl.has("--noise")) {
-    char* end = nullptr;
-    const std::string text = cl.value("--noise", "");
-    noise = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || !(noise >= 0) || !std::isfinite(noise))
-      throw Usage_error("--noise must be a non-negative number, not \"" + text + "\"");
-  }
+  const double noise = cl.non_negative_number("--noise", 0.05);
   const unsigned long long seed = static_cast<unsigned long long>(cl.integer("--seed", 1, 0, (1LL << 62)));
   const std::size_t dim = static_cast<std::size_t>(cl.integer("--dim", 10, 1, 100000));
   const bool use_log = !cl.has("--no-log");
