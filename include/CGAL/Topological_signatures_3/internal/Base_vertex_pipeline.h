@@ -124,7 +124,7 @@ public:
   /// Distances from the base vertex, by vertex index; `+infinity` where unreachable.
   const std::vector<double>& distances(std::size_t source)
   {
-    m_solver(source, m_distances, &m_order);
+    m_solver(source, m_distances); // the settle order is only needed by diagram()
     return m_distances;
   }
 
