@@ -16,7 +16,8 @@ The data are unpacked into the build folder (never into the sources):
   examples/benchmark/psb_table1.py --toposig build/src/toposig --work build/psb_bench
 Options: --categories A,B (a subset), --jobs N (categories run in parallel),
 --threads N (per toposig), --smoothness-grid L1,L2,... (passed to train),
---runs NAME (the subfolder of the results), --vertex-signatures DIR (NPY files DIR/<Cat>/<id>.npy
+--runs NAME (the subfolder of the results), --reuse (categories already run taken from their
+result.txt) and --rerun knn (with --reuse: only these pipelines run again), --vertex-signatures DIR (NPY files DIR/<Cat>/<id>.npy
 from `toposig signatures MESH --dim 21 --ecc --no-log`, imported instead of
 recomputed), --markdown FILE (the table as markdown).
 """
@@ -59,15 +60,17 @@ def category_run(args, category, ids):
     psb = os.path.join(args.work, "psb", category)
     out_dir = os.path.join(args.work, args.runs, category)
     done = os.path.join(out_dir, "result.txt")
+    results = {}
     if args.reuse and os.path.exists(done):
         with open(done) as f:
-            return category, eval(f.read())
+            results = eval(f.read())
+        if not args.rerun:
+            return category, results
     os.makedirs(out_dir, exist_ok=True)
     cache = os.path.join(args.work, "cache")
     train, test = ids[:5], ids[5:]
     common = ["--cache", cache, "--threads", str(args.threads), "--quiet"]
-    results = {}
-    with open(os.path.join(out_dir, "log.txt"), "w") as log:
+    with open(os.path.join(out_dir, "log.txt"), "a" if results else "w") as log:
         # Features first (cached): the times below are then those of the classifier.
         t0 = time.time()
         for i in ids:
@@ -80,6 +83,8 @@ def category_run(args, category, ids):
             run(cmd, log)
         feature_time = time.time() - t0
         for name, options in PIPELINES:
+            if results and name not in args.rerun.split(","):
+                continue
             model = os.path.join(out_dir, name + ".model")
             t0 = time.time()
             pairs = []
@@ -101,7 +106,7 @@ def category_run(args, category, ids):
                 acc.append(a)
                 rie.append(r)
             results[name] = (100 * sum(acc) / len(acc), 100 * sum(rie) / len(rie), train_time, time.time() - t0)
-        results["feature_time"] = feature_time
+        results.setdefault("feature_time", feature_time)
         with open(os.path.join(out_dir, "result.txt"), "w") as f:
             f.write(repr(results) + "\n")
     return category, results
@@ -122,6 +127,8 @@ def main():
     parser.add_argument("--smoothness-grid", default="", help="CRF weights tried by train (default: its own)")
     parser.add_argument("--runs", default="runs", help="subfolder of --work for the models, labels and results")
     parser.add_argument("--reuse", action="store_true", help="take the categories already run from their result.txt")
+    parser.add_argument("--rerun", default="", help="with --reuse: these pipelines (classical,signature,knn) "
+                        "run again, the others taken from result.txt")
     args = parser.parse_args()
     args.toposig = os.path.abspath(args.toposig)
     os.makedirs(args.work, exist_ok=True)

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 namespace toposig {
 
@@ -148,26 +149,54 @@ std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t l
   return result;
 }
 
-std::vector<std::size_t> read_index_file(const std::string& path, std::size_t limit)
+void for_each_line_word(const std::string& path, const std::string& kind,
+                        const std::function<void(const std::string& word, const std::string& where)>& use)
 {
   std::ifstream in(path);
-  if (!in) throw Usage_error("cannot open vertex file " + path + ": no such file or no permission");
-  std::vector<std::size_t> result;
+  if (!in) throw Usage_error("cannot open " + kind + " file " + path + ": no such file or no permission");
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
     const std::size_t hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos) continue;
-    const std::size_t last = line.find_last_not_of(" \t\r");
-    // One line is a one-item index list: same checks and messages as --vertices.
+    std::istringstream words(line);
+    std::string word, more;
+    if (!(words >> word)) continue;
     const std::string where = path + " line " + std::to_string(number);
-    const std::string item = line.substr(first, last - first + 1);
-    if (item.find_first_of(",- \t") != std::string::npos)
+    if (words >> more) throw Usage_error(where + ": \"" + word + ' ' + more + "\": one value per line expected");
+    use(word, where);
+  }
+  if (in.bad()) throw Usage_error("cannot read " + kind + " file " + path + ": read error");
+}
+
+std::vector<long long> read_numbers_per_line(const std::string& path, const std::string& kind, const std::string& what,
+                                             long long low, long long high)
+{
+  std::vector<long long> values;
+  for_each_line_word(path, kind, [&](const std::string& word, const std::string& where) {
+    std::size_t used = 0;
+    long long value = 0;
+    try {
+      value = std::stoll(word, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != word.size() || value < low || value > high)
+      throw Usage_error(where + ": \"" + word + "\" is not a " + what + " (a whole number from " + std::to_string(low) +
+                        " to " + std::to_string(high) + ")");
+    values.push_back(value);
+  });
+  return values;
+}
+
+std::vector<std::size_t> read_index_file(const std::string& path, std::size_t limit)
+{
+  std::vector<std::size_t> result;
+  for_each_line_word(path, "vertex", [&](const std::string& item, const std::string& where) {
+    // One line is a one-item index list: same checks and messages as --vertices.
+    if (item.find_first_of(",-") != std::string::npos)
       throw Usage_error(where + ": \"" + item + "\" is not one vertex index");
     for (std::size_t i : parse_index_list(item, limit, where)) result.push_back(i);
-  }
-  if (in.bad()) throw Usage_error("cannot read vertex file " + path + ": read error");
+  });
   if (result.empty()) throw Usage_error("vertex file " + path + " lists no vertex");
   return result;
 }

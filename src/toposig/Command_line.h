@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,18 @@ std::string distance_option(const Command_line& cl, const std::vector<std::strin
 
 /// Parses "3,7,10-12" into indices; each must be < `limit`.
 std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t limit, const std::string& what);
+
+/// Calls `use(word, where)` with the one word of each line of a text file that
+/// has one (`#` starts a comment, blank lines are skipped); `where` is
+/// "PATH line N", for messages.  A line of two words, a file that cannot be
+/// opened ("cannot open KIND file PATH") or read: a Usage_error.
+void for_each_line_word(const std::string& path, const std::string& kind,
+                        const std::function<void(const std::string& word, const std::string& where)>& use);
+
+/// The whole numbers of a file of one per line (as `for_each_line_word()`), each
+/// in `[low, high]`; a message names a value `what` ("label", "vertex id") otherwise.
+std::vector<long long> read_numbers_per_line(const std::string& path, const std::string& kind, const std::string& what,
+                                             long long low, long long high);
 
 /// Reads vertex indices from a file, one per line (`#` starts a comment, blank
 /// lines are ignored); each must be < `limit`.

@@ -57,7 +57,7 @@ const char* features_help =
     "  --quiet         no timing lines on standard error\n";
 
 const char* train_help =
-    "usage: toposig train --output MODEL [--without-signature] [--classifier xgboost|knn]\n"
+    "usage: toposig train --output MODEL [--without-signature] [--classifier xgboost|knn [--knn-metric M]]\n"
     "                     [--signature-dim D] [--cache DIR] [--samples-per-shape N] [--rounds R]\n"
     "                     [--smoothness L | --smoothness-grid L1,L2,...] [--threads N] [--quiet]\n"
     "                     MESH LABELS [MESH LABELS ...]\n"
@@ -75,6 +75,8 @@ const char* train_help =
     "  --output MODEL  the model file (records labels, features and options)\n"
     "  --without-signature  classical features only\n"
     "  --classifier C  xgboost (default) or knn\n"
+    "  --knn-metric M  knn only: chebyshev (default: the infinity norm, as in the\n"
+    "                  paper) or euclidean\n"
     "  --signature-dim D  signature pair terms (default 10, at most 20)\n"
     "  --cache DIR     folder of cached features (see toposig features)\n"
     "  --samples-per-shape N  training faces drawn per mesh, at random with a fixed\n"
@@ -271,8 +273,8 @@ int run_features(const std::vector<std::string>& args)
 int run_train(const std::vector<std::string>& args)
 {
   const Command_line cl(args,
-                        {"--output", "-o", "--classifier", "--signature-dim", "--cache", "--samples-per-shape", "--rounds",
-                         "--smoothness", "--smoothness-grid", "--threads"},
+                        {"--output", "-o", "--classifier", "--knn-metric", "--signature-dim", "--cache",
+                         "--samples-per-shape", "--rounds", "--smoothness", "--smoothness-grid", "--threads"},
                         {"--without-signature", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, train_help)) return 0;
   const std::string output = cl.value("--output", cl.value("-o", ""));
@@ -288,6 +290,11 @@ int run_train(const std::vector<std::string>& args)
     if (cl.has("--without-signature")) throw Usage_error("the knn classifier works on the signature: no --without-signature");
     model.features.with_classical = false;
     if (cl.has("--smoothness") || cl.has("--smoothness-grid")) throw Usage_error("the knn classifier has no CRF smoothness");
+    model.knn_metric = cl.value("--knn-metric", "chebyshev");
+    if (model.knn_metric != "chebyshev" && model.knn_metric != "euclidean")
+      throw Usage_error("--knn-metric must be chebyshev or euclidean, not \"" + model.knn_metric + "\"");
+  } else if (cl.has("--knn-metric")) {
+    throw Usage_error("--knn-metric is for --classifier knn");
   }
   if (cl.has("--smoothness") && cl.has("--smoothness-grid")) throw Usage_error("--smoothness and --smoothness-grid exclude each other");
   model.feature_names = face_feature_names(model.features);
@@ -400,7 +407,8 @@ int run_label(const std::vector<std::string>& args)
     unpack_knn_payload(model.payload, features.columns, rows, training_labels);
     for (std::size_t l : training_labels)
       if (l >= model.label_count) throw Usage_error(cl.positional()[0] + ": a kNN training label exceeds the label count");
-    const TS::Knn_index index(std::move(rows), features.columns);
+    const TS::Knn_index index(std::move(rows), features.columns,
+                              model.knn_metric == "chebyshev" ? TS::Knn_metric::chebyshev : TS::Knn_metric::euclidean);
     labels = TS::knn_labels(index, training_labels, features.values, features.columns, model.neighbours);
   } else {
     const std::vector<double> p =

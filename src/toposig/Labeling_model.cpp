@@ -15,7 +15,9 @@ namespace toposig {
 
 namespace {
 
-const char* const magic = "toposig-labeling-model 1";
+// Version 2 adds the kNN metric; version 1 files (Euclidean kNN) are still read.
+const char* const magic = "toposig-labeling-model 2";
+const char* const magic_version_1 = "toposig-labeling-model 1";
 
 void put_u64(std::string& out, std::uint64_t x)
 {
@@ -54,6 +56,7 @@ void write_model(const std::string& path, const Labeling_model& m)
   s.precision(17);
   s << "smoothness " << m.smoothness << '\n'
     << "neighbours " << m.neighbours << '\n'
+    << "knn_metric " << m.knn_metric << '\n'
     << "payload " << m.payload.size() << '\n';
   s.write(m.payload.data(), static_cast<std::streamsize>(m.payload.size()));
   if (!s) throw std::runtime_error("cannot write the model file " + path);
@@ -65,8 +68,9 @@ Labeling_model read_model(const std::string& path)
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Usage_error("cannot open model file " + path);
   std::string line;
-  if (!std::getline(in, line) || line != magic)
+  if (!std::getline(in, line) || (line != magic && line != magic_version_1))
     throw Usage_error(path + ": not a toposig labeling model (written by toposig train)");
+  const bool version_1 = line == magic_version_1;
   Labeling_model m;
   auto field = [&](const std::string& name) {
     if (!std::getline(in, line) || line.compare(0, name.size() + 1, name + " ") != 0)
@@ -104,6 +108,11 @@ Labeling_model read_model(const std::string& path)
     if (!(is >> m.smoothness) || !(m.smoothness >= 0)) throw Usage_error(path + ": malformed model file (smoothness)");
   }
   m.neighbours = static_cast<std::size_t>(number("neighbours", 1, 1 << 20));
+  if (!version_1) {
+    m.knn_metric = field("knn_metric");
+    if (m.knn_metric != "chebyshev" && m.knn_metric != "euclidean")
+      throw Usage_error(path + ": unknown kNN metric \"" + m.knn_metric + "\" in the model");
+  }
   const std::size_t size = static_cast<std::size_t>(number("payload", 0, 1ll << 40));
   m.payload.resize(size);
   if (!in.read(&m.payload[0], static_cast<std::streamsize>(size)) || in.peek() != std::char_traits<char>::eof())
@@ -145,33 +154,11 @@ void unpack_knn_payload(const std::string& payload, std::size_t columns, std::ve
 
 std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t expected)
 {
-  std::ifstream in(path);
-  if (!in) throw Usage_error("cannot open label file " + path);
-  std::vector<std::size_t> labels;
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    std::istringstream is(line);
-    std::string word, rest;
-    if (!(is >> word)) continue;
-    if (is >> rest) throw Usage_error(path + ": line " + std::to_string(number) + ": one label per line expected");
-    std::size_t used = 0;
-    long long value = -1;
-    try {
-      value = std::stoll(word, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != word.size() || value < 0 || value > (1 << 20))
-      throw Usage_error(path + ": line " + std::to_string(number) + ": \"" + word +
-                        "\" is not a label (a whole number from 0)");
-    labels.push_back(static_cast<std::size_t>(value));
-  }
-  if (labels.size() != expected)
-    throw Usage_error(path + ": " + std::to_string(labels.size()) + " labels for a mesh of " + std::to_string(expected) +
+  const std::vector<long long> values = read_numbers_per_line(path, "label", "label", 0, 1 << 20);
+  if (values.size() != expected)
+    throw Usage_error(path + ": " + std::to_string(values.size()) + " labels for a mesh of " + std::to_string(expected) +
                       " faces (one label per face, in the file's face order)");
-  return labels;
+  return std::vector<std::size_t>(values.begin(), values.end());
 }
 
 void write_face_labels(const std::string& path, const std::vector<std::size_t>& labels)

@@ -25,6 +25,7 @@ struct Labeling_model
   std::vector<std::string> feature_names;
   double smoothness = 0;               // CRF weight (xgboost only)
   std::size_t neighbours = 100;        // knn only
+  std::string knn_metric = "euclidean"; // knn only: "chebyshev" or "euclidean" (the only one of version 1 files)
   std::string payload;                 // XGBoost model bytes, or the kNN training set
 };
 

@@ -221,48 +221,24 @@ void write_map(const std::string& path, const TS::Point_to_point_map& map)
 // One 1-based vertex id per line (TOSCA's .vts), as 0-based indices < `limit`.
 std::vector<std::size_t> read_vts(const std::string& path, std::size_t limit)
 {
-  std::ifstream in(path);
-  if (!in) throw Usage_error("cannot open ground-truth file " + path);
-  std::vector<std::size_t> ids;
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    std::istringstream s(line);
-    long long id;
-    std::string rest;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    if (!(s >> id) || (s >> rest))
-      throw Usage_error(path + " line " + std::to_string(number) + ": not a vertex id");
-    if (id < 1 || static_cast<unsigned long long>(id) > limit)
-      throw Usage_error(path + " line " + std::to_string(number) + ": vertex id " + std::to_string(id) +
-                        " is out of range (1-based, " + std::to_string(limit) + " vertices)");
-    ids.push_back(static_cast<std::size_t>(id - 1));
-  }
+  const std::vector<long long> ids =
+      read_numbers_per_line(path, "ground-truth", "vertex id", 1, static_cast<long long>(limit));
   if (ids.empty()) throw Usage_error("the ground-truth file " + path + " has no vertex id");
-  return ids;
+  std::vector<std::size_t> result;
+  for (long long id : ids) result.push_back(static_cast<std::size_t>(id - 1));
+  return result;
 }
 
 // One 0-based target index per line, one line per source vertex.
 TS::Point_to_point_map read_map(const std::string& path, std::size_t source_vertices, std::size_t target_vertices)
 {
-  std::ifstream in(path);
-  if (!in) throw Usage_error("cannot open map file " + path);
-  TS::Point_to_point_map map;
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    std::istringstream s(line);
-    long long t;
-    std::string rest;
-    if (!(s >> t) || (s >> rest))
-      throw Usage_error(path + " line " + std::to_string(number) + ": not a vertex index");
-    if (t < 0 || static_cast<unsigned long long>(t) >= target_vertices)
-      throw Usage_error(path + " line " + std::to_string(number) + ": target vertex " + std::to_string(t) +
-                        " is out of range (" + std::to_string(target_vertices) + " vertices)");
-    map.push_back(static_cast<std::size_t>(t));
-  }
+  if (target_vertices == 0) throw Usage_error("the target mesh has no vertex");
+  const std::vector<long long> map =
+      read_numbers_per_line(path, "map", "target vertex index", 0, static_cast<long long>(target_vertices) - 1);
   if (map.size() != source_vertices)
     throw Usage_error(path + " has " + std::to_string(map.size()) + " lines for the " +
                       std::to_string(source_vertices) + " source vertices");
-  return map;
+  return TS::Point_to_point_map(map.begin(), map.end());
 }
 
 double mean(const std::vector<double>& v)

@@ -198,7 +198,7 @@ cli_test(feature_names success "^sdf\\nsdf_normalized\\nk1@0.010\\n(.*\\n)*sig_e
 cli_test(evaluate_nothing_to_compare failure "give --truth LABELS or --seg" ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(labels_too_few failure "too_few.labels: 2 labels for a mesh of 4 faces"
          ${TOOL} evaluate ${TETRA} ${LABELING}/too_few.labels --truth ${LABELING}/tetrahedron.labels)
-cli_test(labels_not_a_number failure "not_a_number.labels: line 3: \"x\" is not a label"
+cli_test(labels_not_a_number failure "not_a_number.labels line 3: \"x\" is not a label \\(a whole number from 0 to"
          ${TOOL} evaluate ${TETRA} ${LABELING}/not_a_number.labels --truth ${LABELING}/tetrahedron.labels)
 cli_test(labels_negative failure "line 2: \"-1\" is not a label"
          ${TOOL} train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TETRA} ${LABELING}/negative.labels)
@@ -206,6 +206,10 @@ cli_test(train_odd_arguments failure "give pairs of MESH LABELS" ${TOOL} train -
 cli_test(train_no_output failure "--output MODEL is required" ${TOOL} train ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_bad_classifier failure "--classifier must be xgboost or knn"
          ${TOOL} train --output x.model --classifier svm ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_bad_knn_metric failure "--knn-metric must be chebyshev or euclidean, not \"manhattan\""
+         ${TOOL} train --output x.model --classifier knn --knn-metric manhattan ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_knn_metric_without_knn failure "--knn-metric is for --classifier knn"
+         ${TOOL} train --output x.model --knn-metric euclidean ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_quads failure "the face features need a triangle mesh"
          bash -c "yes 0 | head -n 25 > ${CMAKE_CURRENT_BINARY_DIR}/quads.lab && $<TARGET_FILE:toposig> train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TOPOSIG_TEST_DATA}/torus_quad.off ${CMAKE_CURRENT_BINARY_DIR}/quads.lab")
 cli_test(label_not_a_model failure "not a toposig labeling model"
@@ -237,10 +241,10 @@ cli_test(match_bad_alpha failure "--alpha must be a non-negative number" ${TOOL}
 cli_test(match_bad_mesh failure "cannot read .*nan_coordinate" ${TOOL} match ${BAD}/nan_coordinate.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
 cli_test(evaluate_no_truth failure "--truth SRC.vts TGT.vts is needed" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 cli_test(evaluate_truth_one_file failure "--truth needs two files" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off x.txt --truth a.vts)
-cli_test(evaluate_bad_map failure "line 1: not a vertex index" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh --truth a.vts b.vts)
+cli_test(evaluate_bad_map failure "expect.sh line [0-9]+: \".*\": one value per line expected" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh --truth a.vts b.vts)
 cli_test(evaluate_short_map failure "has 5 lines for the 2080 source vertices"
          bash -c "printf '0\\n1\\n2\\n3\\n4\\n' > ${CMAKE_CURRENT_BINARY_DIR}/short.map && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_BINARY_DIR}/short.map --truth a.vts b.vts")
-cli_test(evaluate_vts_out_of_range failure "line 2: vertex id 9999 is out of range \\(1-based, 2080 vertices\\)"
+cli_test(evaluate_vts_out_of_range failure "bad.vts line 2: \"9999\" is not a vertex id \\(a whole number from 1 to 2080\\)"
          bash -c "seq 0 2079 > ${CMAKE_CURRENT_BINARY_DIR}/id.map && printf '1\\n9999\\n' > ${CMAKE_CURRENT_BINARY_DIR}/bad.vts && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_BINARY_DIR}/id.map --truth ${CMAKE_CURRENT_BINARY_DIR}/bad.vts ${CMAKE_CURRENT_BINARY_DIR}/bad.vts")
 cli_test(evaluate_vts_counts_differ failure "different numbers of points \\(2, 3\\)"
          bash -c "seq 0 2079 > ${CMAKE_CURRENT_BINARY_DIR}/id2.map && printf '1\\n2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/two.vts && printf '1\\n2\\n3\\n' > ${CMAKE_CURRENT_BINARY_DIR}/three.vts && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_BINARY_DIR}/id2.map --truth ${CMAKE_CURRENT_BINARY_DIR}/two.vts ${CMAKE_CURRENT_BINARY_DIR}/three.vts")

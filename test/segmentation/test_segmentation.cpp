@@ -132,20 +132,24 @@ BOOST_AUTO_TEST_SUITE(nearest_neighbours)
 BOOST_AUTO_TEST_CASE(kd_tree_matches_brute_force)
 {
   std::mt19937 rng(3);
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 80; ++trial) {
+    const bool chebyshev = trial >= 40;
     const std::size_t d = 1 + rng() % 10, n = 1 + rng() % 500, k = 1 + rng() % 120;
     std::vector<double> points(n * d);
     // Coarse coordinates on half the trials: many exact ties.
     for (double& x : points) x = (trial % 2) ? double(rng() % 4) : std::uniform_real_distribution<double>(0, 1)(rng);
-    const TS::Knn_index index(points, d);
+    const TS::Knn_index index(points, d, chebyshev ? TS::Knn_metric::chebyshev : TS::Knn_metric::euclidean);
     for (int q = 0; q < 20; ++q) {
       std::vector<double> query(d);
       for (double& x : query) x = (trial % 2) ? double(rng() % 4) : std::uniform_real_distribution<double>(0, 1)(rng);
       std::vector<std::pair<double, std::size_t> > all;
       for (std::size_t p = 0; p < n; ++p) {
-        double d2 = 0;
-        for (std::size_t a = 0; a < d; ++a) d2 += (points[p * d + a] - query[a]) * (points[p * d + a] - query[a]);
-        all.emplace_back(d2, p);
+        double dist = 0;
+        for (std::size_t a = 0; a < d; ++a) {
+          const double t = std::abs(points[p * d + a] - query[a]);
+          dist = chebyshev ? (std::max)(dist, t) : dist + t * t;
+        }
+        all.emplace_back(dist, p);
       }
       std::sort(all.begin(), all.end());
       std::vector<std::size_t> expected;
@@ -168,6 +172,15 @@ BOOST_AUTO_TEST_CASE(majority_label)
   const std::vector<std::size_t> result = TS::knn_labels(index, labels, std::vector<double>{0., 8.4, 11., 19.}, 1, 5);
   BOOST_CHECK(result == (std::vector<std::size_t>{0, 0, 1, 1}));
   // 8.4: neighbours 8, 9, 7, 10, 6: three of label 0.
+}
+
+BOOST_AUTO_TEST_CASE(chebyshev_and_euclidean_neighbours_differ)
+{
+  // From the origin: (0.9, 0.9) is nearer than (1.2, 0) in the infinity norm, farther in the Euclidean one.
+  const std::vector<double> points{0.9, 0.9, 1.2, 0.};
+  const double origin[2] = {0., 0.};
+  BOOST_CHECK(TS::Knn_index(points, 2, TS::Knn_metric::chebyshev).nearest(origin, 1) == std::vector<std::size_t>{0});
+  BOOST_CHECK(TS::Knn_index(points, 2, TS::Knn_metric::euclidean).nearest(origin, 1) == std::vector<std::size_t>{1});
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -21,13 +21,24 @@ namespace CGAL {
 namespace Topological_signatures_3 {
 
 /// \ingroup PkgTopologicalSignatures3Segmentation
-/// An exact k-nearest-neighbour search in the Euclidean metric of `R^d` over a
-/// fixed point set (row-major, `d` values per point): a kd-tree split at the
-/// median of the widest coordinate, searched branch and bound.
+/// The metric of a `Knn_index`.
+enum class Knn_metric
+{
+  euclidean, ///< `sqrt(sum_i (x_i - y_i)^2)`
+  chebyshev  ///< `max_i |x_i - y_i|`, the infinity norm the paper uses for its kNN labeling (Section 4)
+};
+
+/// \ingroup PkgTopologicalSignatures3Segmentation
+/// An exact k-nearest-neighbour search in `R^d` (Euclidean or Chebyshev metric)
+/// over a fixed point set (row-major, `d` values per point): a kd-tree split at
+/// the median of the widest coordinate, searched branch and bound.  Both
+/// metrics prune alike: a point beyond a splitting plane is at least the
+/// distance to that plane away.
 class Knn_index
 {
   std::vector<double> m_points;
   std::size_t m_dimension;
+  Knn_metric m_metric;
   std::vector<std::size_t> m_order; // point ids, arranged as the tree's leaves
   struct Node
   {
@@ -71,7 +82,19 @@ class Knn_index
     return id;
   }
 
-  typedef std::pair<double, std::size_t> Candidate; // (squared distance, point id), a max-heap
+  // (distance, point id), a max-heap; the Euclidean distance is kept squared.
+  typedef std::pair<double, std::size_t> Candidate;
+
+  double distance(std::size_t p, const double* q) const
+  {
+    const double* x = &m_points[p * m_dimension];
+    double d = 0;
+    if (m_metric == Knn_metric::chebyshev)
+      for (std::size_t a = 0; a < m_dimension; ++a) d = (std::max)(d, std::abs(x[a] - q[a]));
+    else
+      for (std::size_t a = 0; a < m_dimension; ++a) d += (x[a] - q[a]) * (x[a] - q[a]);
+    return d;
+  }
 
   void search(std::size_t node, const double* q, std::size_t k, std::priority_queue<Candidate>& best) const
   {
@@ -79,17 +102,13 @@ class Knn_index
     if (n.left == 0) {
       for (std::size_t i = n.begin; i < n.end; ++i) {
         const std::size_t p = m_order[i];
-        double d2 = 0;
-        for (std::size_t a = 0; a < m_dimension; ++a) {
-          const double t = coordinate(p, a) - q[a];
-          d2 += t * t;
-        }
+        const double d = distance(p, q);
         // Ties go to the smaller point id, so that the answer is deterministic.
         if (best.size() < k)
-          best.emplace(d2, p);
-        else if (Candidate(d2, p) < best.top()) {
+          best.emplace(d, p);
+        else if (Candidate(d, p) < best.top()) {
           best.pop();
-          best.emplace(d2, p);
+          best.emplace(d, p);
         }
       }
       return;
@@ -97,11 +116,13 @@ class Knn_index
     const double delta = q[n.axis] - n.split;
     const std::size_t near = delta < 0 ? n.left : n.right, far = delta < 0 ? n.right : n.left;
     search(near, q, k, best);
-    if (best.size() < k || delta * delta <= best.top().first) search(far, q, k, best);
+    const double plane = m_metric == Knn_metric::chebyshev ? std::abs(delta) : delta * delta;
+    if (best.size() < k || plane <= best.top().first) search(far, q, k, best);
   }
 
 public:
-  Knn_index(std::vector<double> points, std::size_t dimension) : m_points(std::move(points)), m_dimension(dimension)
+  Knn_index(std::vector<double> points, std::size_t dimension, Knn_metric metric = Knn_metric::euclidean)
+      : m_points(std::move(points)), m_dimension(dimension), m_metric(metric)
   {
     if (dimension == 0 || m_points.size() % dimension != 0)
       throw std::invalid_argument("Knn_index: the point array is not a whole number of points");
@@ -111,6 +132,7 @@ public:
   }
 
   std::size_t size() const { return m_order.size(); }
+  Knn_metric metric() const { return m_metric; }
 
   /// The ids of the `k` nearest points to `query` (`d` values), nearest first;
   /// equal distances in the order of the ids.
