@@ -8,6 +8,7 @@
 /// The whole package: stable topological signatures for points on 3D shapes
 /// (Carriere, Oudot, Ovsjanikov, SGP 2015).
 
+#include <CGAL/Topological_signatures_3/Base_vertex_persistence.h>
 #include <CGAL/Topological_signatures_3/Persistence_diagram.h>
 #include <CGAL/Topological_signatures_3/bottleneck_distance.h>
 #include <CGAL/Topological_signatures_3/compute_vertex_signatures.h>

@@ -19,6 +19,13 @@
 #include <limits>
 #include <random>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
+
 namespace toposig {
 
 namespace TS = CGAL::Topological_signatures_3;
@@ -58,7 +65,7 @@ const char* stability_help =
     "  --vertices L    base vertices (default: all)\n"
     "  --dim D         signature dimension (default 10)\n"
     "  --no-log        raw distances instead of log(1 + t)\n"
-    "  --threads N     threads for the diagrams (default 0: all cores)\n"
+    "  --threads N     threads (default 0: all cores); the output does not depend on it\n"
     "  -o FILE         also write one CSV row per base vertex\n";
 
 double mean_edge_length(const Mesh& m)
@@ -169,56 +176,78 @@ int run_stability(const std::vector<std::string>& args)
   }
   for (auto v : base) image.push_back(Mesh::Vertex_index(static_cast<Mesh::size_type>(map[v])));
 
-  // The diagrams of the base vertices on both meshes, in parallel.
-  std::vector<TS::Persistence_diagram> first_diagrams(n), second_diagrams(second.number_of_vertices());
-  TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(
-      mesh, boost::make_iterator_property_map(first_diagrams.begin(), get(boost::vertex_index, mesh)),
-      TS::parameters::base_vertices(base).number_of_threads(threads));
-  TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(
-      second, boost::make_iterator_property_map(second_diagrams.begin(), get(boost::vertex_index, second)),
-      TS::parameters::base_vertices(image).number_of_threads(threads));
+  // One pass over the base vertices, in parallel: for each, the distances and
+  // the diagram on both meshes from one shortest-path computation per mesh
+  // (a pair of query objects per thread), the signatures, the bottleneck
+  // distances and |f_x - g_x|_inf.  Results by base vertex, reduced in order
+  // after: the output does not depend on the number of threads.
+  struct Measures
+  {
+    double db = 0, linf = 0, ratio_32 = 0, db_raw = 0, eps = 0, ratio_f = 0;
+  };
+  std::vector<Measures> measures(base.size());
+  typedef TS::Base_vertex_persistence<Mesh> Query;
+  struct Queries
+  {
+    Query first, second;
+    std::vector<double> f, g;
+  };
+  const Queries prototype{Query(mesh), Query(second), {}, {}};
+  const auto sig = TS::parameters::signature_dimension(dim).use_log_scaling(use_log);
+  auto measure = [&](Queries& q, std::size_t k) {
+    const TS::Persistence_diagram& d1 = q.first.diagram(base[k], q.f);
+    const TS::Persistence_diagram& d2 = q.second.diagram(image[k], q.g);
+    Measures& m = measures[k];
+    std::vector<double> x, y;
+    TS::signature_vector(d1, std::back_inserter(x), sig);
+    TS::signature_vector(d2, std::back_inserter(y), sig);
+    for (std::size_t c = 0; c < dim; ++c) m.linf = std::max(m.linf, std::abs(x[c] - y[c]));
+    m.db = use_log ? TS::bottleneck_distance(log_scaled(d1), log_scaled(d2)) : TS::bottleneck_distance(d1, d2);
+    m.ratio_32 = m.db > 0 ? m.linf / (2 * m.db) : (m.linf > 0 ? std::numeric_limits<double>::infinity() : 0);
+    // |f_x - g_x|_inf over the matched vertices: the distortion seen from x.
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = q.f[i], b = q.g[map[i]];
+      if (std::isinf(a) || std::isinf(b)) {
+        if (a != b) m.eps = std::numeric_limits<double>::infinity();
+      } else {
+        m.eps = std::max(m.eps, std::abs(a - b));
+      }
+    }
+    m.db_raw = TS::bottleneck_distance(d1, d2);
+    m.ratio_f = m.eps > 0 ? m.db_raw / m.eps : (m.db_raw > 0 ? std::numeric_limits<double>::infinity() : 0);
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads != 1 && base.size() > 1) {
+    tbb::enumerable_thread_specific<Queries> queries(prototype);
+    tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : static_cast<int>(threads));
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, base.size(), 4), [&](const tbb::blocked_range<std::size_t>& r) {
+        Queries& local = queries.local();
+        for (std::size_t k = r.begin(); k != r.end(); ++k) measure(local, k);
+      });
+    });
+  } else
+#endif
+  {
+    Queries local = prototype;
+    for (std::size_t k = 0; k < base.size(); ++k) measure(local, k);
+  }
 
   Output_file rows(cl.value("-o", ""));
   const bool write_rows = cl.has("-o");
   if (write_rows) rows.stream() << "vertex,image,bottleneck_scaled,signature_linf,ratio_theorem_3_2,bottleneck_raw,function_linf,ratio_function\n";
   double worst_32 = 0, worst_f = 0, sum_32 = 0, largest_db = 0;
   std::size_t worst_32_vertex = 0, worst_f_vertex = 0;
-  std::vector<double> f(n), g(second.number_of_vertices());
-  auto sig = TS::parameters::signature_dimension(dim).use_log_scaling(use_log);
   for (std::size_t k = 0; k < base.size(); ++k) {
-    const TS::Persistence_diagram& d1 = first_diagrams[base[k]];
-    const TS::Persistence_diagram& d2 = second_diagrams[image[k]];
-    std::vector<double> x, y;
-    TS::signature_vector(d1, std::back_inserter(x), sig);
-    TS::signature_vector(d2, std::back_inserter(y), sig);
-    double linf = 0;
-    for (std::size_t c = 0; c < dim; ++c) linf = std::max(linf, std::abs(x[c] - y[c]));
-    const double db = use_log ? TS::bottleneck_distance(log_scaled(d1), log_scaled(d2)) : TS::bottleneck_distance(d1, d2);
-    const double ratio_32 = db > 0 ? linf / (2 * db) : (linf > 0 ? std::numeric_limits<double>::infinity() : 0);
-
-    // |f_x - g_x|_inf over the matched vertices: the distortion seen from x.
-    TS::geodesic_distances(mesh, base[k], boost::make_iterator_property_map(f.begin(), get(boost::vertex_index, mesh)));
-    TS::geodesic_distances(second, image[k], boost::make_iterator_property_map(g.begin(), get(boost::vertex_index, second)));
-    double eps = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double a = f[i], b = g[map[i]];
-      if (std::isinf(a) || std::isinf(b)) {
-        if (a != b) eps = std::numeric_limits<double>::infinity();
-      } else {
-        eps = std::max(eps, std::abs(a - b));
-      }
-    }
-    const double db_raw = TS::bottleneck_distance(d1, d2);
-    const double ratio_f = eps > 0 ? db_raw / eps : (db_raw > 0 ? std::numeric_limits<double>::infinity() : 0);
-
-    sum_32 += ratio_32;
-    largest_db = std::max(largest_db, db);
-    if (ratio_32 > worst_32 || k == 0) { worst_32 = ratio_32; worst_32_vertex = base[k]; }
-    if (ratio_f > worst_f || k == 0) { worst_f = ratio_f; worst_f_vertex = base[k]; }
+    const Measures& m = measures[k];
+    sum_32 += m.ratio_32;
+    largest_db = std::max(largest_db, m.db);
+    if (m.ratio_32 > worst_32 || k == 0) { worst_32 = m.ratio_32; worst_32_vertex = base[k]; }
+    if (m.ratio_f > worst_f || k == 0) { worst_f = m.ratio_f; worst_f_vertex = base[k]; }
     if (write_rows)
       rows.stream() << static_cast<std::size_t>(base[k]) << ',' << static_cast<std::size_t>(image[k]) << ','
-                    << format_number(db) << ',' << format_number(linf) << ',' << format_number(ratio_32) << ','
-                    << format_number(db_raw) << ',' << format_number(eps) << ',' << format_number(ratio_f) << '\n';
+                    << format_number(m.db) << ',' << format_number(m.linf) << ',' << format_number(m.ratio_32) << ','
+                    << format_number(m.db_raw) << ',' << format_number(m.eps) << ',' << format_number(m.ratio_f) << '\n';
   }
   if (write_rows) rows.commit();
 

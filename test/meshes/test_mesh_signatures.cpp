@@ -405,6 +405,37 @@ BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_number_of_threads)
   }
 }
 
+BOOST_AUTO_TEST_CASE(query_object_equals_the_one_shot_functions)
+{
+  // Base_vertex_persistence reuses its backend from one query to the next: the
+  // same results as the functions that build it at each call, for each backend,
+  // in any order of queries, from a copy too; the distances given beside a
+  // diagram are those of distances().
+  const Mesh m = read(data("knot.off"));
+  const std::size_t n = m.number_of_vertices();
+  auto vim = get(boost::vertex_index, m);
+  auto check = [&](const auto& np) {
+    TS::Base_vertex_persistence<Mesh, std::decay_t<decltype(np)> > query(m, np);
+    BOOST_TEST(query.number_of_vertices() == n);
+    for (std::size_t k : {5u, 700u, 5u, 1999u}) {
+      const Vertex x(static_cast<Mesh::size_type>(k));
+      std::vector<double> expected(n), beside;
+      TS::geodesic_distances(m, x, boost::make_iterator_property_map(expected.begin(), vim), np);
+      const TS::Persistence_diagram diagram = TS::vertex_persistence_diagram(m, x, np);
+      BOOST_TEST((query.distances(x) == expected));
+      BOOST_TEST((query.diagram(x) == diagram));
+      BOOST_TEST((query.diagram(x, beside) == diagram));
+      BOOST_TEST((beside == expected));
+      auto copy = query;
+      BOOST_TEST((copy.diagram(x) == diagram));
+    }
+    BOOST_CHECK_THROW(query.diagram(Vertex(static_cast<Mesh::size_type>(n))), std::invalid_argument);
+  };
+  check(TS::parameters::default_values());
+  check(TS::parameters::distance_backend(TS::Heat_method_distance<>()));
+  check(TS::parameters::distance_backend(TS::Exact_geodesic_distance()));
+}
+
 BOOST_AUTO_TEST_CASE(backends_give_close_diagrams)
 {
   Mesh m = read(hand);

@@ -63,13 +63,13 @@ private:
     return make_compact_graph<Backend>(g, point_map(g, np), vim, np);
   }
 
-  static Solver replica(const Solver& first, const Graph& g, const NamedParameters& np,
+  static Solver replica(const Solver& first, const Graph& g, const NamedParameters& np, Vertex_index_map vim,
                         std::shared_ptr<const Compact_graph> graph)
   {
     if constexpr (std::is_copy_constructible<Solver>::value)
       return first;
     else
-      return Selector::make(g, point_map(g, np), CGAL::get_initialized_vertex_index_map(g, np), np, graph);
+      return Selector::make(g, point_map(g, np), vim, np, graph);
   }
 
   // The sweep on a settle record without ties: rank r is settle time m - 1 - r.
@@ -106,7 +106,7 @@ public:
   /// adjacency and what the solver can share (a copy of a solver shares its
   /// read-only parts: the heat method's factorizations, the edge lengths).
   Base_vertex_pipeline(const Base_vertex_pipeline& first, const Graph& g, const NamedParameters& np)
-    : m_vim(first.m_vim), m_graph(first.m_graph), m_solver(replica(first.m_solver, g, np, first.m_graph))
+    : m_vim(first.m_vim), m_graph(first.m_graph), m_solver(replica(first.m_solver, g, np, first.m_vim, first.m_graph))
   {}
 
   std::shared_ptr<const Compact_graph> compact_graph() const { return m_graph; }
@@ -128,12 +128,14 @@ public:
     return m_distances;
   }
 
-  /// The diagram of the base vertex (SPEC section 2) appended to `out`.
+  /// The diagram of the base vertex (SPEC section 2) appended to `out`; when
+  /// `distances` is given, it also receives the distances of the same run.
   template <typename OutputIterator>
-  OutputIterator diagram(std::size_t source, OutputIterator out)
+  OutputIterator diagram(std::size_t source, OutputIterator out, std::vector<double>* distances = nullptr)
   {
     if constexpr (std::is_same<Solver, Compact_dijkstra_solver>::value) {
       m_solver.run(source);
+      if (distances) m_solver.copy_result(*distances);
       const Dijkstra_settle_record& record = m_solver.settle_record();
       // Without equal distances, the filtration is the settle order reversed,
       // and the earlier neighbours of a vertex are those the solver recorded.
@@ -142,6 +144,7 @@ public:
     } else {
       m_order.clear();
       m_solver(source, m_distances, &m_order);
+      if (distances) *distances = m_distances;
     }
     if (m_order.empty()) { // the solver gives no settle order: sort
       for (std::size_t i = 0; i < m_distances.size(); ++i)
@@ -159,11 +162,12 @@ public:
                         out);
   }
 
-  /// The diagram of the base vertex, in a buffer of the pipeline that the next call overwrites.
-  const Persistence_diagram& diagram(std::size_t source)
+  /// The diagram of the base vertex, in a buffer of the pipeline that the next
+  /// call overwrites; `distances`, when given, as above.
+  const Persistence_diagram& diagram(std::size_t source, std::vector<double>* distances = nullptr)
   {
     m_diagram.clear();
-    diagram(source, std::back_inserter(m_diagram));
+    diagram(source, std::back_inserter(m_diagram), distances);
     return m_diagram;
   }
 };
