@@ -12,6 +12,8 @@
 #include <CGAL/Topological_signatures_3/Segmentation/classical_face_features.h>
 #include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
 #include <CGAL/Topological_signatures_3/Segmentation/face_signatures.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/spectral_descriptors.h>
 
 #include <chrono>
 #include <cmath>
@@ -33,6 +35,7 @@ namespace {
 // Bump when a feature's definition changes: old cache files are then ignored.
 const char* const classical_version = "classical-v1";
 const char* const signature_version = "vertex-signatures-v1:dijkstra:ecc:nolog:21";
+const char* const hks_version = "hks-v1:unit-area:k100:t8";
 
 std::uint64_t fnv1a(const std::string& text)
 {
@@ -139,6 +142,8 @@ std::vector<std::string> face_feature_names(const Feature_options& options)
 {
   std::vector<std::string> names;
   if (options.with_classical) names = TS::classical_face_feature_names(TS::Classical_face_feature_options());
+  if (options.with_hks)
+    for (int i = 0; i < hks_times; ++i) names.push_back("hks_" + std::to_string(i));
   if (options.with_signature) {
     names.push_back("sig_ecc");
     for (std::size_t i = 0; i < options.signature_dim; ++i) names.push_back("sig_" + std::to_string(i));
@@ -179,6 +184,40 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
       classical = TS::classical_face_features(mesh, classical_options);
       if (!options.quiet) std::cerr << path << ": classical features in " << seconds_since(start) << " s\n";
       if (!file.empty()) write_matrix(file, classical, classical_columns);
+    }
+  }
+
+  // The heat kernel signature of the mesh scaled to unit area (scale-invariant,
+  // its times set by the spectrum: those of the matching module), at every
+  // vertex; a face takes the mean of its three vertices'.
+  std::vector<double> face_hks;
+  const std::size_t hks_columns = options.with_hks ? static_cast<std::size_t>(hks_times) : 0;
+  if (options.with_hks) {
+    if (nv < hks_basis_size + 2)
+      throw Usage_error(path + ": the heat kernel signature (--hks) needs a mesh of at least " +
+                        std::to_string(hks_basis_size + 2) + " vertices (" + std::to_string(nv) + ")");
+    const std::string file =
+        options.cache_dir.empty() ? "" : cache_file(options.cache_dir, path, std::string(hks_version) + ".hks");
+    if (file.empty() || !read_cached(file, nf, hks_columns, face_hks)) {
+      const auto start = std::chrono::steady_clock::now();
+      Mesh scaled = mesh;
+      const double factor = 1 / std::sqrt(area);
+      for (auto v : scaled.vertices()) {
+        const auto& q = scaled.point(v);
+        scaled.point(v) = Mesh::Point(q.x() * factor, q.y() * factor, q.z() * factor);
+      }
+      const TS::Laplace_beltrami_basis basis =
+          TS::laplace_beltrami_basis(TS::cotangent_laplacian(scaled), hks_basis_size);
+      const Eigen::MatrixXd hks = TS::heat_kernel_signatures(basis, hks_times);
+      face_hks.assign(nf * hks_columns, 0.);
+      for (auto f : scaled.faces()) {
+        double* row = &face_hks[static_cast<std::size_t>(f) * hks_columns];
+        for (auto v : CGAL::vertices_around_face(scaled.halfedge(f), scaled))
+          for (std::size_t c = 0; c < hks_columns; ++c)
+            row[c] += hks(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(c)) / 3;
+      }
+      if (!options.quiet) std::cerr << path << ": heat kernel signature in " << seconds_since(start) << " s\n";
+      if (!file.empty()) write_matrix(file, face_hks, hks_columns);
     }
   }
 
@@ -234,13 +273,14 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
       for (std::size_t c = 0; c < signature_columns; ++c) face_signature[f * signature_columns + c] = per_face[f][c];
   }
 
-  result.columns = classical_columns + signature_columns;
+  result.columns = classical_columns + hks_columns + signature_columns;
   result.values.resize(nf * result.columns);
   for (std::size_t f = 0; f < nf; ++f) {
     double* row = &result.values[f * result.columns];
     for (std::size_t c = 0; c < classical_columns; ++c) row[c] = classical[f * classical_columns + c];
+    for (std::size_t c = 0; c < hks_columns; ++c) row[classical_columns + c] = face_hks[f * hks_columns + c];
     for (std::size_t c = 0; c < signature_columns; ++c)
-      row[classical_columns + c] = face_signature[f * signature_columns + c];
+      row[classical_columns + hks_columns + c] = face_signature[f * signature_columns + c];
   }
   for (double x : result.values)
     if (!std::isfinite(x)) throw std::runtime_error(path + ": a face feature is not finite (degenerate mesh?)");

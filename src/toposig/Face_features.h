@@ -26,14 +26,20 @@ struct Feature_options
 {
   bool with_signature = true;      // the topological signature of the face
   bool with_classical = true;      // SDF, curvatures, PCA, average geodesic distance
+  bool with_hks = false;           // the heat kernel signature at hks_times times (face: mean of its vertices)
   std::size_t signature_dim = 10;  // pair terms of the signature kept (eccentricity added)
   int threads = 0;                 // 0: all cores
   std::string cache_dir;           // "" : no cache
   bool quiet = false;
 };
 
-/// The column names, in order: the classical features, then `sig_ecc`,
-/// `sig_0` ... `sig_<D-1>`.
+/// Heat kernel signature of the face features: times, and eigenpairs of the
+/// Laplace-Beltrami operator of the mesh scaled to unit area.
+constexpr int hks_times = 8;
+constexpr std::size_t hks_basis_size = 100;
+
+/// The column names, in order: the classical features, `hks_0` ...
+/// `hks_<hks_times-1>` with `with_hks`, then `sig_ecc`, `sig_0` ... `sig_<D-1>`.
 std::vector<std::string> face_feature_names(const Feature_options& options);
 
 struct Face_features

@@ -15,7 +15,8 @@ namespace toposig {
 
 namespace {
 
-// Version 2 adds the kNN metric; version 1 files (Euclidean kNN) are still read.
+// Version 2 adds the heat kernel signature flag and the kNN metric; version 1
+// files (no HKS, Euclidean kNN) are still read.
 const char* const magic = "toposig-labeling-model 2";
 const char* const magic_version_1 = "toposig-labeling-model 1";
 
@@ -51,6 +52,7 @@ void write_model(const std::string& path, const Labeling_model& m)
     << "labels " << m.label_count << '\n'
     << "with_signature " << (m.features.with_signature ? 1 : 0) << '\n'
     << "with_classical " << (m.features.with_classical ? 1 : 0) << '\n'
+    << "with_hks " << (m.features.with_hks ? 1 : 0) << '\n'
     << "signature_dim " << m.features.signature_dim << '\n'
     << "features " << m.feature_names.size() << ' ' << join(m.feature_names) << '\n';
   s.precision(17);
@@ -92,6 +94,7 @@ Labeling_model read_model(const std::string& path)
   m.label_count = static_cast<std::size_t>(number("labels", 1, 1 << 20));
   m.features.with_signature = number("with_signature", 0, 1) == 1;
   m.features.with_classical = number("with_classical", 0, 1) == 1;
+  m.features.with_hks = !version_1 && number("with_hks", 0, 1) == 1;
   m.features.signature_dim = static_cast<std::size_t>(number("signature_dim", 0, 1000));
   {
     std::istringstream is(field("features"));
