@@ -67,11 +67,12 @@ def category_run(args, category, ids):
             results = eval(f.read())
         if not args.rerun:
             return category, results
+    loaded = bool(results)  # with --rerun: the pipelines not named are kept from result.txt
     os.makedirs(out_dir, exist_ok=True)
     cache = os.path.join(args.work, "cache")
     train, test = ids[:5], ids[5:]
     common = ["--cache", cache, "--threads", str(args.threads), "--quiet"]
-    with open(os.path.join(out_dir, "log.txt"), "a" if results else "w") as log:
+    with open(os.path.join(out_dir, "log.txt"), "a" if loaded else "w") as log:
         # Features first (cached): the times below are then those of the classifier.
         t0 = time.time()
         for i in ids:
@@ -84,7 +85,7 @@ def category_run(args, category, ids):
             run(cmd, log)
         feature_time = time.time() - t0
         for name, options in PIPELINES:
-            if results and name not in args.rerun.split(","):
+            if loaded and name not in args.rerun.split(","):
                 continue
             model = os.path.join(out_dir, name + ".model")
             t0 = time.time()
