@@ -16,8 +16,8 @@ The data are unpacked into the build folder (never into the sources):
   examples/benchmark/psb_table1.py --toposig build/src/toposig --work build/psb_bench
 Options: --categories A,B (a subset), --jobs N (categories run in parallel),
 --threads N (per toposig), --smoothness-grid L1,L2,... (passed to train),
---runs NAME (the subfolder of the results), --hks (the heat kernel signature among the
-features of both XGBoost pipelines), --reuse (categories already run taken from their
+--runs NAME (the subfolder of the results), --without-hks (no heat kernel signature among the
+features of the XGBoost pipelines), --reuse (categories already run taken from their
 result.txt) and --rerun knn (with --reuse: only these pipelines run again), --vertex-signatures DIR (NPY files DIR/<Cat>/<id>.npy
 from `toposig signatures MESH --dim 21 --ecc --no-log`, imported instead of
 recomputed), --markdown FILE (the table as markdown).
@@ -93,7 +93,7 @@ def category_run(args, category, ids):
             for i in train:
                 pairs += [os.path.join(psb, "%s.off" % i), os.path.join(psb, "%s.lab" % i)]
             grid = ["--smoothness-grid", args.smoothness_grid] if args.smoothness_grid and name != "knn" else []
-            hks = ["--hks"] if args.hks and name != "knn" else []
+            hks = ["--without-hks"] if args.without_hks and name != "knn" else []
             run([args.toposig, "train", "--output", model, "--signature-dim", str(args.signature_dim)]
                 + options + hks + grid + common + pairs, log)
             train_time = time.time() - t0
@@ -129,8 +129,8 @@ def main():
     parser.add_argument("--markdown", default="")
     parser.add_argument("--smoothness-grid", default="", help="CRF weights tried by train (default: its own)")
     parser.add_argument("--runs", default="runs", help="subfolder of --work for the models, labels and results")
-    parser.add_argument("--hks", action="store_true", help="the heat kernel signature among the features of both "
-                        "XGBoost pipelines (use another --runs folder)")
+    parser.add_argument("--without-hks", action="store_true", help="no heat kernel signature among the features of "
+                        "the XGBoost pipelines (use another --runs folder)")
     parser.add_argument("--reuse", action="store_true", help="take the categories already run from their result.txt")
     parser.add_argument("--rerun", default="", help="with --reuse: these pipelines (classical,signature,knn) "
                         "run again, the others taken from result.txt")

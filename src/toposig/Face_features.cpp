@@ -193,9 +193,6 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
   std::vector<double> face_hks;
   const std::size_t hks_columns = options.with_hks ? static_cast<std::size_t>(hks_times) : 0;
   if (options.with_hks) {
-    if (nv < hks_basis_size + 2)
-      throw Usage_error(path + ": the heat kernel signature (--hks) needs a mesh of at least " +
-                        std::to_string(hks_basis_size + 2) + " vertices (" + std::to_string(nv) + ")");
     const std::string file =
         options.cache_dir.empty() ? "" : cache_file(options.cache_dir, path, std::string(hks_version) + ".hks");
     if (file.empty() || !read_cached(file, nf, hks_columns, face_hks)) {
@@ -206,9 +203,15 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
         const auto& q = scaled.point(v);
         scaled.point(v) = Mesh::Point(q.x() * factor, q.y() * factor, q.z() * factor);
       }
-      const TS::Laplace_beltrami_basis basis =
-          TS::laplace_beltrami_basis(TS::cotangent_laplacian(scaled), hks_basis_size);
-      const Eigen::MatrixXd hks = TS::heat_kernel_signatures(basis, hks_times);
+      Eigen::MatrixXd hks;
+      try {
+        const TS::Laplace_beltrami_basis basis =
+            TS::laplace_beltrami_basis(TS::cotangent_laplacian(scaled), std::min(hks_basis_size, nv - 1));
+        hks = TS::heat_kernel_signatures(basis, hks_times);
+      } catch (const std::exception& e) {
+        throw Usage_error(path + ": no heat kernel signature (" + e.what() +
+                          "): a degenerate mesh? (--without-hks leaves it out)");
+      }
       face_hks.assign(nf * hks_columns, 0.);
       for (auto f : scaled.faces()) {
         double* row = &face_hks[static_cast<std::size_t>(f) * hks_columns];

@@ -26,7 +26,7 @@ struct Feature_options
 {
   bool with_signature = true;      // the topological signature of the face
   bool with_classical = true;      // SDF, curvatures, PCA, average geodesic distance
-  bool with_hks = false;           // the heat kernel signature at hks_times times (face: mean of its vertices)
+  bool with_hks = true;            // the heat kernel signature at hks_times times (face: mean of its vertices)
   std::size_t signature_dim = 10;  // pair terms of the signature kept (eccentricity added)
   int threads = 0;                 // 0: all cores
   std::string cache_dir;           // "" : no cache
@@ -34,7 +34,8 @@ struct Feature_options
 };
 
 /// Heat kernel signature of the face features: times, and eigenpairs of the
-/// Laplace-Beltrami operator of the mesh scaled to unit area.
+/// Laplace-Beltrami operator of the mesh scaled to unit area (fewer on a mesh
+/// of at most that many vertices: all but one).
 constexpr int hks_times = 8;
 constexpr std::size_t hks_basis_size = 100;
 

@@ -35,7 +35,7 @@ namespace {
 
 const char* features_help =
     "usage: toposig features MESH [MESH ...] [--cache DIR] [--vertex-signatures FILE.npy]\n"
-    "                        [--without-signature] [--hks] [--signature-dim D] [-o FILE.npy] [--names]\n"
+    "                        [--without-signature] [--without-hks] [--signature-dim D] [-o FILE.npy] [--names]\n"
     "                        [--threads N] [--quiet]\n"
     "\n"
     "Computes the per-face features of `train` and `label` (and keeps them in the\n"
@@ -50,9 +50,10 @@ const char* features_help =
     "                  `toposig signatures MESH --dim 21 --ecc --no-log -o F.npy`\n"
     "                  (one MESH only): checked and cached instead of recomputed\n"
     "  --without-signature  classical features only\n"
-    "  --hks           also the heat kernel signature (8 times, from 100 eigenpairs\n"
-    "                  of the Laplace-Beltrami operator of the mesh scaled to unit\n"
-    "                  area; face: mean of its vertices)\n"
+    "  --without-hks   no heat kernel signature (by default among the classical\n"
+    "                  features: 8 times, from 100 eigenpairs of the Laplace-Beltrami\n"
+    "                  operator of the mesh scaled to unit area; face: mean of its\n"
+    "                  vertices)\n"
     "  --signature-dim D  signature pair terms kept (default 10, at most 20)\n"
     "  -o FILE.npy     the feature matrix (faces x features, float64; one MESH only)\n"
     "  --names         print the feature names, one per line\n"
@@ -60,7 +61,7 @@ const char* features_help =
     "  --quiet         no timing lines on standard error\n";
 
 const char* train_help =
-    "usage: toposig train --output MODEL [--without-signature] [--hks] [--classifier xgboost|knn [--knn-metric M]]\n"
+    "usage: toposig train --output MODEL [--without-signature] [--without-hks] [--classifier xgboost|knn [--knn-metric M]]\n"
     "                     [--signature-dim D] [--cache DIR] [--samples-per-shape N] [--rounds R]\n"
     "                     [--smoothness L | --smoothness-grid L1,L2,...] [--threads N] [--quiet]\n"
     "                     MESH LABELS [MESH LABELS ...]\n"
@@ -77,7 +78,7 @@ const char* train_help =
     "\n"
     "  --output MODEL  the model file (records labels, features and options)\n"
     "  --without-signature  classical features only\n"
-    "  --hks           also the heat kernel signature (see toposig features --help)\n"
+    "  --without-hks   no heat kernel signature (see toposig features --help)\n"
     "  --classifier C  xgboost (default) or knn\n"
     "  --knn-metric M  knn only: chebyshev (default: the infinity norm, as in the\n"
     "                  paper) or euclidean\n"
@@ -149,7 +150,7 @@ Feature_options feature_options(const Command_line& cl)
 {
   Feature_options o;
   o.with_signature = !cl.has("--without-signature");
-  o.with_hks = cl.has("--hks");
+  o.with_hks = !cl.has("--without-hks");
   o.signature_dim = static_cast<std::size_t>(cl.integer("--signature-dim", 10, 1, cached_signature_terms));
   o.threads = static_cast<int>(cl.integer("--threads", 0, 0, 1024));
   o.cache_dir = cl.value("--cache", "");
@@ -242,7 +243,7 @@ TS::Face_adjacency adjacency_of(const Face_features& f)
 int run_features(const std::vector<std::string>& args)
 {
   const Command_line cl(args, {"--cache", "--vertex-signatures", "--signature-dim", "-o", "--threads"},
-                        {"--without-signature", "--hks", "--names", "--quiet", "--help", "-h"});
+                        {"--without-signature", "--without-hks", "--names", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, features_help)) return 0;
   const Feature_options options = feature_options(cl);
   if (cl.has("--names")) {
@@ -280,7 +281,7 @@ int run_train(const std::vector<std::string>& args)
   const Command_line cl(args,
                         {"--output", "-o", "--classifier", "--knn-metric", "--signature-dim", "--cache",
                          "--samples-per-shape", "--rounds", "--smoothness", "--smoothness-grid", "--threads"},
-                        {"--without-signature", "--hks", "--quiet", "--help", "-h"});
+                        {"--without-signature", "--without-hks", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, train_help)) return 0;
   const std::string output = cl.value("--output", cl.value("-o", ""));
   if (output.empty()) throw Usage_error("--output MODEL is required");
@@ -292,8 +293,7 @@ int run_train(const std::vector<std::string>& args)
     throw Usage_error("--classifier must be xgboost or knn");
   model.features = feature_options(cl);
   if (model.classifier == "knn") {
-    if (cl.has("--without-signature") || cl.has("--hks"))
-      throw Usage_error("the knn classifier works on the signature alone: no --without-signature, no --hks");
+    if (cl.has("--without-signature")) throw Usage_error("the knn classifier works on the signature: no --without-signature");
     model.features.with_hks = false;
     model.features.with_classical = false;
     if (cl.has("--smoothness") || cl.has("--smoothness-grid")) throw Usage_error("the knn classifier has no CRF smoothness");

@@ -186,7 +186,7 @@ cli_test(train_help success "usage: toposig train" ${TOOL} train --help)
 cli_test(label_help success "usage: toposig label" ${TOOL} label --help)
 cli_test(evaluate_help success "usage: toposig evaluate" ${TOOL} evaluate --help)
 cli_test(features_help success "usage: toposig features" ${TOOL} features --help)
-cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nhks accuracy 0\\.9[0-9]*\\nknn accuracy"
+cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nwithout hks accuracy 0\\.9[0-9]*\\nknn accuracy"
          bash ${CMAKE_CURRENT_SOURCE_DIR}/labeling_end_to_end.sh ${TOOL} ${TOPOSIG_TEST_DATA}/elephant.off
          ${CMAKE_CURRENT_BINARY_DIR}/labeling)
 set_tests_properties(cli_labeling_end_to_end PROPERTIES TIMEOUT 300)
@@ -195,11 +195,12 @@ cli_test(evaluate_itself success "^faces 4\\nsegments 2\\naccuracy 1\\nrand_inde
 cli_test(evaluate_seg success "rand_index_error 0\\nsegmentations 2\\n$"
          ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --seg ${LABELING}/tetrahedron.labels ${LABELING}/tetrahedron.labels)
 cli_test(feature_names success "^sdf\\nsdf_normalized\\nk1@0.010\\n(.*\\n)*sig_ecc\\nsig_0\\n(.*\\n)*sig_9\\n$" ${TOOL} features --names)
-cli_test(feature_names_hks success "(.*\\n)*agd/min\\nhks_0\\n(.*\\n)*hks_7\\nsig_ecc\\n" ${TOOL} features --hks --names)
-cli_test(features_hks_small_mesh failure "the heat kernel signature \\(--hks\\) needs a mesh of at least 102 vertices \\(4\\)"
-         ${TOOL} features ${TETRA} --hks)
-cli_test(train_knn_hks failure "the knn classifier works on the signature alone"
-         ${TOOL} train --output x.model --classifier knn --hks ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(feature_names_hks success "(.*\\n)*agd/min\\nhks_0\\n(.*\\n)*hks_7\\nsig_ecc\\n" ${TOOL} features --names)
+cli_test(feature_names_without_hks success "(.*\\n)*agd/min\\nsig_ecc\\n" ${TOOL} features --without-hks --names)
+cli_test(features_hks_degenerate failure "zero_area_face.off: no heat kernel signature \\(.*\\): a degenerate mesh\\? \\(--without-hks leaves it out\\)"
+         ${TOOL} features ${BAD}/zero_area_face.off -o ${CMAKE_CURRENT_BINARY_DIR}/never.npy)
+cli_test(features_hks_small_mesh success "4 faces, 54 features"
+         ${TOOL} features ${TETRA} -o ${CMAKE_CURRENT_BINARY_DIR}/tetrahedron_features.npy)
 cli_test(evaluate_nothing_to_compare failure "give --truth LABELS or --seg" ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(labels_too_few failure "too_few.labels: 2 labels for a mesh of 4 faces"
          ${TOOL} evaluate ${TETRA} ${LABELING}/too_few.labels --truth ${LABELING}/tetrahedron.labels)

@@ -34,12 +34,12 @@ accuracy=$(awk '$1 == "accuracy" { print $2 }' "$WORK/evaluation.txt")
 error=$(awk '$1 == "rand_index_error" { print $2 }' "$WORK/evaluation.txt")
 echo "accuracy $accuracy rand_index_error $error"
 awk -v a="$accuracy" -v e="$error" 'BEGIN { exit !(a >= 0.85 && e <= 0.25) }'
-# With the heat kernel signature among the features (scale-invariant too: the
-# mesh is scaled to unit area first).
-"$TOOL" train --hks --output "$WORK/hks.model" --cache "$WORK/cache" --quiet --rounds 30 --samples-per-shape 3000 \
+# Without the heat kernel signature (by default among the features;
+# scale-invariant too: the mesh is scaled to unit area first).
+"$TOOL" train --without-hks --output "$WORK/hks.model" --cache "$WORK/cache" --quiet --rounds 30 --samples-per-shape 3000 \
   "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
 "$TOOL" label "$WORK/hks.model" "$WORK/copy2.off" --output "$WORK/hks.lab" --cache "$WORK/cache" --quiet
-"$TOOL" evaluate "$WORK/copy2.off" "$WORK/hks.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "hks accuracy " $2; exit !($2 >= 0.85) }'
+"$TOOL" evaluate "$WORK/copy2.off" "$WORK/hks.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "without hks accuracy " $2; exit !($2 >= 0.85) }'
 # The kNN baseline runs through the same commands.
 "$TOOL" train --classifier knn --output "$WORK/knn.model" --cache "$WORK/cache" --quiet "$MESH" "$WORK/truth.lab"
 "$TOOL" label "$WORK/knn.model" "$WORK/copy2.off" --output "$WORK/knn.lab" --cache "$WORK/cache" --quiet
