@@ -14,6 +14,7 @@ add_executable(toposig
   toposig/Sampling.cpp
   toposig/Progress.cpp
   toposig/Face_features.cpp
+  toposig/Face_hks.cpp
   toposig/Labeling_model.cpp
   toposig/Xgboost_classifier.cpp
   toposig/Labeling_commands.cpp)

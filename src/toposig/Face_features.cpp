@@ -12,8 +12,6 @@
 #include <CGAL/Topological_signatures_3/Segmentation/classical_face_features.h>
 #include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
 #include <CGAL/Topological_signatures_3/Segmentation/face_signatures.h>
-#include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
-#include <CGAL/Topological_signatures_3/Shape_matching/spectral_descriptors.h>
 
 #include <chrono>
 #include <cmath>
@@ -197,28 +195,7 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
         options.cache_dir.empty() ? "" : cache_file(options.cache_dir, path, std::string(hks_version) + ".hks");
     if (file.empty() || !read_cached(file, nf, hks_columns, face_hks)) {
       const auto start = std::chrono::steady_clock::now();
-      Mesh scaled = mesh;
-      const double factor = 1 / std::sqrt(area);
-      for (auto v : scaled.vertices()) {
-        const auto& q = scaled.point(v);
-        scaled.point(v) = Mesh::Point(q.x() * factor, q.y() * factor, q.z() * factor);
-      }
-      Eigen::MatrixXd hks;
-      try {
-        const TS::Laplace_beltrami_basis basis =
-            TS::laplace_beltrami_basis(TS::cotangent_laplacian(scaled), std::min(hks_basis_size, nv - 1));
-        hks = TS::heat_kernel_signatures(basis, hks_times);
-      } catch (const std::exception& e) {
-        throw Usage_error(path + ": no heat kernel signature (" + e.what() +
-                          "): a degenerate mesh? (--without-hks leaves it out)");
-      }
-      face_hks.assign(nf * hks_columns, 0.);
-      for (auto f : scaled.faces()) {
-        double* row = &face_hks[static_cast<std::size_t>(f) * hks_columns];
-        for (auto v : CGAL::vertices_around_face(scaled.halfedge(f), scaled))
-          for (std::size_t c = 0; c < hks_columns; ++c)
-            row[c] += hks(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(c)) / 3;
-      }
+      face_hks = face_heat_kernel_signatures(mesh, path, area);
       if (!options.quiet) std::cerr << path << ": heat kernel signature in " << seconds_since(start) << " s\n";
       if (!file.empty()) write_matrix(file, face_hks, hks_columns);
     }

@@ -39,6 +39,12 @@ struct Feature_options
 constexpr int hks_times = 8;
 constexpr std::size_t hks_basis_size = 100;
 
+/// The heat kernel signature of each face (row-major, `hks_times` per face):
+/// the mean of its vertices' on the mesh scaled to unit area (`area`: the
+/// mesh's).  In its own translation unit: the eigensolver's headers are heavy.
+/// Throws `Usage_error` naming `path` on a degenerate mesh.
+std::vector<double> face_heat_kernel_signatures(const Mesh& mesh, const std::string& path, double area);
+
 /// The column names, in order: the classical features, `hks_0` ...
 /// `hks_<hks_times-1>` with `with_hks`, then `sig_ecc`, `sig_0` ... `sig_<D-1>`.
 std::vector<std::string> face_feature_names(const Feature_options& options);

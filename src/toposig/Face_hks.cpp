@@ -1,0 +1,50 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "Face_features.h"
+
+#include "Command_line.h"
+
+#include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/spectral_descriptors.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+namespace toposig {
+
+namespace TS = CGAL::Topological_signatures_3;
+
+std::vector<double> face_heat_kernel_signatures(const Mesh& mesh, const std::string& path, double area)
+{
+  const std::size_t nf = mesh.number_of_faces(), nv = mesh.number_of_vertices();
+  const std::size_t columns = static_cast<std::size_t>(hks_times);
+  // Scaled to unit area: the descriptor is then scale-invariant (its times are
+  // set by the spectrum, as in the matching module).
+  Mesh scaled = mesh;
+  const double factor = 1 / std::sqrt(area);
+  for (auto v : scaled.vertices()) {
+    const auto& q = scaled.point(v);
+    scaled.point(v) = Mesh::Point(q.x() * factor, q.y() * factor, q.z() * factor);
+  }
+  Eigen::MatrixXd hks;
+  try {
+    const TS::Laplace_beltrami_basis basis =
+        TS::laplace_beltrami_basis(TS::cotangent_laplacian(scaled), std::min(hks_basis_size, nv - 1));
+    hks = TS::heat_kernel_signatures(basis, hks_times);
+  } catch (const std::exception& e) {
+    throw Usage_error(path + ": no heat kernel signature (" + e.what() +
+                      "): a degenerate mesh? (--without-hks leaves it out)");
+  }
+  std::vector<double> result(nf * columns, 0.);
+  for (auto f : scaled.faces()) {
+    double* row = &result[static_cast<std::size_t>(f) * columns];
+    for (auto v : CGAL::vertices_around_face(scaled.halfedge(f), scaled))
+      for (std::size_t c = 0; c < columns; ++c)
+        row[c] += hks(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(c)) / 3;
+  }
+  return result;
+}
+
+} // namespace toposig
