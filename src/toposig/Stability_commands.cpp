@@ -202,7 +202,8 @@ int run_stability(const std::vector<std::string>& args)
     TS::signature_vector(d1, std::back_inserter(x), sig);
     TS::signature_vector(d2, std::back_inserter(y), sig);
     for (std::size_t c = 0; c < dim; ++c) m.linf = std::max(m.linf, std::abs(x[c] - y[c]));
-    m.db = use_log ? TS::bottleneck_distance(log_scaled(d1), log_scaled(d2)) : TS::bottleneck_distance(d1, d2);
+    m.db_raw = TS::bottleneck_distance(d1, d2);
+    m.db = use_log ? TS::bottleneck_distance(log_scaled(d1), log_scaled(d2)) : m.db_raw;
     m.ratio_32 = m.db > 0 ? m.linf / (2 * m.db) : (m.linf > 0 ? std::numeric_limits<double>::infinity() : 0);
     // |f_x - g_x|_inf over the matched vertices: the distortion seen from x.
     for (std::size_t i = 0; i < n; ++i) {
@@ -213,7 +214,6 @@ int run_stability(const std::vector<std::string>& args)
         m.eps = std::max(m.eps, std::abs(a - b));
       }
     }
-    m.db_raw = TS::bottleneck_distance(d1, d2);
     m.ratio_f = m.eps > 0 ? m.db_raw / m.eps : (m.db_raw > 0 ? std::numeric_limits<double>::infinity() : 0);
   };
 #ifdef CGAL_LINKED_WITH_TBB
