@@ -22,12 +22,7 @@ std::vector<double> face_heat_kernel_signatures(const Mesh& mesh, const std::str
   const std::size_t columns = static_cast<std::size_t>(hks_times);
   // Scaled to unit area: the descriptor is then scale-invariant (its times are
   // set by the spectrum, as in the matching module).
-  Mesh scaled = mesh;
-  const double factor = 1 / std::sqrt(area);
-  for (auto v : scaled.vertices()) {
-    const auto& q = scaled.point(v);
-    scaled.point(v) = Mesh::Point(q.x() * factor, q.y() * factor, q.z() * factor);
-  }
+  const Mesh scaled = TS::scaled_copy(mesh, 1 / std::sqrt(area));
   Eigen::MatrixXd hks;
   try {
     const TS::Laplace_beltrami_basis basis =

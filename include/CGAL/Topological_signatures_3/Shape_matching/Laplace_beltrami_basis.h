@@ -75,6 +75,24 @@ double point_distance(const Point& p, const Point& q)
 } // namespace internal
 
 /// \ingroup PkgTopologicalSignatures3Matching
+/// A copy of `mesh` with every point multiplied by `factor` (a scaling about the
+/// origin).  The spectral descriptors are computed on the copy of unit area,
+/// `factor = 1 / sqrt(area)`, so that they do not depend on the scale of the mesh.
+template <typename TriangleMesh>
+TriangleMesh scaled_copy(const TriangleMesh& mesh, double factor)
+{
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type Vpm;
+  typedef typename boost::property_traits<Vpm>::value_type Point;
+  TriangleMesh copy = mesh;
+  Vpm vpm = get(CGAL::vertex_point, copy);
+  for (auto v : vertices(copy)) {
+    const Point q = get(vpm, v);
+    put(vpm, v, Point(q.x() * factor, q.y() * factor, q.z() * factor));
+  }
+  return copy;
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
 /// Builds the cotangent Laplacian of a triangle mesh from its edge lengths only
 /// (the intrinsic formula: `cot` of the angle opposite edge `a` is
 /// `(b^2 + c^2 - a^2) / (4 area)`), with the barycentric lumped mass.

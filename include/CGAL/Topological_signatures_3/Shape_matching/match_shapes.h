@@ -70,14 +70,9 @@ Matching_shape prepare_matching_shape(const CGAL::Surface_mesh<Point>& mesh, con
                                       bool with_signature)
 {
   Matching_shape shape;
-  CGAL::Surface_mesh<Point> scaled = mesh;
   const Laplace_beltrami_operator original = cotangent_laplacian(mesh);
   shape.original_area = original.area;
-  const double factor = 1 / std::sqrt(original.area);
-  for (auto v : scaled.vertices()) {
-    const Point& q = scaled.point(v);
-    scaled.point(v) = Point(q.x() * factor, q.y() * factor, q.z() * factor);
-  }
+  const CGAL::Surface_mesh<Point> scaled = scaled_copy(mesh, 1 / std::sqrt(original.area));
   shape.basis = laplace_beltrami_basis(cotangent_laplacian(scaled), static_cast<std::size_t>(p.basis_size));
   shape.hks = heat_kernel_signatures(shape.basis, p.hks_times);
   shape.wks = wave_kernel_signatures(shape.basis, p.wks_energies);
