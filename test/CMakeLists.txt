@@ -10,6 +10,7 @@ set(TOPOSIG_EXAMPLE_DATA ${PROJECT_SOURCE_DIR}/examples/data)
 function(toposig_add_test_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE CGAL::Topological_signatures_3)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   target_compile_definitions(${name} PRIVATE
     TOPOSIG_TEST_DATA="${TOPOSIG_TEST_DATA}" TOPOSIG_EXAMPLE_DATA="${TOPOSIG_EXAMPLE_DATA}")
   add_test(NAME ${name} COMMAND ${name} --log_level=message)

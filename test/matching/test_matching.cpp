@@ -15,9 +15,8 @@
 #include <CGAL/Topological_signatures_3/distance_backends.h>
 #include <CGAL/Topological_signatures_3/geodesic_distances.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include "test_meshes.h"
+
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/subdivision_method_3.h>
 
@@ -30,21 +29,7 @@
 #include <string>
 #include <vector>
 
-namespace TS = CGAL::Topological_signatures_3;
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef K::Point_3 Point;
-typedef CGAL::Surface_mesh<Point> Mesh;
-typedef Mesh::Vertex_index Vertex;
 const double pi = 3.14159265358979323846;
-
-std::string data(const std::string& name) { return std::string(TOPOSIG_TEST_DATA) + "/" + name; }
-
-Mesh read(const std::string& path)
-{
-  Mesh m;
-  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, m), "cannot read " << path);
-  return m;
-}
 
 // The unit sphere: an icosahedron, Loop-subdivided `levels` times, projected.
 Mesh unit_sphere(int levels)

@@ -10,11 +10,10 @@
 
 #include <CGAL/Topological_signatures_3.h>
 
+#include "test_meshes.h"
+
 #include <CGAL/Aff_transformation_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <algorithm>
@@ -25,22 +24,10 @@
 #include <string>
 #include <vector>
 
-namespace TS = CGAL::Topological_signatures_3;
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef K::Point_3 Point;
-typedef CGAL::Surface_mesh<Point> Mesh;
-typedef Mesh::Vertex_index Vertex;
 typedef CGAL::Polyhedron_3<K> Polyhedron;
 const double inf = std::numeric_limits<double>::infinity();
 
-Mesh read(const std::string& path)
-{
-  Mesh m;
-  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, m), "cannot read " << path);
-  return m;
-}
 const std::string hand = std::string(TOPOSIG_EXAMPLE_DATA) + "/hand.off";
-std::string data(const std::string& name) { return std::string(TOPOSIG_TEST_DATA) + "/" + name; }
 
 std::vector<double> signature(const Mesh& m, Vertex v)
 {

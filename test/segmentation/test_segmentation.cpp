@@ -15,9 +15,8 @@
 #include <CGAL/Topological_signatures_3/Segmentation/knn_face_labeling.h>
 #include <CGAL/Topological_signatures_3/Segmentation/segmentation_evaluation.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include "test_meshes.h"
+
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 
 #include <algorithm>
@@ -28,18 +27,8 @@
 #include <set>
 #include <vector>
 
-namespace TS = CGAL::Topological_signatures_3;
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 
 namespace {
-
-Mesh read(const std::string& name)
-{
-  Mesh mesh;
-  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(std::string(TOPOSIG_TEST_DATA) + "/" + name, mesh));
-  return mesh;
-}
 
 double brute_force_rand_index_error(const std::vector<int>& a, const std::vector<int>& b)
 {
@@ -203,7 +192,7 @@ double energy(const std::vector<double>& p, std::size_t labels, const TS::Face_a
 
 BOOST_AUTO_TEST_CASE(alpha_expansion_lowers_the_energy)
 {
-  const Mesh mesh = read("sphere.off");
+  const Mesh mesh = read(data("sphere.off"));
   const TS::Face_adjacency a = TS::face_adjacency(mesh);
   BOOST_CHECK_EQUAL(a.edges.size(), mesh.number_of_edges()); // closed mesh: every edge between two faces
   for (double w : a.weights) BOOST_CHECK(w >= 0);
@@ -242,7 +231,7 @@ BOOST_AUTO_TEST_CASE(tetrahedron_edge_weights)
   // axes, exterior dihedral angle pi/2; 3 of length sqrt 2 around the slanted
   // face, exterior angle pi - acos(1/sqrt 3).  The file's faces turn inwards,
   // so every edge looks concave; reversed, every edge is convex (theta / 5).
-  Mesh mesh = read("tetrahedron.off");
+  Mesh mesh = read(data("tetrahedron.off"));
   const double mean_length = (3 + 3 * std::sqrt(2.)) / 6;
   auto expected = [&](double length, double theta, bool convex) {
     return -std::log(theta / (convex ? 5 : 1) / CGAL_PI) * length / mean_length;
@@ -268,7 +257,7 @@ BOOST_AUTO_TEST_SUITE(features)
 
 BOOST_AUTO_TEST_CASE(face_signature_is_the_vertex_mean)
 {
-  const Mesh mesh = read("tetrahedron.off");
+  const Mesh mesh = read(data("tetrahedron.off"));
   std::vector<std::vector<double> > vertex(mesh.number_of_vertices()), face(mesh.number_of_faces());
   for (std::size_t v = 0; v < vertex.size(); ++v) vertex[v] = {double(v), double(v * v)};
   TS::face_signatures(mesh, CGAL::make_property_map(vertex), CGAL::make_property_map(face));
@@ -285,7 +274,7 @@ BOOST_AUTO_TEST_CASE(face_signature_is_the_vertex_mean)
 
 BOOST_AUTO_TEST_CASE(invariant_under_rigid_motion_and_scaling)
 {
-  const Mesh mesh = read("elephant.off");
+  const Mesh mesh = read(data("elephant.off"));
   Mesh moved = mesh;
   // A rotation about a generic axis, a translation and a scaling by 7.3.
   const double c = std::cos(0.7), s = std::sin(0.7);
@@ -326,7 +315,7 @@ BOOST_AUTO_TEST_CASE(sphere_curvature_and_pca)
 {
   // On a sphere every point is alike: k1 ~ k2 ~ 1/R (times the radius used),
   // negative (convex with outward normals, in Monge's convention).
-  const Mesh mesh = read("sphere.off");
+  const Mesh mesh = read(data("sphere.off"));
   const TS::Classical_face_feature_options options;
   const std::vector<std::string> names = TS::classical_face_feature_names(options);
   const std::vector<double> f = TS::classical_face_features(mesh, options);
