@@ -10,8 +10,15 @@ strict and symmetry-aware, the timings, and the averaged cumulative curves as
 SVG.  TOSCA is read from its folder and never copied into the repository; all
 outputs go to OUT (in the build folder).
 
+The probe functions are weighted as in the paper (learned descriptor weights),
+held out by class: for each class, `toposig learn-weights` on all the pairs of
+pairs.tsv of the other seven classes (with and without the signature), then
+the class's pairs matched with those weights (`match --probe-weights`).  With
+--unit-weights, every probe function has weight 1 (`match` without weights).
+
 usage: matching_benchmark.py TOPOSIG OUT [--data DIR] [--classes a,b] [--limit N]
                              [--match-args "..."] [--timing-pair A B]
+                             [--unit-weights] [--regularization R]
 """
 import argparse
 import csv
@@ -31,6 +38,9 @@ parser.add_argument("--limit", type=int, default=0, help="at most N pairs per cl
 parser.add_argument("--match-args", default="", help="more options for toposig match")
 parser.add_argument("--timing-pair", nargs=2, default=["cat0", "cat2"],
                     help="a pair matched once more without the cache, for the timing")
+parser.add_argument("--unit-weights", action="store_true",
+                    help="no learned probe weights (default: learned per class on the pairs of the other classes)")
+parser.add_argument("--regularization", default="0.02", help="learn-weights --regularization")
 args = parser.parse_args()
 
 os.makedirs(args.out, exist_ok=True)
@@ -76,6 +86,25 @@ for c in classes:
     chosen += in_class[: args.limit] if args.limit else in_class
 
 VARIANTS = [("with", []), ("without", ["--without-signature"])]
+
+
+# Held out by class: the weights used on class c are learned on the other classes' pairs.
+def weights_flags(c, variant, flags):
+    if args.unit_weights:
+        return []
+    path = os.path.join(args.out, "weights", "%s_%s.txt" % (c, variant))
+    if not os.path.exists(path):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        training = []
+        for a, b in pairs:
+            if class_of(a) != c:
+                training += [mesh(a), mesh(b), vts(a), vts(b)]
+        out, seconds = run([args.toposig, "learn-weights", "--output", path, "--cache", cache_dir,
+                            "--regularization", args.regularization] + flags + training)
+        print("weights for %s, %s the signature: %s" % (c, variant, out.strip().splitlines()[-1]), flush=True)
+    return ["--probe-weights", path]
+
+
 STAGES = ["initial", "refined"]
 line_re = re.compile(r"map (\S+): mean (\S+) symmetry-aware (\S+); within 0.05: (\S+) symmetry-aware (\S+); "
                      r"within 0.1: (\S+) symmetry-aware (\S+)")
@@ -85,7 +114,8 @@ for a, b in chosen:
     for variant, flags in VARIANTS:
         stem = os.path.join(maps_dir, "%s_%s_%s" % (a, b, variant))
         out, seconds = run([args.toposig, "match", mesh(a), mesh(b), "--output", stem + ".refined.txt",
-                            "--initial-output", stem + ".initial.txt", "--cache", cache_dir] + flags + extra)
+                            "--initial-output", stem + ".initial.txt", "--cache", cache_dir] + flags + extra +
+                           weights_flags(class_of(a), variant, flags))
         m = re.search(r"functional map and refinement in (\S+) s", out)
         timings[variant] = {"wall": seconds, "matching": float(m.group(1)) if m else None}
         files += [stem + ".initial.txt", stem + ".refined.txt"]
@@ -116,7 +146,8 @@ for a, b in chosen:
 # The timing of one pair end to end, from the mesh files to the map written,
 # signature included, without the cache.
 ta, tb = args.timing_pair
-_, cold = run([args.toposig, "match", mesh(ta), mesh(tb), "--output", os.path.join(args.out, "timing_map.txt")] + extra)
+_, cold = run([args.toposig, "match", mesh(ta), mesh(tb), "--output", os.path.join(args.out, "timing_map.txt")] + extra +
+              weights_flags(class_of(ta), "with", []))
 
 
 def average(values):
@@ -126,7 +157,8 @@ def average(values):
 keys = ["%s/%s" % (v, s) for v, _ in VARIANTS for s in STAGES]
 table = ["| class | pairs | signature | stage | mean error | sym. mean error | <= 0.05 | sym. <= 0.05 | <= 0.1 | "
          "sym. <= 0.1 | match time (s) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
-summary = {"classes": {}, "timing_pair": [ta, tb], "timing_pair_seconds": cold}
+summary = {"classes": {}, "timing_pair": [ta, tb], "timing_pair_seconds": cold,
+           "learned_weights": not args.unit_weights, "regularization": args.regularization}
 improved = 0
 for c in classes + ["all"]:
     rs = [r for r in results if c == "all" or r["class"] == c]

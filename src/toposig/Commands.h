@@ -23,6 +23,7 @@ int run_label(const std::vector<std::string>& args);
 int run_evaluate(const std::vector<std::string>& args);
 int run_match(const std::vector<std::string>& args);
 int run_evaluate_map(const std::vector<std::string>& args);
+int run_learn_weights(const std::vector<std::string>& args);
 
 } // namespace toposig
 

@@ -12,17 +12,21 @@
 
 #include <CGAL/Topological_signatures_3/Shape_matching/map_evaluation.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/match_shapes.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/probe_weight_learning.h>
 #include <CGAL/Topological_signatures_3/distance_backends.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,7 +41,7 @@ const char* match_help =
     "usage: toposig match SOURCE TARGET --output MAP [--without-signature] [--initial-output MAP0]\n"
     "                     [--basis-size K] [--fmap-size K] [--alpha A] [--beta B] [--signature-weight W]\n"
     "                     [--signature-dim D] [--icp N] [--no-zoomout] [--zoomout-start K]\n"
-    "                     [--zoomout-step S] [--refine-map F] [--cache DIR] [--quiet]\n"
+    "                     [--zoomout-step S] [--refine-map F] [--probe-weights W] [--cache DIR] [--quiet]\n"
     "\n"
     "Computes a point-to-point map from SOURCE to TARGET (triangle meshes) with a\n"
     "functional map: both meshes are scaled to unit area; the probe functions are\n"
@@ -59,6 +63,9 @@ const char* match_help =
     "  --beta B              weight of the descriptor-commutativity term (every\n"
     "                        2nd probe's multiplication operator; default 0.1)\n"
     "  --signature-weight W  weight of each signature probe (default 1)\n"
+    "  --probe-weights W     one weight per probe function, from learn-weights (made\n"
+    "                        with the same --basis-size, --signature-dim and with or\n"
+    "                        without the signature)\n"
     "  --signature-dim D     components of the signature (default 10)\n"
     "  --icp N               spectral ICP iterations before ZoomOut (default 0)\n"
     "  --no-zoomout          no ZoomOut\n"
@@ -93,6 +100,27 @@ const char* evaluate_help =
     "                    true image on 5,000 vertices) or heat (heat method)\n"
     "  --curve FILE.csv  the cumulative curves, r from 0 to 0.25 by 0.0025: columns\n"
     "                    r, then strict and symmetry-aware fractions of each map\n";
+
+const char* learn_help =
+    "usage: toposig learn-weights --output W [--without-signature] [--regularization R]\n"
+    "                             [--basis-size K] [--fmap-size K] [--alpha A] [--signature-dim D]\n"
+    "                             [--cache DIR] [--quiet] SRC TGT SRC.vts TGT.vts [SRC TGT SRC.vts TGT.vts ...]\n"
+    "\n"
+    "Learns one weight per probe function of `toposig match` (the HKS, WKS and\n"
+    "signature columns) from training pairs of meshes whose correspondence is known\n"
+    "at some points (SRC.vts, TGT.vts: 1-based vertex ids, point k of one file\n"
+    "corresponding to point k of the other, as in TOSCA): the weights for which the\n"
+    "functional maps estimated from the weighted probes (descriptor preservation and\n"
+    "Laplacian commutativity) come closest, in the Frobenius norm, to the true\n"
+    "functional maps of the pairs, with a penalty R sum_j (ln w_j^2)^2 that keeps\n"
+    "them near 1 (Corman, Ovsjanikov, Chambolle 2014, with one weight per probe).\n"
+    "W is for `toposig match --probe-weights W`.\n"
+    "\n"
+    "  --output W          the weights file (also -o)\n"
+    "  --without-signature HKS and WKS only (then use match --without-signature)\n"
+    "  --regularization R  the penalty on the log-weights (default 0.02)\n"
+    "  --basis-size, --fmap-size, --alpha, --signature-dim, --cache: as for match\n"
+    "  --quiet             no report\n";
 
 std::string file_contents(const std::string& path)
 {
@@ -185,6 +213,16 @@ Mesh read_triangle_mesh(const std::string& path)
   return mesh;
 }
 
+// A triangle mesh with more vertices than the basis asks.
+Mesh read_matching_mesh(const std::string& path, const TS::Matching_parameters& p)
+{
+  Mesh mesh = read_triangle_mesh(path);
+  if (mesh.number_of_vertices() <= static_cast<std::size_t>(p.basis_size))
+    throw Usage_error("--basis-size " + std::to_string(p.basis_size) + " needs meshes of more vertices (" +
+                      std::to_string(mesh.number_of_vertices()) + ")");
+  return mesh;
+}
+
 TS::Matching_shape shape_of(const std::string& path, const Mesh& mesh, const TS::Matching_parameters& p,
                             const std::string& cache_dir, bool quiet, const char* role)
 {
@@ -248,20 +286,9 @@ double mean(const std::vector<double>& v)
   return v.empty() ? 0 : s / double(v.size());
 }
 
-} // namespace
-
-int run_match(const std::vector<std::string>& args)
+// The options that match and learn-weights share.
+TS::Matching_parameters matching_parameters(const Command_line& cl)
 {
-  Command_line cl(args,
-                  {"--output", "-o", "--initial-output", "--basis-size", "--fmap-size", "--alpha", "--signature-weight",
-                   "--signature-dim", "--icp", "--zoomout-start", "--zoomout-step", "--cache", "--refine-map", "--beta"},
-                  {"--help", "-h", "--without-signature", "--no-zoomout", "--quiet"});
-  if (print_help_if_asked(cl, match_help)) return 0;
-  const auto start = std::chrono::steady_clock::now();
-  if (cl.positional().size() != 2) throw Usage_error("a SOURCE and a TARGET mesh are needed (see --help)");
-  if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");
-  const std::string output = cl.has("-o") ? cl.value("-o", "") : cl.value("--output", "");
-  if (output.empty()) throw Usage_error("--output MAP is needed");
   TS::Matching_parameters p;
   p.use_signature = !cl.has("--without-signature");
   p.basis_size = static_cast<int>(cl.integer("--basis-size", p.basis_size, 3, 1000));
@@ -270,20 +297,94 @@ int run_match(const std::vector<std::string>& args)
   p.signature_weight = cl.non_negative_number("--signature-weight", p.signature_weight);
   p.descriptor_commutativity_weight = cl.non_negative_number("--beta", p.descriptor_commutativity_weight);
   p.signature_dimension = static_cast<int>(cl.integer("--signature-dim", p.signature_dimension, 1, 1000));
+  if (p.use_signature && p.signature_weight == 0) p.use_signature = false;
+  return p;
+}
+
+// The numbers of HKS, WKS and signature probe functions of `p`, in the order of their columns.
+std::array<int, 3> probe_counts(const TS::Matching_parameters& p)
+{
+  const int stride = std::max(1, p.descriptor_stride);
+  return {(p.hks_times + stride - 1) / stride, (p.wks_energies + stride - 1) / stride,
+          p.use_signature ? p.signature_dimension : 0};
+}
+
+// The probe functions of `p`, as a weights file names them.
+std::string probe_layout(const TS::Matching_parameters& p)
+{
+  const std::array<int, 3> n = probe_counts(p);
+  return "hks " + std::to_string(n[0]) + " wks " + std::to_string(n[1]) + " signature " + std::to_string(n[2]);
+}
+
+const std::string weights_header = "toposig-probe-weights 1 ";
+
+void write_probe_weights(const std::string& path, const TS::Matching_parameters& p, const std::vector<double>& w)
+{
+  Output_file file(path);
+  file.stream() << weights_header << probe_layout(p) << '\n';
+  file.stream().precision(17);
+  for (double x : w) file.stream() << x << '\n';
+  file.commit();
+}
+
+std::vector<double> read_probe_weights(const std::string& path, const TS::Matching_parameters& p)
+{
+  std::ifstream in(path);
+  if (!in) throw Usage_error("cannot open the weights file " + path);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind(weights_header, 0) != 0)
+    throw Usage_error(path + " is not a weights file of toposig learn-weights (its first line should start with \"" +
+                      weights_header + "\")");
+  const std::string layout = line.substr(weights_header.size()), expected = probe_layout(p);
+  if (layout != expected)
+    throw Usage_error("the weights file " + path + " is for probe functions \"" + layout + "\", this match has \"" +
+                      expected + "\" (same --signature-dim, with or without the signature, as learn-weights)");
+  std::vector<double> w;
+  for (int number = 2; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string word, extra;
+    if (!(words >> word)) continue;
+    char* end = nullptr;
+    const double x = std::strtod(word.c_str(), &end);
+    if (*end != '\0' || (words >> extra) || !std::isfinite(x) || x <= 0)
+      throw Usage_error(path + " line " + std::to_string(number) + ": \"" + line + "\" is not one positive weight");
+    w.push_back(x);
+  }
+  if (in.bad()) throw Usage_error("cannot read the weights file " + path);
+  const std::array<int, 3> n = probe_counts(p);
+  const std::size_t count = static_cast<std::size_t>(n[0] + n[1] + n[2]);
+  if (w.size() != count)
+    throw Usage_error("the weights file " + path + " has " + std::to_string(w.size()) + " weights for " +
+                      std::to_string(count) + " probe functions (truncated?)");
+  return w;
+}
+
+} // namespace
+
+int run_match(const std::vector<std::string>& args)
+{
+  Command_line cl(args,
+                  {"--output", "-o", "--initial-output", "--basis-size", "--fmap-size", "--alpha", "--signature-weight",
+                   "--signature-dim", "--icp", "--zoomout-start", "--zoomout-step", "--cache", "--refine-map", "--beta",
+                   "--probe-weights"},
+                  {"--help", "-h", "--without-signature", "--no-zoomout", "--quiet"});
+  if (print_help_if_asked(cl, match_help)) return 0;
+  const auto start = std::chrono::steady_clock::now();
+  if (cl.positional().size() != 2) throw Usage_error("a SOURCE and a TARGET mesh are needed (see --help)");
+  if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");
+  const std::string output = cl.has("-o") ? cl.value("-o", "") : cl.value("--output", "");
+  if (output.empty()) throw Usage_error("--output MAP is needed");
+  TS::Matching_parameters p = matching_parameters(cl);
   p.icp_iterations = static_cast<int>(cl.integer("--icp", 0, 0, 1000));
   p.zoomout = !cl.has("--no-zoomout");
   p.zoomout_start = static_cast<int>(cl.integer("--zoomout-start", p.zoomout_start, 2, p.basis_size));
   p.zoomout_step = static_cast<int>(cl.integer("--zoomout-step", p.zoomout_step, 1, p.basis_size));
-  if (p.use_signature && p.signature_weight == 0) p.use_signature = false;
+  if (cl.has("--probe-weights")) p.probe_weights = read_probe_weights(cl.value("--probe-weights", ""), p);
   const bool quiet = cl.has("--quiet");
   const std::string cache_dir = cl.value("--cache", "");
 
   const std::string source_path = cl.positional()[0], target_path = cl.positional()[1];
-  const Mesh source_mesh = read_triangle_mesh(source_path), target_mesh = read_triangle_mesh(target_path);
-  for (const Mesh* m : {&source_mesh, &target_mesh})
-    if (m->number_of_vertices() <= static_cast<std::size_t>(p.basis_size))
-      throw Usage_error("--basis-size " + std::to_string(p.basis_size) + " needs meshes of more vertices (" +
-                        std::to_string(m->number_of_vertices()) + ")");
+  const Mesh source_mesh = read_matching_mesh(source_path, p), target_mesh = read_matching_mesh(target_path, p);
   const TS::Matching_shape source = shape_of(source_path, source_mesh, p, cache_dir, quiet, "source");
   const TS::Matching_shape target = shape_of(target_path, target_mesh, p, cache_dir, quiet, "target");
   const auto matching = std::chrono::steady_clock::now();
@@ -373,6 +474,68 @@ int run_evaluate_map(const std::vector<std::string>& args)
     }
     file.commit();
   }
+  return 0;
+}
+
+int run_learn_weights(const std::vector<std::string>& args)
+{
+  Command_line cl(args,
+                  {"--output", "-o", "--basis-size", "--fmap-size", "--alpha", "--signature-dim", "--regularization",
+                   "--cache"},
+                  {"--help", "-h", "--without-signature", "--quiet"});
+  if (print_help_if_asked(cl, learn_help)) return 0;
+  const auto start = std::chrono::steady_clock::now();
+  if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");
+  const std::string output = cl.has("-o") ? cl.value("-o", "") : cl.value("--output", "");
+  if (output.empty()) throw Usage_error("--output W is needed");
+  const std::vector<std::string>& files = cl.positional();
+  if (files.empty() || files.size() % 4 != 0)
+    throw Usage_error("training pairs are given as SRC TGT SRC.vts TGT.vts, four files each (" +
+                      std::to_string(files.size()) + " given; see --help)");
+  const TS::Matching_parameters p = matching_parameters(cl);
+  const double regularization = cl.non_negative_number("--regularization", 0.02);
+  const bool quiet = cl.has("--quiet");
+  const std::string cache_dir = cl.value("--cache", "");
+
+  std::map<std::string, Mesh> meshes;
+  std::map<std::string, TS::Matching_shape> shapes;
+  auto shape = [&](const std::string& path, const char* role) -> const TS::Matching_shape& {
+    if (!shapes.count(path)) {
+      meshes.emplace(path, read_matching_mesh(path, p));
+      shapes.emplace(path, shape_of(path, meshes.at(path), p, cache_dir, quiet, role));
+    }
+    return shapes.at(path);
+  };
+  std::vector<TS::Matching_training_pair> pairs;
+  for (std::size_t i = 0; i < files.size(); i += 4) {
+    TS::Matching_training_pair pair;
+    pair.source = &shape(files[i], "source");
+    pair.target = &shape(files[i + 1], "target");
+    pair.source_points = read_vts(files[i + 2], meshes.at(files[i]).number_of_vertices());
+    pair.target_points = read_vts(files[i + 3], meshes.at(files[i + 1]).number_of_vertices());
+    if (pair.source_points.size() != pair.target_points.size())
+      throw Usage_error("the ground-truth files " + files[i + 2] + " and " + files[i + 3] +
+                        " have different numbers of points (" + std::to_string(pair.source_points.size()) + ", " +
+                        std::to_string(pair.target_points.size()) + ")");
+    if (pair.source_points.size() < static_cast<std::size_t>(p.fmap_size))
+      throw Usage_error("the ground-truth files " + files[i + 2] + " and " + files[i + 3] + " have " +
+                        std::to_string(pair.source_points.size()) + " points, fewer than --fmap-size " +
+                        std::to_string(p.fmap_size));
+    pairs.push_back(std::move(pair));
+  }
+  const auto learning = std::chrono::steady_clock::now();
+  TS::Probe_weight_learning_result result;
+  try {
+    result = TS::learn_probe_weights(pairs, p, regularization);
+  } catch (const std::invalid_argument& e) {
+    throw Usage_error(e.what());
+  }
+  write_probe_weights(output, p, result.weights);
+  if (!quiet)
+    std::cout << pairs.size() << " training pairs, " << result.weights.size() << " weights: objective "
+              << result.initial_loss << " at unit weights, " << result.final_loss << " learned, "
+              << result.iterations << " iterations in " << seconds_since(learning) << " s; total "
+              << seconds_since(start) << " s\n";
   return 0;
 }
 

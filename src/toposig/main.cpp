@@ -37,6 +37,8 @@ const char* general_help =
     "  match        a point-to-point map between two meshes (functional maps with\n"
     "               the signature, HKS and WKS as probe functions, ZoomOut)\n"
     "  evaluate-map geodesic errors of a map against a ground truth (TOSCA .vts)\n"
+    "  learn-weights the weights of match's probe functions, learned on pairs of\n"
+    "               meshes with a known correspondence (TOSCA .vts)\n"
     "\n"
     "With no mesh argument, a command runs on the mesh carried with the package.\n";
 
@@ -65,6 +67,7 @@ int main(int argc, char** argv)
       {"evaluate", toposig::run_evaluate},
       {"match", toposig::run_match},
       {"evaluate-map", toposig::run_evaluate_map},
+      {"learn-weights", toposig::run_learn_weights},
   };
   auto command = commands.find(args[0]);
   if (command == commands.end()) {

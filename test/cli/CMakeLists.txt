@@ -245,6 +245,22 @@ cli_test(match_quads failure "not a triangle" ${TOOL} match ${TOPOSIG_TEST_DATA}
 cli_test(match_small_mesh failure "--basis-size 120 needs meshes of more vertices \\(4\\)" ${TOOL} match ${TOPOSIG_TEST_DATA}/tetrahedron.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
 cli_test(match_bad_alpha failure "--alpha must be a non-negative number" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --alpha -1)
 cli_test(match_bad_mesh failure "cannot read .*nan_coordinate" ${TOOL} match ${BAD}/nan_coordinate.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
+# learn-weights on the moved copy (its own files: tests may run in parallel),
+# then match with the weights; a weights file for other probes, or malformed, is refused.
+set(MOVED_LW ${CMAKE_CURRENT_BINARY_DIR}/elephant_moved_lw)
+set(LW_OPTIONS "--basis-size 60 --fmap-size 30 --quiet")
+cli_test(learn_weights_help success "usage: toposig learn-weights --output W" ${TOOL} learn-weights --help)
+cli_test(learn_weights_then_match success "^toposig-probe-weights 1 hks 25 wks 25 signature 10\\n60\\nrefused: .*is for probe functions \"hks 25 wks 25 signature 10\", this match has \"hks 25 wks 25 signature 0\".*\\npoints: 2775\\nmap [^ ]*lw.map: mean 0 symmetry-aware 0. within 0.05: 1 "
+         bash -c "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_moved_copy.py ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED_LW} && $<TARGET_FILE:toposig> learn-weights -o ${MOVED_LW}.w ${LW_OPTIONS} ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED_LW}.off ${MOVED_LW}.src.vts ${MOVED_LW}.tgt.vts && head -1 ${MOVED_LW}.w && tail -n +2 ${MOVED_LW}.w | wc -l && ( $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED_LW}.off -o ${MOVED_LW}.map ${LW_OPTIONS} --without-signature --probe-weights ${MOVED_LW}.w > ${MOVED_LW}.err 2>&1 || echo refused: $(cat ${MOVED_LW}.err) ) && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED_LW}.off -o ${MOVED_LW}.map --icp 5 ${LW_OPTIONS} --probe-weights ${MOVED_LW}.w && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED_LW}.off ${MOVED_LW}.map --truth ${MOVED_LW}.src.vts ${MOVED_LW}.tgt.vts")
+cli_test(learn_weights_three_files failure "four files each \\(3 given"
+         ${TOOL} learn-weights -o x.w ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off a.vts)
+cli_test(learn_weights_no_output failure "--output W is needed" ${TOOL} learn-weights ${TOPOSIG_TEST_DATA}/elephant.off)
+cli_test(match_weights_not_a_weights_file failure "expect.sh is not a weights file of toposig learn-weights"
+         ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --basis-size 40 --probe-weights ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+cli_test(match_weights_malformed failure "bad.w line 3: \"-2\" is not one positive weight"
+         bash -c "printf 'toposig-probe-weights 1 hks 25 wks 25 signature 10\\n1\\n-2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/bad.w && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --basis-size 40 --probe-weights ${CMAKE_CURRENT_BINARY_DIR}/bad.w")
+cli_test(match_weights_truncated failure "short.w has 2 weights for 60 probe functions \\(truncated\\?\\)"
+         bash -c "printf 'toposig-probe-weights 1 hks 25 wks 25 signature 10\\n1\\n2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/short.w && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --basis-size 40 --probe-weights ${CMAKE_CURRENT_BINARY_DIR}/short.w")
 cli_test(evaluate_no_truth failure "--truth SRC.vts TGT.vts is needed" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 cli_test(evaluate_truth_one_file failure "--truth needs two files" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off x.txt --truth a.vts)
 cli_test(evaluate_bad_map failure "expect.sh line [0-9]+: \".*\": one value per line expected" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh --truth a.vts b.vts)

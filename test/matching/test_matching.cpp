@@ -5,13 +5,16 @@
 // Neumann square), the descriptors' invariances, the separable functional map
 // against the global least-squares problem, the nearest-neighbour search against
 // brute force, the evaluation against direct distances, and the whole pipeline
-// on a mesh and a rigidly moved, re-indexed copy, where the true map is known.
+// on a mesh and a rigidly moved, re-indexed copy, where the true map is known;
+// the learned probe weights: the objective's gradient against finite
+// differences, and a probe the true map does not preserve weighted down.
 
 #define BOOST_TEST_MODULE matching
 #include <boost/test/included/unit_test.hpp>
 
 #include <CGAL/Topological_signatures_3/Shape_matching/map_evaluation.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/match_shapes.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/probe_weight_learning.h>
 #include <CGAL/Topological_signatures_3/distance_backends.h>
 #include <CGAL/Topological_signatures_3/geodesic_distances.h>
 
@@ -324,6 +327,81 @@ BOOST_AUTO_TEST_CASE(pipeline_recovers_the_map_of_a_moved_reindexed_copy)
   const double mean = std::accumulate(errors[0].strict.begin(), errors[0].strict.end(), 0.) / double(all.size());
   BOOST_TEST_MESSAGE("mean error of the recovered map: " << mean);
   BOOST_CHECK_LT(mean, 1e-3);
+}
+
+BOOST_AUTO_TEST_CASE(probe_learning_gradient_matches_finite_differences)
+{
+  std::mt19937 random(3);
+  std::normal_distribution<double> normal;
+  std::vector<TS::internal::Probe_learning_pair_data> data(2);
+  const int k = 5, q = 7;
+  for (auto& d : data) {
+    d.A.resize(k, q), d.B.resize(k, q), d.truth.resize(k, k), d.lambda.resize(k), d.mu.resize(k);
+    for (Eigen::Index i = 0; i < d.A.size(); ++i) d.A.data()[i] = normal(random), d.B.data()[i] = normal(random);
+    for (Eigen::Index i = 0; i < d.truth.size(); ++i) d.truth.data()[i] = normal(random);
+    for (int i = 0; i < k; ++i) d.lambda[i] = i / 4. + 0.05 * std::abs(normal(random)), d.mu[i] = i / 4.;
+  }
+  Eigen::VectorXd theta(q), gradient, unused;
+  for (int j = 0; j < q; ++j) theta[j] = 0.5 * normal(random);
+  const double value = TS::internal::probe_learning_objective(data, 0.3, 0.05, theta, gradient);
+  for (int j = 0; j < q; ++j) {
+    const double h = 1e-6;
+    Eigen::VectorXd plus = theta, minus = theta;
+    plus[j] += h, minus[j] -= h;
+    const double numeric = (TS::internal::probe_learning_objective(data, 0.3, 0.05, plus, unused) -
+                            TS::internal::probe_learning_objective(data, 0.3, 0.05, minus, unused)) / (2 * h);
+    BOOST_CHECK_SMALL(gradient[j] - numeric, 1e-6 * (1 + std::abs(value)));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(learned_weights_turn_down_a_probe_the_true_map_does_not_preserve)
+{
+  const Mesh m = read(data("elephant.off"));
+  std::vector<std::size_t> truth;
+  const Mesh copy = moved_reindexed_copy(m, truth, 9);
+  TS::Matching_parameters p;
+  p.basis_size = 40;
+  p.fmap_size = 20;
+  const TS::Matching_shape s = TS::prepare_matching_shape(m, p, true);
+  TS::Matching_shape t = TS::prepare_matching_shape(copy, p, true);
+  // The least-squares map of the whole correspondence is the map's own
+  // functional map (the copy is isometric: both are the same orthogonal matrix).
+  std::vector<std::size_t> all(m.number_of_vertices());
+  std::iota(all.begin(), all.end(), std::size_t(0));
+  const Eigen::MatrixXd C = TS::functional_map_of_correspondence(s.basis, t.basis, all, truth, p.fmap_size);
+  BOOST_CHECK_SMALL((C - TS::functional_map_of(s.basis, t.basis, truth, p.fmap_size)).norm(), 1e-6);
+  BOOST_CHECK_SMALL((C.transpose() * C - Eigen::MatrixXd::Identity(p.fmap_size, p.fmap_size)).norm(), 1e-6);
+  BOOST_CHECK_THROW(TS::functional_map_of_correspondence(s.basis, t.basis, {0, 1, 2}, {0, 1, 2}, p.fmap_size),
+                    std::invalid_argument);
+
+  // Signature component 3 of the target replaced by noise.
+  std::mt19937 random(1);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  for (Eigen::Index i = 0; i < t.signatures.rows(); ++i) t.signatures(i, 3) = uniform(random);
+  TS::Matching_training_pair pair;
+  pair.source = &s;
+  pair.target = &t;
+  for (std::size_t i = 0; i < all.size(); i += 3) pair.source_points.push_back(i), pair.target_points.push_back(truth[i]);
+  const TS::Probe_weight_learning_result r = TS::learn_probe_weights({pair}, p);
+  const std::size_t corrupted = 25 + 25 + 3;
+  BOOST_REQUIRE_EQUAL(r.weights.size(), corrupted + 7);
+  std::vector<double> others = r.weights;
+  others.erase(others.begin() + static_cast<std::ptrdiff_t>(corrupted));
+  const double lowest_other = *std::min_element(others.begin(), others.end());
+  BOOST_TEST_MESSAGE("objective " << r.initial_loss << " -> " << r.final_loss << " in " << r.iterations
+                                  << " iterations; corrupted probe's weight " << r.weights[corrupted]
+                                  << ", lowest of the others " << lowest_other);
+  BOOST_CHECK_LT(r.final_loss, r.initial_loss);
+  BOOST_CHECK_LT(r.weights[corrupted], 0.8 * lowest_other);
+  double mean_square = 0;
+  for (double w : r.weights) mean_square += w * w / double(r.weights.size());
+  BOOST_CHECK_CLOSE(mean_square, 1.0, 1e-9);
+
+  // The weights are used as they come, and must be one per probe.
+  p.probe_weights = r.weights;
+  BOOST_CHECK_NO_THROW(TS::match_shapes(s, t, p));
+  p.probe_weights.pop_back();
+  BOOST_CHECK_THROW(TS::match_shapes(s, t, p), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

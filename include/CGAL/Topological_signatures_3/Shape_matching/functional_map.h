@@ -44,6 +44,39 @@ inline Eigen::MatrixXd spectral_coefficients(const Laplace_beltrami_basis& basis
   return basis.eigenvectors.leftCols(k).transpose() * (basis.mass * f);
 }
 
+namespace internal {
+
+// The first k eigenvalues of source and target divided by lambda_k of the
+// source, so that the commutativity weight does not depend on the scale or k.
+inline void normalized_eigenvalues(const Eigen::VectorXd& source_eigenvalues, const Eigen::VectorXd& target_eigenvalues,
+                                   Eigen::Index k, Eigen::VectorXd& lambda, Eigen::VectorXd& mu)
+{
+  const double scale = source_eigenvalues[k - 1] > 0 ? source_eigenvalues[k - 1] : 1.;
+  lambda = source_eigenvalues.head(k) / scale;
+  mu = target_eigenvalues.head(k) / scale;
+}
+
+// The factorized k x k systems of the rows of C in the separable energy:
+// row i solves (B B^T + alpha diag((mu_j - lambda_i)^2)) c_i = B a_i.
+inline std::vector<Eigen::LDLT<Eigen::MatrixXd>> separable_row_systems(const Eigen::MatrixXd& BBt,
+                                                                      const Eigen::VectorXd& lambda,
+                                                                      const Eigen::VectorXd& mu, double alpha)
+{
+  std::vector<Eigen::LDLT<Eigen::MatrixXd>> rows;
+  const Eigen::Index k = BBt.rows();
+  // Tikhonov floor: keeps the systems definite when the probes do not span the basis.
+  const double floor = 1e-12 * std::max(1., BBt.diagonal().maxCoeff());
+  for (Eigen::Index i = 0; i < k; ++i) {
+    Eigen::MatrixXd system = BBt;
+    system.diagonal() += alpha * (mu.array() - lambda[i]).square().matrix();
+    system.diagonal().array() += floor;
+    rows.emplace_back(system);
+  }
+  return rows;
+}
+
+} // namespace internal
+
 /// \ingroup PkgTopologicalSignatures3Matching
 /// The functional map `C` (`k x k`) minimizing
 /// `||C B - A||^2 + alpha sum_ij (mu_j - lambda_i)^2 C_ij^2`: descriptor
@@ -67,20 +100,13 @@ inline Eigen::MatrixXd estimate_functional_map(const Eigen::MatrixXd& A, const E
   if (B.rows() != k || A.cols() != B.cols() || source_eigenvalues.size() < k || target_eigenvalues.size() < k ||
       source_operators.size() != target_operators.size())
     throw std::invalid_argument("estimate_functional_map: inconsistent sizes");
-  const double scale = source_eigenvalues[k - 1] > 0 ? source_eigenvalues[k - 1] : 1.;
-  const Eigen::VectorXd lambda = source_eigenvalues.head(k) / scale, mu = target_eigenvalues.head(k) / scale;
+  Eigen::VectorXd lambda, mu;
+  internal::normalized_eigenvalues(source_eigenvalues, target_eigenvalues, k, lambda, mu);
   const Eigen::MatrixXd BBt = B * B.transpose();
   const Eigen::MatrixXd BAt = B * A.transpose(); // column i: B a_i
-  std::vector<Eigen::LDLT<Eigen::MatrixXd>> rows;
+  const std::vector<Eigen::LDLT<Eigen::MatrixXd>> rows = internal::separable_row_systems(BBt, lambda, mu, alpha);
   Eigen::MatrixXd C(k, k);
-  for (Eigen::Index i = 0; i < k; ++i) {
-    Eigen::MatrixXd system = BBt;
-    system.diagonal() += alpha * (mu.array() - lambda[i]).square().matrix();
-    // Tikhonov floor: keeps the system definite when the probes do not span the basis.
-    system.diagonal().array() += 1e-12 * std::max(1., BBt.diagonal().maxCoeff());
-    rows.emplace_back(system);
-    C.row(i) = rows.back().solve(BAt.col(i)).transpose();
-  }
+  for (Eigen::Index i = 0; i < k; ++i) C.row(i) = rows[static_cast<std::size_t>(i)].solve(BAt.col(i)).transpose();
   if (beta <= 0 || source_operators.empty()) return C;
 
   // With the descriptor-commutativity term beta sum_f ||C Y_f - X_f C||^2

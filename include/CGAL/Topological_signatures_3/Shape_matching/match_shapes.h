@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -39,6 +40,9 @@ struct Matching_parameters
   int signature_dimension = 10; ///< D of the topological signature
   bool use_signature = true;   ///< the signature components as probe functions
   double signature_weight = 1; ///< weight of each signature probe (each probe has M-norm 1 before it)
+  /// One multiplier per probe function (HKS, WKS, then signature columns, as
+  /// `learn_probe_weights()` returns them), on top of `signature_weight`; empty: all 1.
+  std::vector<double> probe_weights;
   int fmap_size = 30;          ///< k of the estimated functional map
   double commutativity_weight = 1; ///< alpha of estimate_functional_map()
   double descriptor_commutativity_weight = 0.1; ///< beta of estimate_functional_map()
@@ -106,6 +110,12 @@ inline Eigen::MatrixXd probe_functions(const Matching_shape& shape, const Matchi
       throw std::invalid_argument("the shape was prepared without the signature");
     for (Eigen::Index j = 0; j < p.signature_dimension; ++j)
       columns.emplace_back(shape.signatures.col(j), p.signature_weight);
+  }
+  if (!p.probe_weights.empty()) {
+    if (p.probe_weights.size() != columns.size())
+      throw std::invalid_argument(std::to_string(p.probe_weights.size()) + " probe weights for " +
+                                  std::to_string(columns.size()) + " probe functions");
+    for (std::size_t j = 0; j < columns.size(); ++j) columns[j].second *= p.probe_weights[j];
   }
   Eigen::MatrixXd f(shape.basis.eigenvectors.rows(), static_cast<Eigen::Index>(columns.size()));
   for (std::size_t j = 0; j < columns.size(); ++j) {
