@@ -1,4 +1,4 @@
-foreach(example signatures_on_mesh persistence_on_graph pose_stability_tosca)
+foreach(example signatures_on_mesh persistence_on_graph pose_stability_tosca match_with_learned_weights)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Topological_signatures_3)
 endforeach()
@@ -9,6 +9,9 @@ if(TOPOSIG_BUILD_TESTS)
   add_test(NAME example_signatures_on_mesh COMMAND signatures_on_mesh ${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off)
   add_test(NAME example_persistence_on_graph COMMAND persistence_on_graph)
   set_tests_properties(example_persistence_on_graph PROPERTIES PASS_REGULAR_EXPRESSION "\\(1, 4\\).*signature: 1.5 0 0")
+  add_test(NAME example_match_with_learned_weights COMMAND match_with_learned_weights ${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off)
+  set_tests_properties(example_match_with_learned_weights PROPERTIES
+                       PASS_REGULAR_EXPRESSION "60 probe weights learned.*\nunit weights: mean error [0-9.e-]+\nlearned weights: mean error [0-9.e-]+\n")
 endif()
 
 # Benchmarks: built with the examples, run by hand (they time, they do not test).
