@@ -49,6 +49,11 @@ cache_dir = os.path.join(args.out, "cache")
 os.makedirs(maps_dir, exist_ok=True)
 os.makedirs(cache_dir, exist_ok=True)
 extra = args.match_args.split()
+# The options of --match-args that learn-weights takes too (they change the probes or the shapes).
+learn_extra = []
+for i, word in enumerate(extra):
+    if word in ("--basis-size", "--fmap-size", "--alpha", "--signature-dim") and i + 1 < len(extra):
+        learn_extra += [word, extra[i + 1]]
 
 
 def mesh(name):
@@ -100,7 +105,7 @@ def weights_flags(c, variant, flags):
             if class_of(a) != c:
                 training += [mesh(a), mesh(b), vts(a), vts(b)]
         out, seconds = run([args.toposig, "learn-weights", "--output", path, "--cache", cache_dir,
-                            "--regularization", args.regularization] + flags + training)
+                            "--regularization", args.regularization] + flags + learn_extra + training)
         print("weights for %s, %s the signature: %s" % (c, variant, out.strip().splitlines()[-1]), flush=True)
     return ["--probe-weights", path]
 

@@ -65,7 +65,8 @@ const char* match_help =
     "  --signature-weight W  weight of each signature probe (default 1)\n"
     "  --probe-weights W     one weight per probe function, from learn-weights\n"
     "                        (learned with the same --signature-dim, and with or\n"
-    "                        without the signature as here); default: all 1\n"
+    "                        without the signature as here; the other options may\n"
+    "                        differ from learn-weights'); default: all 1\n"
     "  --signature-dim D     components of the signature (default 10)\n"
     "  --icp N               spectral ICP iterations before ZoomOut (default 0)\n"
     "  --no-zoomout          no ZoomOut\n"
@@ -112,8 +113,9 @@ const char* learn_help =
     "corresponding to point k of the other, as in TOSCA): the weights for which the\n"
     "functional maps estimated from the weighted probes (descriptor preservation and\n"
     "Laplacian commutativity) come closest, in the Frobenius norm, to the true\n"
-    "functional maps of the pairs, with a penalty R sum_j (ln w_j^2)^2 that keeps\n"
-    "them near 1 (Corman, Ovsjanikov, Chambolle 2014, with one weight per probe).\n"
+    "functional maps of the pairs (Corman, Ovsjanikov, Chambolle 2014, with one\n"
+    "weight per probe), with a penalty R sum_j (ln w_j^2)^2 that keeps them near 1;\n"
+    "then rescaled so that their squares have mean 1.\n"
     "W is for `toposig match --probe-weights W`.\n"
     "\n"
     "  --output W          the weights file (also -o)\n"
@@ -301,18 +303,10 @@ TS::Matching_parameters matching_parameters(const Command_line& cl)
   return p;
 }
 
-// The numbers of HKS, WKS and signature probe functions of `p`, in the order of their columns.
-std::array<int, 3> probe_counts(const TS::Matching_parameters& p)
-{
-  const int stride = std::max(1, p.descriptor_stride);
-  return {(p.hks_times + stride - 1) / stride, (p.wks_energies + stride - 1) / stride,
-          p.use_signature ? p.signature_dimension : 0};
-}
-
 // The probe functions of `p`, as a weights file names them.
 std::string probe_layout(const TS::Matching_parameters& p)
 {
-  const std::array<int, 3> n = probe_counts(p);
+  const std::array<int, 3> n = TS::internal::probe_function_counts(p);
   return "hks " + std::to_string(n[0]) + " wks " + std::to_string(n[1]) + " signature " + std::to_string(n[2]);
 }
 
@@ -332,7 +326,8 @@ std::vector<double> read_probe_weights(const std::string& path, const TS::Matchi
   std::ifstream in(path);
   if (!in) throw Usage_error("cannot open the weights file " + path);
   std::string line;
-  if (!std::getline(in, line) || line.rfind(weights_header, 0) != 0)
+  if (std::getline(in, line) && !line.empty() && line.back() == '\r') line.pop_back(); // a file from Windows
+  if (!in || line.rfind(weights_header, 0) != 0)
     throw Usage_error(path + " is not a weights file of toposig learn-weights (its first line should start with \"" +
                       weights_header + "\")");
   const std::string layout = line.substr(weights_header.size()), expected = probe_layout(p);
@@ -351,11 +346,11 @@ std::vector<double> read_probe_weights(const std::string& path, const TS::Matchi
     w.push_back(x);
   }
   if (in.bad()) throw Usage_error("cannot read the weights file " + path);
-  const std::array<int, 3> n = probe_counts(p);
+  const std::array<int, 3> n = TS::internal::probe_function_counts(p);
   const std::size_t count = static_cast<std::size_t>(n[0] + n[1] + n[2]);
   if (w.size() != count)
     throw Usage_error("the weights file " + path + " has " + std::to_string(w.size()) + " weights for " +
-                      std::to_string(count) + " probe functions (truncated?)");
+                      std::to_string(count) + " probe functions" + (w.size() < count ? " (truncated?)" : ""));
   return w;
 }
 
@@ -379,7 +374,11 @@ int run_match(const std::vector<std::string>& args)
   p.zoomout = !cl.has("--no-zoomout");
   p.zoomout_start = static_cast<int>(cl.integer("--zoomout-start", p.zoomout_start, 2, p.basis_size));
   p.zoomout_step = static_cast<int>(cl.integer("--zoomout-step", p.zoomout_step, 1, p.basis_size));
-  if (cl.has("--probe-weights")) p.probe_weights = read_probe_weights(cl.value("--probe-weights", ""), p);
+  if (cl.has("--probe-weights")) {
+    if (cl.has("--signature-weight"))
+      throw Usage_error("--signature-weight and --probe-weights both given: the weights file has the signature's weights");
+    p.probe_weights = read_probe_weights(cl.value("--probe-weights", ""), p);
+  }
   const bool quiet = cl.has("--quiet");
   const std::string cache_dir = cl.value("--cache", "");
 
@@ -497,20 +496,15 @@ int run_learn_weights(const std::vector<std::string>& args)
   const bool quiet = cl.has("--quiet");
   const std::string cache_dir = cl.value("--cache", "");
 
+  // Every mesh and ground-truth file is read and checked before the first
+  // (costly) shape is prepared, so that a bad file fails at once.
   std::map<std::string, Mesh> meshes;
-  std::map<std::string, TS::Matching_shape> shapes;
-  auto shape = [&](const std::string& path, const char* role) -> const TS::Matching_shape& {
-    if (!shapes.count(path)) {
-      meshes.emplace(path, read_matching_mesh(path, p));
-      shapes.emplace(path, shape_of(path, meshes.at(path), p, cache_dir, quiet, role));
-    }
-    return shapes.at(path);
-  };
+  for (std::size_t i = 0; i < files.size(); i += 4)
+    for (std::size_t j = i; j < i + 2; ++j)
+      if (!meshes.count(files[j])) meshes.emplace(files[j], read_matching_mesh(files[j], p));
   std::vector<TS::Matching_training_pair> pairs;
   for (std::size_t i = 0; i < files.size(); i += 4) {
     TS::Matching_training_pair pair;
-    pair.source = &shape(files[i], "source");
-    pair.target = &shape(files[i + 1], "target");
     pair.source_points = read_vts(files[i + 2], meshes.at(files[i]).number_of_vertices());
     pair.target_points = read_vts(files[i + 3], meshes.at(files[i + 1]).number_of_vertices());
     if (pair.source_points.size() != pair.target_points.size())
@@ -522,6 +516,15 @@ int run_learn_weights(const std::vector<std::string>& args)
                         std::to_string(pair.source_points.size()) + " points, fewer than --fmap-size " +
                         std::to_string(p.fmap_size));
     pairs.push_back(std::move(pair));
+  }
+  std::map<std::string, TS::Matching_shape> shapes;
+  for (std::size_t i = 0; i < files.size(); i += 4)
+    for (std::size_t j = i; j < i + 2; ++j)
+      if (!shapes.count(files[j]))
+        shapes.emplace(files[j], shape_of(files[j], meshes.at(files[j]), p, cache_dir, quiet, j == i ? "source" : "target"));
+  for (std::size_t i = 0; i < files.size(); i += 4) {
+    pairs[i / 4].source = &shapes.at(files[i]);
+    pairs[i / 4].target = &shapes.at(files[i + 1]);
   }
   const auto learning = std::chrono::steady_clock::now();
   TS::Probe_weight_learning_result result;

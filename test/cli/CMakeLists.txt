@@ -261,6 +261,8 @@ cli_test(match_weights_malformed failure "bad.w line 3: \"-2\" is not one positi
          bash -c "printf 'toposig-probe-weights 1 hks 25 wks 25 signature 10\\n1\\n-2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/bad.w && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --basis-size 40 --probe-weights ${CMAKE_CURRENT_BINARY_DIR}/bad.w")
 cli_test(match_weights_truncated failure "short.w has 2 weights for 60 probe functions \\(truncated\\?\\)"
          bash -c "printf 'toposig-probe-weights 1 hks 25 wks 25 signature 10\\n1\\n2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/short.w && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --basis-size 40 --probe-weights ${CMAKE_CURRENT_BINARY_DIR}/short.w")
+cli_test(match_weights_and_signature_weight failure "--signature-weight and --probe-weights both given"
+         ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --signature-weight 2 --probe-weights x.w)
 cli_test(evaluate_no_truth failure "--truth SRC.vts TGT.vts is needed" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 cli_test(evaluate_truth_one_file failure "--truth needs two files" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off x.txt --truth a.vts)
 cli_test(evaluate_bad_map failure "expect.sh line [0-9]+: \".*\": one value per line expected" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh --truth a.vts b.vts)

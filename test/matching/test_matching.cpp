@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <string>
@@ -333,24 +334,27 @@ BOOST_AUTO_TEST_CASE(probe_learning_gradient_matches_finite_differences)
 {
   std::mt19937 random(3);
   std::normal_distribution<double> normal;
-  std::vector<TS::internal::Probe_learning_pair_data> data(2);
-  const int k = 5, q = 7;
-  for (auto& d : data) {
-    d.A.resize(k, q), d.B.resize(k, q), d.truth.resize(k, k), d.lambda.resize(k), d.mu.resize(k);
-    for (Eigen::Index i = 0; i < d.A.size(); ++i) d.A.data()[i] = normal(random), d.B.data()[i] = normal(random);
-    for (Eigen::Index i = 0; i < d.truth.size(); ++i) d.truth.data()[i] = normal(random);
-    for (int i = 0; i < k; ++i) d.lambda[i] = i / 4. + 0.05 * std::abs(normal(random)), d.mu[i] = i / 4.;
-  }
-  Eigen::VectorXd theta(q), gradient, unused;
-  for (int j = 0; j < q; ++j) theta[j] = 0.5 * normal(random);
-  const double value = TS::internal::probe_learning_objective(data, 0.3, 0.05, theta, gradient);
-  for (int j = 0; j < q; ++j) {
-    const double h = 1e-6;
-    Eigen::VectorXd plus = theta, minus = theta;
-    plus[j] += h, minus[j] -= h;
-    const double numeric = (TS::internal::probe_learning_objective(data, 0.3, 0.05, plus, unused) -
-                            TS::internal::probe_learning_objective(data, 0.3, 0.05, minus, unused)) / (2 * h);
-    BOOST_CHECK_SMALL(gradient[j] - numeric, 1e-6 * (1 + std::abs(value)));
+  // More probes than basis functions, and fewer (the systems then rest on the Laplacian term).
+  for (const int q : {7, 3}) {
+    std::vector<TS::internal::Probe_learning_pair_data> data(2);
+    const int k = 5;
+    for (auto& d : data) {
+      d.A.resize(k, q), d.B.resize(k, q), d.truth.resize(k, k), d.lambda.resize(k), d.mu.resize(k);
+      for (Eigen::Index i = 0; i < d.A.size(); ++i) d.A.data()[i] = normal(random), d.B.data()[i] = normal(random);
+      for (Eigen::Index i = 0; i < d.truth.size(); ++i) d.truth.data()[i] = normal(random);
+      for (int i = 0; i < k; ++i) d.lambda[i] = i / 4. + 0.05 * std::abs(normal(random)), d.mu[i] = i / 4.;
+    }
+    Eigen::VectorXd theta(q), gradient, unused;
+    for (int j = 0; j < q; ++j) theta[j] = 0.5 * normal(random);
+    const double value = TS::internal::probe_learning_objective(data, 0.3, 0.05, theta, gradient);
+    for (int j = 0; j < q; ++j) {
+      const double h = 1e-6;
+      Eigen::VectorXd plus = theta, minus = theta;
+      plus[j] += h, minus[j] -= h;
+      const double numeric = (TS::internal::probe_learning_objective(data, 0.3, 0.05, plus, unused) -
+                              TS::internal::probe_learning_objective(data, 0.3, 0.05, minus, unused)) / (2 * h);
+      BOOST_CHECK_SMALL(gradient[j] - numeric, 1e-6 * (1 + std::abs(value)));
+    }
   }
 }
 
@@ -385,9 +389,9 @@ BOOST_AUTO_TEST_CASE(learned_weights_turn_down_a_probe_the_true_map_does_not_pre
   const TS::Probe_weight_learning_result r = TS::learn_probe_weights({pair}, p);
   const std::size_t corrupted = 25 + 25 + 3;
   BOOST_REQUIRE_EQUAL(r.weights.size(), corrupted + 7);
-  std::vector<double> others = r.weights;
-  others.erase(others.begin() + static_cast<std::ptrdiff_t>(corrupted));
-  const double lowest_other = *std::min_element(others.begin(), others.end());
+  double lowest_other = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < r.weights.size(); ++j)
+    if (j != corrupted) lowest_other = std::min(lowest_other, r.weights[j]);
   BOOST_TEST_MESSAGE("objective " << r.initial_loss << " -> " << r.final_loss << " in " << r.iterations
                                   << " iterations; corrupted probe's weight " << r.weights[corrupted]
                                   << ", lowest of the others " << lowest_other);

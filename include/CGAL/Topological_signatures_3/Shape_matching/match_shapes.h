@@ -20,6 +20,8 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -98,6 +100,15 @@ Matching_shape prepare_matching_shape(const CGAL::Surface_mesh<Point>& mesh, con
 
 namespace internal {
 
+/// The numbers of HKS, WKS and signature probe functions that `p` asks, in the
+/// order of the columns of `probe_functions()`.
+inline std::array<int, 3> probe_function_counts(const Matching_parameters& p)
+{
+  const int stride = std::max(1, p.descriptor_stride);
+  return {(p.hks_times + stride - 1) / stride, (p.wks_energies + stride - 1) / stride,
+          p.use_signature ? p.signature_dimension : 0};
+}
+
 /// The probe functions of a shape as columns, each of `M`-norm 1 (weighted after).
 inline Eigen::MatrixXd probe_functions(const Matching_shape& shape, const Matching_parameters& p)
 {
@@ -115,7 +126,11 @@ inline Eigen::MatrixXd probe_functions(const Matching_shape& shape, const Matchi
     if (p.probe_weights.size() != columns.size())
       throw std::invalid_argument(std::to_string(p.probe_weights.size()) + " probe weights for " +
                                   std::to_string(columns.size()) + " probe functions");
-    for (std::size_t j = 0; j < columns.size(); ++j) columns[j].second *= p.probe_weights[j];
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+      if (!(p.probe_weights[j] > 0) || !std::isfinite(p.probe_weights[j]))
+        throw std::invalid_argument("probe weight " + std::to_string(j) + " is not a positive number");
+      columns[j].second *= p.probe_weights[j];
+    }
   }
   Eigen::MatrixXd f(shape.basis.eigenvectors.rows(), static_cast<Eigen::Index>(columns.size()));
   for (std::size_t j = 0; j < columns.size(); ++j) {

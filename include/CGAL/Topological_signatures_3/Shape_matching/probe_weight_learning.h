@@ -15,9 +15,11 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <cstddef>
 #include <deque>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -27,8 +29,10 @@ namespace Topological_signatures_3 {
 /// The functional map (`k x k`, the convention of `functional_map.h`) of a
 /// correspondence known at some points: `source_points[i]` corresponds to
 /// `target_points[i]`; the least-squares solution of
-/// `Phi_S[source_points] C = Phi_T[target_points]`.  Needs at least `k` points
-/// whose basis rows span the first `k` functions.
+/// `Phi_S[source_points] C = Phi_T[target_points]` (unweighted: every point
+/// counts the same, whatever its area; with all the vertices of a near-isometric
+/// pair it is close to `functional_map_of()` of the map).  Needs at least `k`
+/// points whose basis rows span the first `k` functions.
 inline Eigen::MatrixXd functional_map_of_correspondence(const Laplace_beltrami_basis& source,
                                                         const Laplace_beltrami_basis& target,
                                                         const std::vector<std::size_t>& source_points,
@@ -89,12 +93,22 @@ struct Probe_learning_pair_data
   Eigen::MatrixXd truth;         // k x k true functional map
 };
 
+// exp(theta_j) / mean(exp(theta)), of mean 1, computed without overflow.
+inline Eigen::VectorXd squared_probe_weights(const Eigen::VectorXd& theta)
+{
+  const Eigen::ArrayXd e = (theta.array() - theta.maxCoeff()).exp();
+  return (e / e.mean()).matrix();
+}
+
 // Mean over the pairs of ||C(s) - C_true||_F^2, C(s) the separable estimate
 // (descriptor preservation and Laplacian commutativity) from the probes with
 // weights s_j = exp(theta_j) on their squared residuals, plus rho |theta|^2;
 // and its gradient in theta.  Row i of C solves S_i c_i = B diag(s) a_i with
 // S_i = B diag(s) B^T + alpha D_i, so dc_i/ds_j = S_i^{-1} b_j (a_ij - b_j . c_i)
 // and dL/ds_j = 2 sum_i (u_i . b_j) (a_ij - b_j . c_i), u_i = S_i^{-1} (c_i - g_i).
+// (The Tikhonov floor of the systems, 1e-12 of their largest diagonal entry, is
+// left out of the derivative.)  The scale of s is free here: it sets the balance
+// of the two terms in this model, which learn_probe_weights() then leaves out.
 inline double probe_learning_objective(const std::vector<Probe_learning_pair_data>& pairs, double alpha, double rho,
                                        const Eigen::VectorXd& theta, Eigen::VectorXd& gradient)
 {
@@ -131,7 +145,7 @@ int minimize_lbfgs(const Objective& objective, Eigen::VectorXd& x, int max_itera
   value = objective(x, g);
   int it = 0;
   for (; it < max_iterations; ++it) {
-    if (g.norm() <= 1e-9 * (1 + std::abs(value))) break;
+    if (!std::isfinite(value) || g.norm() <= 1e-9 * (1 + std::abs(value))) break;
     // Two-loop recursion: direction = -H g.
     Eigen::VectorXd q = g;
     std::vector<double> a(S.size());
@@ -139,10 +153,15 @@ int minimize_lbfgs(const Objective& objective, Eigen::VectorXd& x, int max_itera
       a[j] = S[j].dot(q) / Y[j].dot(S[j]);
       q -= a[j] * Y[j];
     }
+    // Initial Hessian: the usual s.y / y.y scaling (the identity before any pair).
     if (!S.empty()) q *= S.back().dot(Y.back()) / Y.back().squaredNorm();
     for (std::size_t j = 0; j < S.size(); ++j) q += (a[j] - Y[j].dot(q) / Y[j].dot(S[j])) * S[j];
     Eigen::VectorXd direction = -q;
-    if (direction.dot(g) >= 0) direction = -g; // not a descent direction: restart from the gradient
+    if (direction.dot(g) >= 0) { // not a descent direction: restart from the gradient
+      S.clear();
+      Y.clear();
+      direction = -g;
+    }
     double step = 1, next_value = 0;
     Eigen::VectorXd next_x, next_g;
     bool accepted = false;
@@ -180,18 +199,21 @@ int minimize_lbfgs(const Objective& objective, Eigen::VectorXd& x, int max_itera
 
 /// \ingroup PkgTopologicalSignatures3Matching
 /// Learns one weight per probe function of `match_shapes()` (HKS, WKS and, if
-/// `p.use_signature`, signature components; `p.probe_weights` is ignored) from
-/// training pairs with a known correspondence.  Objective: the mean over the
-/// pairs of `||C(w) - C_true||_F^2`, where `C_true` is
-/// `functional_map_of_correspondence()` of the pair (`p.fmap_size`) and `C(w)`
-/// the map estimated from the probes multiplied by `w` with the descriptor
-/// preservation and Laplacian commutativity terms (`p.commutativity_weight`;
-/// the descriptor-commutativity term is left out: without it the map and its
-/// derivatives are exact and cheap), plus `regularization * sum_j (ln w_j^2)^2`,
-/// which keeps the weights near 1 when the pairs say little.  Minimized over
-/// `ln w_j^2` by L-BFGS.  The weights returned are scaled so that the mean of
-/// their squares is 1: the balance with the Laplacian and
-/// descriptor-commutativity terms stays the one of unit probes.
+/// `p.use_signature`, signature components; `p.probe_weights` and
+/// `p.signature_weight` are ignored) from training pairs with a known
+/// correspondence.  Objective: the mean over the pairs of
+/// `||C(w) - C_true||_F^2`, where `C_true` is `functional_map_of_correspondence()`
+/// of the pair (`p.fmap_size`) and `C(w)` the map estimated from the probes
+/// multiplied by `w` with the descriptor preservation and Laplacian
+/// commutativity terms (`p.commutativity_weight`; the descriptor-commutativity
+/// term is left out: without it the map and its derivatives are exact and
+/// cheap), plus `regularization * sum_j (ln s_j)^2` on the squared weights
+/// `s_j`, which keeps them near 1 when the pairs say little.  Minimized over
+/// `ln s` by L-BFGS.  In that model the common scale of `s` is free (it sets the
+/// balance of the two terms); the weights returned keep the learned ratios and
+/// are rescaled so that their squares have mean 1: in `match_shapes()` the
+/// balance with the Laplacian and descriptor-commutativity terms stays that of
+/// unit probes.  `final_loss` is the objective at the optimum, before that rescaling.
 inline Probe_weight_learning_result learn_probe_weights(const std::vector<Matching_training_pair>& pairs,
                                                         const Matching_parameters& p, double regularization = 0.02,
                                                         int max_iterations = 200)
@@ -219,6 +241,10 @@ inline Probe_weight_learning_result learn_probe_weights(const std::vector<Matchi
     data.push_back(std::move(d));
   }
   const Eigen::Index q = data.front().A.cols();
+  for (const internal::Probe_learning_pair_data& d : data)
+    if (d.A.cols() != q || d.B.cols() != q)
+      throw std::invalid_argument("learn_probe_weights: the training shapes do not have the same probe functions "
+                                  "(prepared with other parameters?)");
   auto objective = [&](const Eigen::VectorXd& theta, Eigen::VectorXd& gradient) {
     return internal::probe_learning_objective(data, p.commutativity_weight, regularization, theta, gradient);
   };
@@ -226,8 +252,10 @@ inline Probe_weight_learning_result learn_probe_weights(const std::vector<Matchi
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(q), unused;
   result.initial_loss = objective(theta, unused);
   result.iterations = internal::minimize_lbfgs(objective, theta, max_iterations, result.final_loss);
-  const double mean = theta.array().exp().mean();
-  for (Eigen::Index j = 0; j < q; ++j) result.weights.push_back(std::sqrt(std::exp(theta[j]) / mean));
+  if (!std::isfinite(result.initial_loss) || !std::isfinite(result.final_loss))
+    throw std::invalid_argument("learn_probe_weights: the objective is not finite (degenerate training pairs?)");
+  const Eigen::VectorXd squared = internal::squared_probe_weights(theta);
+  for (Eigen::Index j = 0; j < q; ++j) result.weights.push_back(std::sqrt(squared[j]));
   return result;
 }
 
