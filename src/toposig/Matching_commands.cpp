@@ -288,6 +288,13 @@ double mean(const std::vector<double>& v)
   return v.empty() ? 0 : s / double(v.size());
 }
 
+// The value of --output or of its short form -o ("" when neither is given).
+std::string output_option(const Command_line& cl)
+{
+  if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");
+  return cl.has("-o") ? cl.value("-o", "") : cl.value("--output", "");
+}
+
 // The options that match and learn-weights share.
 TS::Matching_parameters matching_parameters(const Command_line& cl)
 {
@@ -366,8 +373,7 @@ int run_match(const std::vector<std::string>& args)
   if (print_help_if_asked(cl, match_help)) return 0;
   const auto start = std::chrono::steady_clock::now();
   if (cl.positional().size() != 2) throw Usage_error("a SOURCE and a TARGET mesh are needed (see --help)");
-  if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");
-  const std::string output = cl.has("-o") ? cl.value("-o", "") : cl.value("--output", "");
+  const std::string output = output_option(cl);
   if (output.empty()) throw Usage_error("--output MAP is needed");
   TS::Matching_parameters p = matching_parameters(cl);
   p.icp_iterations = static_cast<int>(cl.integer("--icp", 0, 0, 1000));
@@ -484,8 +490,7 @@ int run_learn_weights(const std::vector<std::string>& args)
                   {"--help", "-h", "--without-signature", "--quiet"});
   if (print_help_if_asked(cl, learn_help)) return 0;
   const auto start = std::chrono::steady_clock::now();
-  if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");
-  const std::string output = cl.has("-o") ? cl.value("-o", "") : cl.value("--output", "");
+  const std::string output = output_option(cl);
   if (output.empty()) throw Usage_error("--output W is needed");
   const std::vector<std::string>& files = cl.positional();
   if (files.empty() || files.size() % 4 != 0)

@@ -109,6 +109,15 @@ inline std::array<int, 3> probe_function_counts(const Matching_parameters& p)
           p.use_signature ? p.signature_dimension : 0};
 }
 
+/// Throws unless `k` (the size of an estimated functional map) is between 2 and
+/// the basis size of both shapes; `who` prefixes the message.
+inline void check_functional_map_size(const Matching_shape& source, const Matching_shape& target, Eigen::Index k,
+                                      const std::string& who)
+{
+  if (k < 2 || k > static_cast<Eigen::Index>(source.basis.size()) || k > static_cast<Eigen::Index>(target.basis.size()))
+    throw std::invalid_argument(who + "the functional map size must be between 2 and the basis size");
+}
+
 /// The probe functions of a shape as columns, each of `M`-norm 1 (weighted after).
 inline Eigen::MatrixXd probe_functions(const Matching_shape& shape, const Matching_parameters& p)
 {
@@ -180,8 +189,7 @@ inline Matching_result match_shapes(const Matching_shape& source, const Matching
                                     const Matching_parameters& p)
 {
   const Eigen::Index k = p.fmap_size;
-  if (k < 2 || k > static_cast<Eigen::Index>(source.basis.size()) || k > static_cast<Eigen::Index>(target.basis.size()))
-    throw std::invalid_argument("the functional map size must be between 2 and the basis size");
+  internal::check_functional_map_size(source, target, k, "");
   const Eigen::MatrixXd FS = internal::probe_functions(source, p), FT = internal::probe_functions(target, p);
   const Eigen::MatrixXd A = spectral_coefficients(source.basis, k, FS);
   const Eigen::MatrixXd B = spectral_coefficients(target.basis, k, FT);

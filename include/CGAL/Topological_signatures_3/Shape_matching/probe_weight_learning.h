@@ -229,9 +229,7 @@ inline Probe_weight_learning_result learn_probe_weights(const std::vector<Matchi
   for (const Matching_training_pair& pair : pairs) {
     if (pair.source == nullptr || pair.target == nullptr)
       throw std::invalid_argument("learn_probe_weights: a training pair without its shapes");
-    if (k < 2 || k > static_cast<Eigen::Index>(pair.source->basis.size()) ||
-        k > static_cast<Eigen::Index>(pair.target->basis.size()))
-      throw std::invalid_argument("learn_probe_weights: the functional map size must be between 2 and the basis size");
+    internal::check_functional_map_size(*pair.source, *pair.target, k, "learn_probe_weights: ");
     internal::Probe_learning_pair_data d;
     d.A = spectral_coefficients(pair.source->basis, k, internal::probe_functions(*pair.source, unit));
     d.B = spectral_coefficients(pair.target->basis, k, internal::probe_functions(*pair.target, unit));
