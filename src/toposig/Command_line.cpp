@@ -77,6 +77,12 @@ bool print_help_if_asked(const Command_line& cl, const char* help)
   return true;
 }
 
+std::string output_option(const Command_line& cl)
+{
+  if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");
+  return cl.has("-o") ? cl.value("-o", "") : cl.value("--output", "");
+}
+
 std::string picture_output_path(const Command_line& cl, const std::string& extension)
 {
   const std::string path = cl.value("-o", "");

@@ -51,6 +51,10 @@ bool print_help_if_asked(const Command_line& cl, const char* help);
 /// case): for the commands whose output is a picture, never standard output.
 std::string picture_output_path(const Command_line& cl, const std::string& extension);
 
+/// The value of --output or of its short form -o ("" when neither is given);
+/// both given is a Usage_error.
+std::string output_option(const Command_line& cl);
+
 /// The value of --distance (default "dijkstra"), checked against `allowed`.
 std::string distance_option(const Command_line& cl, const std::vector<std::string>& allowed);
 

@@ -26,7 +26,8 @@ bool parse_number(const std::string& token, double& x)
   errno = 0;
   char* end = nullptr;
   x = std::strtod(token.c_str(), &end);
-  return end != token.c_str() && *end == '\0' && errno != ERANGE;
+  // An underflow (1e-400) is a number, read as 0 or a subnormal; an overflow is not.
+  return end != token.c_str() && *end == '\0' && !(errno == ERANGE && std::isinf(x));
 }
 
 } // namespace
@@ -67,6 +68,9 @@ CGAL::Topological_signatures_3::Persistence_diagram read_diagram(const std::stri
     diagram.push_back(p);
   }
   if (in.bad()) throw Usage_error("cannot read " + path);
+  // Every diagram of a base vertex has its essential point: a file without any
+  // point is a failed or truncated write, not an empty diagram.
+  if (diagram.empty()) throw Usage_error(path + ": no point (the diagram of a base vertex has at least its essential point, death inf)");
   return diagram;
 }
 

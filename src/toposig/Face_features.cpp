@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Face_features.h"
+#include "Fnv1a.h"
 
 #include "Array_writers.h"
 #include "Command_line.h"
@@ -34,16 +35,6 @@ namespace {
 const char* const classical_version = "classical-v1";
 const char* const signature_version = "vertex-signatures-v1:dijkstra:ecc:nolog:21";
 const char* const hks_version = "hks-v1:unit-area:k100:t8";
-
-std::uint64_t fnv1a(const std::string& text)
-{
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 // The cache file of one mesh and one kind of feature: named after the mesh
 // file, keyed by its absolute path, size and modification time, and the
@@ -83,7 +74,11 @@ bool read_cached(const std::string& path, std::size_t rows, std::size_t columns,
   try {
     std::size_t r = 0, c = 0;
     values = read_npy_matrix(path, r, c);
-    return r == rows && c == columns;
+    if (r != rows || c != columns) return false;
+    // A damaged cache file is a miss (recomputed and rewritten), not an error.
+    for (double x : values)
+      if (!std::isfinite(x)) return false;
+    return true;
   } catch (const Usage_error&) {
     return false;
   }
@@ -120,7 +115,9 @@ std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, 
   std::istringstream dims(header.substr(shape + 10));
   long long r = -1, c = -1;
   char comma = 0;
-  if (!(dims >> r >> comma) || comma != ',' || !(dims >> c) || r < 0 || c < 0)
+  char close = 0;
+  if (!(dims >> r >> comma) || comma != ',' || !(dims >> c) || r < 0 || c < 0 || !(dims >> close) ||
+      (close != ')' && !(close == ',' && dims >> close && close == ')')))
     throw Usage_error(path + ": NPY array is not two-dimensional");
   rows = static_cast<std::size_t>(r);
   columns = static_cast<std::size_t>(c);
@@ -133,6 +130,7 @@ std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, 
     for (int i = 7; i >= 0; --i) bits = (bits << 8) | b[i];
     std::memcpy(&x, &bits, 8);
   }
+  if (in.peek() != std::char_traits<char>::eof()) throw Usage_error(path + ": NPY data longer than its shape");
   return values;
 }
 
@@ -215,8 +213,33 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
         throw Usage_error(vertex_signature_file + ": shape (" + std::to_string(r) + ", " + std::to_string(c) +
                           ") where the vertex signatures of " + path + " have (" + std::to_string(nv) + ", " +
                           std::to_string(terms) + "): compute them with toposig signatures MESH --dim 21 --ecc --no-log");
-      for (double x : vertex_signatures)
-        if (!std::isfinite(x)) throw Usage_error(vertex_signature_file + ": a value is not finite");
+      // Raw distances with the eccentricity first, as `toposig signatures --dim 21
+      // --ecc --no-log` writes them: finite and non-negative; each pair term at
+      // most half the eccentricity (a distance to the diagonal), which a file
+      // without --ecc fails; the eccentricity at least the Euclidean distance to
+      // the farthest vertex (a geodesic is no shorter; 5 % margin for the heat
+      // method), which log-scaled values, or another mesh's, fail.
+      const std::string advice = ": compute them with toposig signatures MESH --dim 21 --ecc --no-log";
+      for (std::size_t v = 0; v < nv; ++v)
+        for (std::size_t c = 0; c < terms; ++c) {
+          const double x = vertex_signatures[v * terms + c];
+          if (!std::isfinite(x) || x < 0)
+            throw Usage_error(vertex_signature_file + ": vertex " + std::to_string(v) + " has a negative or non-finite value");
+          if (c > 0 && x > 0.5 * vertex_signatures[v * terms] * (1 + 1e-9))
+            throw Usage_error(vertex_signature_file + ": at vertex " + std::to_string(v) +
+                              ", a pair term is above half the eccentricity (the first column)" + advice);
+        }
+      const std::size_t probes = std::min<std::size_t>(nv, 16);
+      for (std::size_t k = 0; k < probes; ++k) {
+        const std::size_t v = k * nv / probes;
+        const auto p = mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(v)));
+        double farthest = 0;
+        for (auto w : mesh.vertices()) farthest = std::max(farthest, std::sqrt(CGAL::squared_distance(p, mesh.point(w))));
+        if (vertex_signatures[v * terms] < 0.95 * farthest)
+          throw Usage_error(vertex_signature_file + ": the eccentricity of vertex " + std::to_string(v) + " (" +
+                            std::to_string(vertex_signatures[v * terms]) + ") is below its straight-line distance to the "
+                            "farthest vertex (" + std::to_string(farthest) + "): log-scaled, or not of " + path + advice);
+      }
       if (!file.empty()) write_matrix(file, vertex_signatures, terms);
     } else if (file.empty() || !read_cached(file, nv, terms, vertex_signatures)) {
       const auto start = std::chrono::steady_clock::now();

@@ -67,8 +67,8 @@ const char* train_help =
     "                     MESH LABELS [MESH LABELS ...]\n"
     "\n"
     "Trains a face labeler from meshes and their per-face labels (LABELS: one\n"
-    "whole number per line and face, in the face order of MESH, as the .lab files\n"
-    "of the Princeton benchmark).  xgboost (default): gradient-boosted trees give\n"
+    "whole number from 0 to 1023 per line and face, in the face order of MESH, as\n"
+    "the .lab files of the Princeton benchmark).  xgboost (default): gradient-boosted trees give\n"
     "label probabilities from the classical features plus the signature (or the\n"
     "classical ones alone with --without-signature); `label` then smooths them\n"
     "with a CRF whose weight is chosen here by leave-one-shape-out on the\n"
@@ -88,7 +88,8 @@ const char* train_help =
     "                  seed (default 6000; all faces when fewer)\n"
     "  --rounds R      boosting rounds (default 60; the leave-one-out models: half)\n"
     "  --smoothness L  the CRF weight, instead of choosing it\n"
-    "  --smoothness-grid L1,...  the weights tried (default 0,0.02,0.05,0.1,0.2,0.5)\n"
+    "  --smoothness-grid L1,...  the weights tried (default 0,0.02,0.05,0.1,0.2,0.5;\n"
+    "                  with one training shape: 0, unless --smoothness is given)\n"
     "  --threads N     threads (default 0: all cores)\n"
     "  --quiet         no progress on standard error\n";
 
@@ -175,12 +176,8 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
     values.push_back(x);
   }
   if (values.empty()) throw Usage_error(what + " is empty");
+  if (text.back() == ',') throw Usage_error(what + " must be non-negative numbers separated by commas");
   return values;
-}
-
-double nonnegative_number(const Command_line& cl, const std::string& name)
-{
-  return parse_number_list(cl.value(name, ""), name).at(0);
 }
 
 struct Training_shape
@@ -253,6 +250,8 @@ int run_features(const std::vector<std::string>& args)
   if (cl.positional().empty()) throw Usage_error("give at least one MESH (see --help)");
   if ((cl.has("-o") || cl.has("--vertex-signatures")) && cl.positional().size() != 1)
     throw Usage_error("-o and --vertex-signatures take one MESH");
+  if (cl.has("--vertex-signatures") && cl.has("--without-signature"))
+    throw Usage_error("--vertex-signatures and --without-signature both given: the signatures would be ignored");
   for (const std::string& path : cl.positional()) {
     const Mesh mesh = read_mesh(path);
     require_vertices_and_edges(mesh, path);
@@ -283,7 +282,7 @@ int run_train(const std::vector<std::string>& args)
                          "--samples-per-shape", "--rounds", "--smoothness", "--smoothness-grid", "--threads"},
                         {"--without-signature", "--without-hks", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, train_help)) return 0;
-  const std::string output = cl.value("--output", cl.value("-o", ""));
+  const std::string output = output_option(cl);
   if (output.empty()) throw Usage_error("--output MODEL is required");
   const std::vector<std::string>& files = cl.positional();
   if (files.empty() || files.size() % 2 != 0) throw Usage_error("give pairs of MESH LABELS (see --help)");
@@ -310,16 +309,30 @@ int run_train(const std::vector<std::string>& args)
   xgb.rounds = static_cast<int>(cl.integer("--rounds", 60, 1, 100000));
   xgb.threads = model.features.threads;
   const std::vector<double> grid =
-      cl.has("--smoothness") ? std::vector<double>{nonnegative_number(cl, "--smoothness")}
+      cl.has("--smoothness") ? std::vector<double>{cl.non_negative_number("--smoothness", 0)}
                              : parse_number_list(cl.value("--smoothness-grid", "0,0.02,0.05,0.1,0.2,0.5"), "--smoothness-grid");
 
+  if (cl.has("--smoothness-grid") && files.size() == 2 && model.classifier != "knn")
+    throw Usage_error("--smoothness-grid needs two training shapes or more (the weight is chosen by leaving one out); "
+                      "give --smoothness W for one");
   std::vector<Training_shape> shapes(files.size() / 2);
+  // Every mesh and label file is read and checked before the first (costly) features.
+  std::vector<Mesh> meshes(shapes.size());
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     Training_shape& s = shapes[i];
     s.mesh_path = files[2 * i];
-    const Mesh mesh = read_mesh(s.mesh_path);
-    require_vertices_and_edges(mesh, s.mesh_path);
-    s.labels = read_face_labels(files[2 * i + 1], mesh.number_of_faces());
+    meshes[i] = read_mesh(s.mesh_path);
+    require_vertices_and_edges(meshes[i], s.mesh_path);
+    s.labels = read_face_labels(files[2 * i + 1], meshes[i].number_of_faces());
+    for (std::size_t l : s.labels)
+      if (l >= max_label_count)
+        throw Usage_error(files[2 * i + 1] + ": label " + std::to_string(l) + " is above " +
+                          std::to_string(max_label_count - 1) + ", the largest label value train takes (renumber the labels "
+                          "from 0)");
+  }
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    Training_shape& s = shapes[i];
+    const Mesh mesh = std::move(meshes[i]);
     s.features = compute_face_features(mesh, s.mesh_path, model.features);
     s.sample = sample_faces(mesh.number_of_faces(), per_shape, 1000 + i);
     for (std::size_t l : s.labels) model.label_count = (std::max)(model.label_count, l + 1);
@@ -390,7 +403,7 @@ int run_label(const std::vector<std::string>& args)
                         {"--no-crf", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, label_help)) return 0;
   if (cl.positional().size() != 2) throw Usage_error("give MODEL and MESH (see --help)");
-  const std::string output = cl.value("--output", cl.value("-o", ""));
+  const std::string output = output_option(cl);
   if (output.empty()) throw Usage_error("--output LABELS is required");
   if (cl.has("--no-crf") && cl.has("--smoothness")) throw Usage_error("--no-crf and --smoothness exclude each other");
   Labeling_model model = read_model(cl.positional()[0]);
@@ -432,7 +445,7 @@ int run_label(const std::vector<std::string>& args)
       probabilities.commit();
     }
     const double smoothness =
-        cl.has("--no-crf") ? 0. : cl.has("--smoothness") ? nonnegative_number(cl, "--smoothness") : model.smoothness;
+        cl.has("--no-crf") ? 0. : cl.has("--smoothness") ? cl.non_negative_number("--smoothness", 0) : model.smoothness;
     labels = TS::crf_face_labeling(p, model.label_count, adjacency_of(features), smoothness);
   }
   for (std::size_t l : labels) out.stream() << l << '\n';
@@ -447,6 +460,7 @@ int run_evaluate(const std::vector<std::string>& args)
   const std::vector<std::string>& p = cl.positional();
   if (p.size() < 2) throw Usage_error("give MESH and LABELS (see --help)");
   if (p.size() > 2 && !cl.has("--seg")) throw Usage_error("unexpected argument " + p[2] + " (segmentations go after --seg)");
+  if (!cl.has("--truth") && !cl.has("--seg")) throw Usage_error("give --truth LABELS or --seg SEG ... to compare with");
   const Mesh mesh = read_mesh(p[0]);
   const std::size_t nf = mesh.number_of_faces();
   if (nf == 0) throw Usage_error(p[0] + ": the mesh has no faces");
@@ -474,7 +488,6 @@ int run_evaluate(const std::vector<std::string>& args)
     std::cout << "rand_index_error " << sum / double(seg_files.size()) << '\n'
               << "segmentations " << seg_files.size() << '\n';
   }
-  if (!cl.has("--truth") && seg_files.empty()) throw Usage_error("give --truth LABELS or --seg SEG ... to compare with");
   return 0;
 }
 

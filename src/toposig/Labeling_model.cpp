@@ -4,8 +4,10 @@
 #include "Labeling_model.h"
 
 #include "Command_line.h"
+#include "Fnv1a.h"
 #include "Output_file.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -15,10 +17,21 @@ namespace toposig {
 
 namespace {
 
-// Version 2 adds the heat kernel signature flag and the kNN metric; version 1
-// files (no HKS, Euclidean kNN) are still read.
-const char* const magic = "toposig-labeling-model 2";
+// Version 3 adds the payload's checksum (a corrupt XGBoost model can crash or
+// hang XGBoost's loader); version 2 the heat kernel signature flag and the kNN
+// metric.  Files of versions 1 (no HKS, Euclidean kNN) and 2 are still read,
+// without the check.
+const char* const magic = "toposig-labeling-model 3";
+const char* const magic_version_2 = "toposig-labeling-model 2";
 const char* const magic_version_1 = "toposig-labeling-model 1";
+
+std::string hex(std::uint64_t x)
+{
+  static const char digits[] = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, x >>= 4) s[i] = digits[x & 15];
+  return s;
+}
 
 void put_u64(std::string& out, std::uint64_t x)
 {
@@ -59,6 +72,7 @@ void write_model(const std::string& path, const Labeling_model& m)
   s << "smoothness " << m.smoothness << '\n'
     << "neighbours " << m.neighbours << '\n'
     << "knn_metric " << m.knn_metric << '\n'
+    << "checksum " << hex(fnv1a(m.payload)) << '\n'
     << "payload " << m.payload.size() << '\n';
   s.write(m.payload.data(), static_cast<std::streamsize>(m.payload.size()));
   if (!s) throw std::runtime_error("cannot write the model file " + path);
@@ -70,9 +84,9 @@ Labeling_model read_model(const std::string& path)
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Usage_error("cannot open model file " + path);
   std::string line;
-  if (!std::getline(in, line) || (line != magic && line != magic_version_1))
+  if (!std::getline(in, line) || (line != magic && line != magic_version_2 && line != magic_version_1))
     throw Usage_error(path + ": not a toposig labeling model (written by toposig train)");
-  const bool version_1 = line == magic_version_1;
+  const bool version_1 = line == magic_version_1, version_3 = line == magic;
   Labeling_model m;
   auto field = [&](const std::string& name) {
     if (!std::getline(in, line) || line.compare(0, name.size() + 1, name + " ") != 0)
@@ -91,7 +105,7 @@ Labeling_model read_model(const std::string& path)
   m.classifier = field("classifier");
   if (m.classifier != "xgboost" && m.classifier != "knn")
     throw Usage_error(path + ": unknown classifier \"" + m.classifier + "\" in the model");
-  m.label_count = static_cast<std::size_t>(number("labels", 1, 1 << 20));
+  m.label_count = static_cast<std::size_t>(number("labels", 1, max_label_count));
   m.features.with_signature = number("with_signature", 0, 1) == 1;
   m.features.with_classical = number("with_classical", 0, 1) == 1;
   m.features.with_hks = !version_1 && number("with_hks", 0, 1) == 1;
@@ -108,7 +122,9 @@ Labeling_model read_model(const std::string& path)
   }
   {
     std::istringstream is(field("smoothness"));
-    if (!(is >> m.smoothness) || !(m.smoothness >= 0)) throw Usage_error(path + ": malformed model file (smoothness)");
+    std::string rest;
+    if (!(is >> m.smoothness) || (is >> rest) || !(m.smoothness >= 0) || !std::isfinite(m.smoothness))
+      throw Usage_error(path + ": malformed model file (smoothness)");
   }
   m.neighbours = static_cast<std::size_t>(number("neighbours", 1, 1 << 20));
   if (!version_1) {
@@ -116,11 +132,21 @@ Labeling_model read_model(const std::string& path)
     if (m.knn_metric != "chebyshev" && m.knn_metric != "euclidean")
       throw Usage_error(path + ": unknown kNN metric \"" + m.knn_metric + "\" in the model");
   }
+  const std::string checksum = version_3 ? field("checksum") : "";
   const std::size_t size = static_cast<std::size_t>(number("payload", 0, 1ll << 40));
+  {
+    std::ifstream sizer(path, std::ios::binary | std::ios::ate);
+    const unsigned long long rest = static_cast<unsigned long long>(sizer.tellg()) - static_cast<unsigned long long>(in.tellg());
+    if (size != rest)
+      throw Usage_error(path + ": model file truncated or with trailing bytes (payload of " + std::to_string(size) +
+                        " bytes expected, " + std::to_string(rest) + " found)");
+  }
   m.payload.resize(size);
   if (!in.read(&m.payload[0], static_cast<std::streamsize>(size)) || in.peek() != std::char_traits<char>::eof())
     throw Usage_error(path + ": model file truncated or with trailing bytes (payload of " + std::to_string(size) +
                       " bytes expected)");
+  if (version_3 && checksum != hex(fnv1a(m.payload)))
+    throw Usage_error(path + ": corrupt model file (its payload does not match its checksum)");
   return m;
 }
 
@@ -145,7 +171,9 @@ void unpack_knn_payload(const std::string& payload, std::size_t columns, std::ve
   const std::uint64_t count = get_u64(payload, at), c = get_u64(payload, at);
   if (c != columns) throw Usage_error("the model's kNN data has " + std::to_string(c) + " columns, its features " +
                                       std::to_string(columns));
-  if (payload.size() != 16 + 8 * count * (columns + 1)) throw Usage_error("the model's kNN data has a bad size");
+  if (count == 0) throw Usage_error("the model's kNN data has no training face");
+  if (count > payload.size() / 8 / (columns + 1) || payload.size() != 16 + 8 * count * (columns + 1))
+    throw Usage_error("the model's kNN data has a bad size");
   rows.resize(count * columns);
   for (double& x : rows) {
     const std::uint64_t bits = get_u64(payload, at);

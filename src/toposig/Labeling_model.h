@@ -17,6 +17,11 @@
 
 namespace toposig {
 
+/// Label values go from 0 to max_label_count - 1 in a model: a classifier has
+/// one output per label value, so a stray huge value would cost time and memory
+/// in proportion (part labels are small indices, as in the .lab files).
+constexpr std::size_t max_label_count = 1024;
+
 struct Labeling_model
 {
   std::string classifier;              // "xgboost" or "knn"

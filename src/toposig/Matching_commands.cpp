@@ -27,6 +27,7 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -164,7 +165,8 @@ std::string cache_path(const std::string& dir, const std::string& mesh_path, con
   return s.str();
 }
 
-bool load_cached(const std::string& path, std::uint64_t key, TS::Matching_shape& shape, bool need_signature)
+bool load_cached(const std::string& path, std::uint64_t key, TS::Matching_shape& shape, bool need_signature,
+                 std::size_t vertices)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
@@ -178,6 +180,13 @@ bool load_cached(const std::string& path, std::uint64_t key, TS::Matching_shape&
       scalars.size() != 2 || values.cols() != 1 || mass.cols() != 1 || vectors.rows() != mass.rows())
     return false;
   if (need_signature && shape.signatures.size() == 0) return false;
+  // A file damaged or copied from another mesh is a miss (recomputed), never used.
+  const Eigen::Index n = static_cast<Eigen::Index>(vertices);
+  if (vectors.rows() != n || values.rows() != vectors.cols() || shape.hks.rows() != n || shape.wks.rows() != n ||
+      (shape.signatures.size() != 0 && shape.signatures.rows() != n))
+    return false;
+  for (const Eigen::MatrixXd* m : {&values, &vectors, &mass, &scalars, &shape.hks, &shape.wks, &shape.signatures})
+    if (!m->allFinite()) return false;
   shape.basis.eigenvalues = values.col(0);
   shape.basis.eigenvectors = vectors;
   shape.basis.mass.resize(mass.rows(), mass.rows());
@@ -238,7 +247,7 @@ TS::Matching_shape shape_of(const std::string& path, const Mesh& mesh, const TS:
     if (error) throw Usage_error("cannot create the cache folder " + cache_dir + ": " + error.message());
     key = std::hash<std::string>()(file_contents(path));
     cached = cache_path(cache_dir, path, p, key);
-    if (load_cached(cached, key, shape, p.use_signature)) {
+    if (load_cached(cached, key, shape, p.use_signature, mesh.number_of_vertices())) {
       if (!quiet) std::cout << role << ": " << mesh.number_of_vertices() << " vertices, from the cache in "
                             << seconds_since(start) << " s\n";
       return shape;
@@ -251,9 +260,8 @@ TS::Matching_shape shape_of(const std::string& path, const Mesh& mesh, const TS:
   return shape;
 }
 
-void write_map(const std::string& path, const TS::Point_to_point_map& map)
+void write_map(Output_file& file, const TS::Point_to_point_map& map)
 {
-  Output_file file(path);
   for (std::size_t t : map) file.stream() << t << '\n';
   file.commit();
 }
@@ -286,13 +294,6 @@ double mean(const std::vector<double>& v)
   double s = 0;
   for (double x : v) s += x;
   return v.empty() ? 0 : s / double(v.size());
-}
-
-// The value of --output or of its short form -o ("" when neither is given).
-std::string output_option(const Command_line& cl)
-{
-  if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");
-  return cl.has("-o") ? cl.value("-o", "") : cl.value("--output", "");
 }
 
 // The options that match and learn-weights share.
@@ -378,6 +379,12 @@ int run_match(const std::vector<std::string>& args)
   TS::Matching_parameters p = matching_parameters(cl);
   p.icp_iterations = static_cast<int>(cl.integer("--icp", 0, 0, 1000));
   p.zoomout = !cl.has("--no-zoomout");
+  if (!p.zoomout && (cl.has("--zoomout-start") || cl.has("--zoomout-step")))
+    throw Usage_error("--zoomout-start and --zoomout-step are for ZoomOut: not with --no-zoomout");
+  if (cl.has("--refine-map"))
+    for (const char* option : {"--probe-weights", "--alpha", "--beta", "--signature-weight"})
+      if (cl.has(option))
+        throw Usage_error(std::string(option) + " is for the estimation of the map, which --refine-map skips");
   p.zoomout_start = static_cast<int>(cl.integer("--zoomout-start", p.zoomout_start, 2, p.basis_size));
   p.zoomout_step = static_cast<int>(cl.integer("--zoomout-step", p.zoomout_step, 1, p.basis_size));
   if (cl.has("--probe-weights")) {
@@ -390,6 +397,10 @@ int run_match(const std::vector<std::string>& args)
 
   const std::string source_path = cl.positional()[0], target_path = cl.positional()[1];
   const Mesh source_mesh = read_matching_mesh(source_path, p), target_mesh = read_matching_mesh(target_path, p);
+  // Opened before the computation: an unwritable path fails at once.
+  Output_file map_file(output);
+  std::unique_ptr<Output_file> initial_file;
+  if (cl.has("--initial-output")) initial_file = std::make_unique<Output_file>(cl.value("--initial-output", ""));
   const TS::Matching_shape source = shape_of(source_path, source_mesh, p, cache_dir, quiet, "source");
   const TS::Matching_shape target = shape_of(target_path, target_mesh, p, cache_dir, quiet, "target");
   const auto matching = std::chrono::steady_clock::now();
@@ -399,8 +410,8 @@ int run_match(const std::vector<std::string>& args)
                                                                    target_mesh.number_of_vertices()), p)
           : TS::match_shapes(source, target, p);
   if (!quiet) std::cout << "functional map and refinement in " << seconds_since(matching) << " s\n";
-  if (cl.has("--initial-output")) write_map(cl.value("--initial-output", ""), result.initial);
-  write_map(output, result.final_map());
+  if (initial_file) write_map(*initial_file, result.initial);
+  write_map(map_file, result.final_map());
   if (!quiet) std::cout << "total " << seconds_since(start) << " s\n";
   return 0;
 }
@@ -414,6 +425,7 @@ int run_evaluate_map(const std::vector<std::string>& args)
     if (args[i] == "--truth") {
       if (i + 2 >= args.size() || args[i + 1].rfind("--", 0) == 0 || args[i + 2].rfind("--", 0) == 0)
         throw Usage_error("--truth needs two files, SRC.vts TGT.vts");
+      if (!truth.empty()) throw Usage_error("--truth given twice: give one pair SRC.vts TGT.vts");
       truth = {args[i + 1], args[i + 2]};
       i += 2;
     } else {

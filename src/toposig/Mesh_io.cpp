@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <iostream>
@@ -75,11 +77,197 @@ void check_announced_counts(const std::string& path, const std::string& ext, std
                       " elements, more than the " + std::to_string(size) + " bytes of the file can hold (truncated or corrupt)");
 }
 
+/// Walks the data of a PLY file and refuses a list (a face's vertex indices, for
+/// instance) longer than the rest of the file can hold, before CGAL's reader
+/// allocates it: a corrupt list size would otherwise ask for gigabytes.
+void check_ply_lists(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  auto fail = [&](const std::string& what) { throw Usage_error("cannot read " + path + " (PLY): " + what); };
+  auto type_size = [&](const std::string& t) -> std::size_t {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+    if (t == "double" || t == "float64") return 8;
+    fail("unknown property type \"" + t + "\"");
+    return 0;
+  };
+  struct Property { std::string count_type, item_type; bool list; };
+  struct Element { unsigned long long count; std::vector<Property> properties; };
+  std::vector<Element> elements;
+  std::string line, format;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "end_header") break;
+    if (keyword == "format") words >> format;
+    else if (keyword == "element") {
+      Element e{0, {}};
+      std::string name;
+      words >> name >> e.count;
+      elements.push_back(e);
+    } else if (keyword == "property" && !elements.empty()) {
+      std::string type;
+      words >> type;
+      Property p{"", "", type == "list"};
+      if (p.list) words >> p.count_type >> p.item_type;
+      else p.item_type = type;
+      if (p.list) type_size(p.count_type);
+      type_size(p.item_type);
+      elements.back().properties.push_back(p);
+    }
+  }
+  if (!in) return; // no end_header: CGAL's reader says what is wrong
+  const std::streampos start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const long long size = static_cast<long long>(in.tellg());
+  in.seekg(start);
+  const long long data_bytes = size - static_cast<long long>(start);
+  if (format == "ascii") {
+    std::string token;
+    for (const Element& e : elements)
+      for (unsigned long long r = 0; r < e.count; ++r)
+        for (const Property& p : e.properties) {
+          if (!(in >> token)) return; // truncated: CGAL's reader says so
+          if (!p.list) continue;
+          char* end = nullptr;
+          const long long c = std::strtoll(token.c_str(), &end, 10);
+          if (*end != '\0' || c < 0 || c > data_bytes / 2)
+            fail("a list size \"" + token + "\" is negative, not a whole number, or more than the file can hold");
+          for (long long i = 0; i < c; ++i)
+            if (!(in >> token)) return;
+        }
+    return;
+  }
+  if (format != "binary_little_endian" && format != "binary_big_endian") return; // CGAL's reader refuses it
+  const bool little = format == "binary_little_endian";
+  std::vector<unsigned char> data(static_cast<std::size_t>(std::max(0LL, data_bytes)));
+  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
+  std::size_t at = 0;
+  for (const Element& e : elements)
+    for (unsigned long long r = 0; r < e.count; ++r)
+      for (const Property& p : e.properties) {
+        if (!p.list) {
+          at += type_size(p.item_type);
+          if (at > data.size()) return; // truncated: CGAL's reader says so
+          continue;
+        }
+        const std::size_t n = type_size(p.count_type);
+        if (at + n > data.size()) return;
+        unsigned long long c = 0;
+        for (std::size_t b = 0; b < n; ++b) c |= static_cast<unsigned long long>(data[at + (little ? b : n - 1 - b)]) << (8 * b);
+        const bool is_signed = p.count_type == "char" || p.count_type == "short" || p.count_type == "int" ||
+                               p.count_type == "int8" || p.count_type == "int16" || p.count_type == "int32";
+        if (is_signed && n < 8 && (c >> (8 * n - 1)) != 0) fail("a list size is negative");
+        at += n;
+        const unsigned long long bytes = c * type_size(p.item_type);
+        if (c > data.size() || bytes > data.size() - at)
+          fail("a list size (" + std::to_string(c) + ") is more than the rest of the file can hold (truncated or corrupt)");
+        at += static_cast<std::size_t>(bytes);
+      }
+}
+
+/// Reads the body of a binary OFF file, from `start`, just after the "OFF BINARY"
+/// line: big-endian 32-bit counts and indices, 32-bit float coordinates (then 3
+/// normal and 3 colour floats for NOFF and COFF, as CGAL reads them).  A face
+/// ends with a colour count from 0 to 4 and that many floats in Geomview's layout
+/// (and CGAL's writer); files without it (which CGAL's reader expects) are read
+/// too.  Every count is checked against what the file can still hold before
+/// anything is allocated, so that a corrupt face size cannot ask for gigabytes.
+void read_binary_off(const std::string& path, const std::string& prefix, std::streampos start,
+                     std::vector<Kernel::Point_3>& points, std::vector<std::vector<std::size_t> >& faces)
+{
+  if (prefix.find_first_of("ST") != std::string::npos)
+    throw Usage_error("cannot read " + path + " (binary OFF): texture coordinates are not supported");
+  const bool normals = prefix.find('N') != std::string::npos, colors = prefix.find('C') != std::string::npos;
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const long long size = static_cast<long long>(in.tellg());
+  const long long body = size - static_cast<long long>(start);
+  std::vector<unsigned char> data(static_cast<std::size_t>(std::max(0LL, body)));
+  in.seekg(start);
+  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
+  std::size_t at = 0;
+  auto fail = [&](const std::string& what) {
+    throw Usage_error("cannot read " + path + " (binary OFF): " + what);
+  };
+  auto word = [&](const std::string& what) { // the next big-endian 32-bit word
+    if (data.size() - at < 4) fail("the file ends before " + what + " (truncated)");
+    const unsigned char* b = &data[at];
+    at += 4;
+    return (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]);
+  };
+  auto count = [&](const std::string& what, std::size_t words_each) { // a count the rest of the file can hold
+    const std::int32_t c = static_cast<std::int32_t>(word(what));
+    if (c < 0) fail(what + " is negative (" + std::to_string(c) + ")");
+    if (static_cast<unsigned long long>(c) * words_each * 4 > data.size() - at)
+      fail(what + " (" + std::to_string(c) + ") is more than the rest of the file can hold (truncated or corrupt)");
+    return static_cast<std::size_t>(c);
+  };
+  const std::size_t nv = count("the vertex count", 3 + (normals ? 3 : 0) + (colors ? 3 : 0));
+  const std::size_t nf = count("the face count", 1);
+  word("the edge count");
+  points.clear();
+  points.reserve(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    double c[3];
+    for (double& x : c) {
+      const std::uint32_t w = word("vertex " + std::to_string(v));
+      float f;
+      std::memcpy(&f, &w, 4);
+      x = f;
+    }
+    for (int k = 0; k < (normals ? 3 : 0) + (colors ? 3 : 0); ++k) word("vertex " + std::to_string(v));
+    points.emplace_back(c[0], c[1], c[2]);
+  }
+  const std::size_t faces_start = at;
+  auto read_faces = [&](bool color_count) {
+    at = faces_start;
+    faces.clear();
+    faces.reserve(nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const std::string name = "face " + std::to_string(f);
+      const std::size_t k = count("the vertex count of " + name, 1);
+      if (k < 3) fail(name + " has fewer than 3 vertices");
+      if (k > nv) fail(name + " has " + std::to_string(k) + " vertices, more than the mesh's " + std::to_string(nv));
+      std::vector<std::size_t> face(k);
+      for (std::size_t j = 0; j < k; ++j) {
+        const std::int32_t v = static_cast<std::int32_t>(word("the vertices of " + name));
+        if (v < 0 || static_cast<std::size_t>(v) >= nv)
+          fail(name + " uses vertex " + std::to_string(v) + ", but there are " + std::to_string(nv) + " vertices");
+        face[j] = static_cast<std::size_t>(v);
+      }
+      if (color_count) {
+        const std::size_t c = count("the colour size of " + name, 1);
+        if (c > 4) fail("the colour size of " + name + " must be from 0 to 4, not " + std::to_string(c));
+        for (std::size_t i = 0; i < c; ++i) word("the colour of " + name);
+      }
+      faces.push_back(std::move(face));
+    }
+  };
+  try {
+    read_faces(true);
+    // A file without colour counts can parse with them by accident: that layout
+    // must then also end where the file ends.
+    if (at != data.size()) fail("data after the last face");
+  } catch (const Usage_error& with_count) {
+    const std::size_t read_with_count = faces.size();
+    try {
+      read_faces(false);
+    } catch (const Usage_error& without_count) {
+      // Both failed: the message of the layout that went further is the one that fits the file.
+      if (faces.size() > read_with_count) throw;
+      throw with_count;
+    }
+  }
+}
+
 /// Reads an ASCII OFF file (OFF, COFF, NOFF, STOFF and their combinations, with
 /// `#` comments) into a polygon soup, checking every number, so that a hostile
 /// file gets a message naming its line rather than reaching CGAL's scanner
-/// (which converts a negative face size to an unsigned integer).  Returns false
-/// for a binary OFF, left to CGAL's reader.
+/// (which converts a negative face size to an unsigned integer); a binary OFF
+/// goes to read_binary_off().  Returns true.
 bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& points,
                     std::vector<std::vector<std::size_t> >& faces)
 {
@@ -118,7 +306,10 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
   const std::string prefix = keyword.substr(0, keyword.size() - 3);
   if (prefix.find_first_not_of("STCN") != std::string::npos)
     fail("the OFF variant \"" + keyword + "\" is not supported (OFF, COFF, NOFF, STOFF and combinations)");
-  if (tokens.size() > 1 && tokens[1] == "BINARY") return false;
+  if (tokens.size() > 1 && tokens[1] == "BINARY") {
+    read_binary_off(path, prefix, in.tellg(), points, faces);
+    return true;
+  }
   std::vector<std::string> counts(tokens.begin() + 1, tokens.end());
   if (counts.empty()) {
     if (!next_line()) fail("the vertex and face counts are missing");
@@ -171,6 +362,7 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
 
 Mesh read_mesh(const std::string& path)
 {
+  if (std::filesystem::is_directory(path)) throw Usage_error("cannot read " + path + ": it is a directory, not a mesh file");
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw Usage_error("cannot open mesh file " + path + ": no such file or no permission");
   const std::string ext = extension_of(path);
@@ -180,6 +372,7 @@ Mesh read_mesh(const std::string& path)
   if (probe.peek() == std::ifstream::traits_type::eof()) throw Usage_error("cannot read " + path + ": the file is empty");
   check_announced_counts(path, ext, probe);
   probe.close();
+  if (ext == "ply") check_ply_lists(path);
 
   std::vector<Kernel::Point_3> points;
   std::vector<std::vector<std::size_t> > faces;
@@ -187,6 +380,8 @@ Mesh read_mesh(const std::string& path)
   try {
     ok = (ext == "off" && read_ascii_off(path, points, faces)) ||
          CGAL::IO::read_polygon_soup(path, points, faces, CGAL::parameters::verbose(false));
+  } catch (const Usage_error&) {
+    throw; // our own readers' messages name the file already
   } catch (const std::bad_alloc&) {
     throw Usage_error("cannot read " + path + ": the file announces more elements than memory holds");
   } catch (const std::exception& e) {
@@ -194,6 +389,10 @@ Mesh read_mesh(const std::string& path)
   }
   if (!ok)
     throw Usage_error("cannot read " + path + ": not a valid " + ext + " file (truncated, malformed, or wrong counts)");
+  // The ASCII OFF reader checks as it reads; the binary readers do not.
+  for (std::size_t v = 0; v < points.size(); ++v)
+    if (!std::isfinite(points[v].x()) || !std::isfinite(points[v].y()) || !std::isfinite(points[v].z()))
+      throw Usage_error("cannot read " + path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
   std::vector<std::size_t> sorted;
   for (std::size_t f = 0; f < faces.size(); ++f) {
     sorted.assign(faces[f].begin(), faces[f].end());

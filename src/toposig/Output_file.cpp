@@ -6,7 +6,10 @@
 
 #include <csignal>
 #include <cstdio>
+#include <climits>
+#include <cstdlib>
 #include <cstring>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace toposig {
@@ -67,7 +70,26 @@ void set_progress_line_open(bool open) { progress_line_open = open ? 1 : 0; }
 Output_file::Output_file(const std::string& path) : m_path(path == "-" ? "" : path)
 {
   if (m_path.empty()) return;
-  m_temporary = m_path + ".part" + std::to_string(static_cast<long>(getpid()));
+  std::string target = m_path;
+  bool in_place = false;
+  struct stat link_info;
+  if (lstat(m_path.c_str(), &link_info) == 0 && S_ISLNK(link_info.st_mode)) {
+    // Renaming onto the link would replace the link: replace what it names, or
+    // write through it when it names nothing yet.
+    char resolved[PATH_MAX];
+    if (realpath(m_path.c_str(), resolved)) target = resolved;
+    else in_place = true;
+  }
+  struct stat info;
+  const bool exists = stat(target.c_str(), &info) == 0;
+  if (exists && S_ISDIR(info.st_mode)) throw Usage_error("cannot write " + m_path + ": it is a directory");
+  if (in_place || (exists && !S_ISREG(info.st_mode))) { // a device, a FIFO, a dangling link: written in place
+    m_file.open(target, std::ios::binary);
+    if (!m_file) throw Usage_error("cannot write " + m_path + ": cannot open it for writing");
+    return;
+  }
+  m_temporary = target + ".part" + std::to_string(static_cast<long>(getpid()));
+  m_target = target;
   // Registered before it exists: a signal between the two finds nothing to remove.
   m_slot = register_temporary(m_temporary);
   m_file.open(m_temporary, std::ios::binary);
@@ -81,7 +103,7 @@ Output_file::~Output_file()
 {
   if (!m_path.empty() && !m_committed) {
     m_file.close();
-    std::remove(m_temporary.c_str());
+    if (!m_temporary.empty()) std::remove(m_temporary.c_str());
   }
   unregister_temporary(m_slot);
 }
@@ -95,7 +117,11 @@ void Output_file::commit()
   }
   m_file.close();
   if (!m_file) throw Usage_error("cannot write " + m_path + ": write error (disk full?)");
-  if (std::rename(m_temporary.c_str(), m_path.c_str()) != 0)
+  if (m_temporary.empty()) { // written in place
+    m_committed = true;
+    return;
+  }
+  if (std::rename(m_temporary.c_str(), m_target.c_str()) != 0)
     throw Usage_error("cannot write " + m_path + ": cannot rename the temporary file into place");
   // Renamed: the temporary name no longer exists and must not be unlinked.
   unregister_temporary(m_slot);

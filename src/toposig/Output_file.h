@@ -12,9 +12,13 @@ namespace toposig {
 
 /// Standard output, or a file written under a temporary name and renamed into
 /// place by `commit()`: an interrupted run never leaves a half-written result.
+/// A symbolic link is followed (its target is replaced, the link kept); a path
+/// that exists and is not a regular file (a device such as /dev/null, a FIFO) is
+/// written in place, since renaming over it would replace it.
 class Output_file
 {
-  std::string m_path, m_temporary;
+  std::string m_path, m_temporary; // m_temporary empty: written in place
+  std::string m_target;             // the file that the temporary replaces
   std::ofstream m_file;
   bool m_committed = false;
   int m_slot = -1; // where the interrupt handler finds the temporary path

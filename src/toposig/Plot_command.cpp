@@ -208,6 +208,7 @@ int run_plot_diagram(const std::vector<std::string>& args)
 
   const std::string path = mesh_path_argument(cl);
   const Mesh mesh = read_mesh(path);
+  require_vertices_and_edges(mesh, path);
   const std::vector<std::size_t> index = parse_index_list(cl.value("--vertex", ""), mesh.number_of_vertices(), "--vertex");
   if (index.size() != 1) throw Usage_error("--vertex takes one vertex index, not a list");
   const Mesh::Vertex_index v(static_cast<Mesh::size_type>(index[0]));

@@ -97,8 +97,11 @@ Vec parse_view(const std::string& text)
     if (used == 0 || used != parts[i].size() || !std::isfinite(c[i]))
       throw Usage_error("--view: \"" + parts[i] + "\" is not a number");
   }
-  const Vec d = {c[0], c[1], c[2]};
-  if (!(dot(d, d) > 0)) throw Usage_error("--view must be a nonzero direction, not \"" + text + "\"");
+  // Only the direction matters: scaled by its largest component first, so that
+  // the squared length neither overflows (1e308) nor underflows (1e-200).
+  const double scale = std::max({std::abs(c[0]), std::abs(c[1]), std::abs(c[2])});
+  if (!(scale > 0)) throw Usage_error("--view must be a nonzero direction, not \"" + text + "\"");
+  const Vec d = {c[0] / scale, c[1] / scale, c[2] / scale};
   return d;
 }
 

@@ -12,6 +12,7 @@
 #include "Progress.h"
 #include "Sampling.h"
 
+#include <cctype>
 #include <CGAL/Topological_signatures_3.h>
 
 #include <cstdio>
@@ -197,9 +198,12 @@ int run_signatures(const std::vector<std::string>& args)
   // The format and colour component are checked before the (long) computation.
   const std::string output_path = cl.value("-o", "");
   const bool to_stdout = output_path.empty() || output_path == "-";
-  auto ends_with = [&](const std::string& suffix) {
-    return output_path.size() >= suffix.size() &&
-           output_path.compare(output_path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  auto ends_with = [&](const std::string& suffix) { // in any case, as the mesh readers take extensions
+    if (output_path.size() < suffix.size()) return false;
+    for (std::size_t i = 0; i < suffix.size(); ++i)
+      if (std::tolower(static_cast<unsigned char>(output_path[output_path.size() - suffix.size() + i])) != suffix[i])
+        return false;
+    return true;
   };
   const std::string format = cl.value("--format", ends_with(".npy") ? "npy" : ends_with(".ply") ? "ply" : "csv");
   if (format != "csv" && format != "npy" && format != "ply")

@@ -156,6 +156,7 @@ int run_stability(const std::vector<std::string>& args)
   std::string description;
   if (cl.has("--second")) {
     second = read_mesh(cl.value("--second", ""));
+    require_vertices_and_edges(second, cl.value("--second", ""));
     if (cl.has("--map")) map = read_map(cl.value("--map", ""), n, second.number_of_vertices());
     else if (second.number_of_vertices() != n)
       throw Usage_error("the two meshes have different numbers of vertices: give --map");
@@ -181,6 +182,9 @@ int run_stability(const std::vector<std::string>& args)
   // (a pair of query objects per thread), the signatures, the bottleneck
   // distances and |f_x - g_x|_inf.  Results by base vertex, reduced in order
   // after: the output does not depend on the number of threads.
+  // Opened before the computation: an unwritable path fails at once.
+  Output_file rows(cl.value("-o", ""));
+  const bool write_rows = cl.has("-o");
   struct Measures
   {
     double db = 0, linf = 0, ratio_32 = 0, db_raw = 0, eps = 0, ratio_f = 0;
@@ -233,8 +237,6 @@ int run_stability(const std::vector<std::string>& args)
     for (std::size_t k = 0; k < base.size(); ++k) measure(local, k);
   }
 
-  Output_file rows(cl.value("-o", ""));
-  const bool write_rows = cl.has("-o");
   if (write_rows) rows.stream() << "vertex,image,bottleneck_scaled,signature_linf,ratio_theorem_3_2,bottleneck_raw,function_linf,ratio_function\n";
   double worst_32 = 0, worst_f = 0, sum_32 = 0, largest_db = 0;
   std::size_t worst_32_vertex = 0, worst_f_vertex = 0;

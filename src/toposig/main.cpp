@@ -42,6 +42,16 @@ const char* general_help =
     "\n"
     "With no mesh argument, a command runs on the mesh carried with the package.\n";
 
+// What a command wrote to standard output must have reached it: a full disk
+// or a closed pipe is an error, not a success.
+int finish(int status, const std::string& who)
+{
+  std::cout.flush();
+  if (std::cout) return status;
+  std::cerr << who << ": cannot write to standard output\n";
+  return status == 0 ? 1 : status;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -51,7 +61,7 @@ int main(int argc, char** argv)
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << general_help;
-    return args.empty() ? 2 : 0;
+    return finish(args.empty() ? 2 : 0, "toposig");
   }
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"info", toposig::run_info},
@@ -76,7 +86,7 @@ int main(int argc, char** argv)
   }
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   try {
-    return command->second(rest);
+    return finish(command->second(rest), "toposig " + args[0]);
   } catch (const toposig::Usage_error& e) {
     std::cerr << "toposig " << args[0] << ": " << e.what() << '\n';
     return 2;

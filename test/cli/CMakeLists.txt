@@ -37,6 +37,8 @@ cli_test(bottleneck_of_diagrams_output success "^0\\n$"
 cli_test(bottleneck_essential_counts success "^inf\\n$" ${TOOL} bottleneck ${DIAGRAMS}/a.txt ${DIAGRAMS}/finite_only.txt)
 cli_test(bottleneck_below_diagonal failure "line 2: death < birth" ${TOOL} bottleneck ${DIAGRAMS}/a.txt ${DIAGRAMS}/below_diagonal.txt)
 cli_test(bottleneck_two_vertices failure "several base vertices" ${TOOL} bottleneck ${DIAGRAMS}/two_vertices.txt ${DIAGRAMS}/a.txt)
+cli_test(bottleneck_empty_file failure "no point \\(the diagram of a base vertex has at least its essential point"
+         bash -c "printf '# nothing\\n' > ${CMAKE_CURRENT_BINARY_DIR}/empty_diagram.txt && $<TARGET_FILE:toposig> bottleneck ${DIAGRAMS}/a.txt ${CMAKE_CURRENT_BINARY_DIR}/empty_diagram.txt")
 cli_test(bottleneck_not_a_number failure "line 1: not a number" ${TOOL} bottleneck ${DIAGRAMS}/not_a_number.txt ${DIAGRAMS}/a.txt)
 cli_test(bottleneck_one_file failure "two diagram files" ${TOOL} bottleneck ${DIAGRAMS}/a.txt)
 cli_test(stability_noise success "Theorem 3.2 .*\\n.*\\nboth ratios <= 1"
@@ -111,6 +113,22 @@ foreach(bad ${bad_files})
   cli_test(bad_file_${bad_name} failure "toposig signatures: .*(cannot read|non-finite|empty|zero area)"
            ${TOOL} signatures ${bad} --distance exact)
 endforeach()
+# Binary OFF, in Geomview's layout (a colour count after each face) and in the one CGAL's reader expects.
+cli_test(binary_off success "vertices: 4\\nedges: 6\\nfaces: 4 \\(all triangles\\)" ${TOOL} info ${TOPOSIG_TEST_DATA}/binary_tetrahedron.off)
+cli_test(binary_off_cgal_layout success "vertices: 4\\nedges: 6\\nfaces: 4 \\(all triangles\\)"
+         ${TOOL} info ${TOPOSIG_TEST_DATA}/binary_tetrahedron_cgal_layout.off)
+cli_test(binary_off_huge_face_message failure "the vertex count of face 0 \\(2000000000\\) is more than the rest of the file can hold"
+         ${TOOL} info ${BAD}/binary_off_huge_face.off)
+cli_test(ply_huge_list_message failure "a list size \\(2000000000\\) is more than the rest of the file can hold"
+         ${TOOL} info ${BAD}/binary_ply_huge_list.ply)
+cli_test(ply_nan_message failure "vertex 3 has a non-finite coordinate" ${TOOL} info ${BAD}/binary_ply_nan.ply)
+cli_test(directory_as_mesh failure "it is a directory, not a mesh file" ${TOOL} info ${TOPOSIG_TEST_DATA})
+# Standard output and -o: a full disk is an error; a device or a link is written through, never replaced.
+cli_test(stdout_full failure "cannot write to standard output" bash -c "$<TARGET_FILE:toposig> info ${TOPOSIG_TEST_DATA}/tetrahedron.off > /dev/full")
+cli_test(output_to_device success "^device kept\\n$"
+         bash -c "$<TARGET_FILE:toposig> signatures --vertices 0 -o /dev/null && test -c /dev/null && echo device kept")
+cli_test(output_through_link success "^link kept\\nvertex,s0"
+         bash -c "cd ${OUT} && rm -f link_target.csv link.csv && ln -s link_target.csv link.csv && $<TARGET_FILE:toposig> signatures --vertices 0 -o link.csv && test -L link.csv && echo link kept && cat link_target.csv")
 cli_test(one_vertex_mesh failure "has no edges \\(a point set\\)" ${TOOL} signatures ${TOPOSIG_TEST_DATA}/one_vertex.off)
 cli_test(non_manifold_message failure "do not form a manifold surface" ${TOOL} signatures ${BAD}/non_manifold_edge.off)
 cli_test(short_face_message failure "face 0 has fewer than 3 vertices" ${TOOL} signatures ${BAD}/two_vertex_face.off)
@@ -210,6 +228,7 @@ cli_test(labels_negative failure "line 2: \"-1\" is not a label"
          ${TOOL} train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TETRA} ${LABELING}/negative.labels)
 cli_test(train_odd_arguments failure "give pairs of MESH LABELS" ${TOOL} train --output x.model ${TETRA})
 cli_test(train_no_output failure "--output MODEL is required" ${TOOL} train ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_output_twice failure "--output and -o both given" ${TOOL} train --output x.model -o y.model ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_bad_classifier failure "--classifier must be xgboost or knn"
          ${TOOL} train --output x.model --classifier svm ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_bad_knn_metric failure "--knn-metric must be chebyshev or euclidean, not \"manhattan\""
@@ -227,8 +246,22 @@ cli_test(label_model_mismatch failure "the model was trained on other features"
 cli_test(label_truncated_model failure "model file truncated"
          ${TOOL} label ${LABELING}/truncated.model ${TETRA} --output ${CMAKE_CURRENT_BINARY_DIR}/never.lab)
 cli_test(label_no_output failure "--output LABELS is required" ${TOOL} label ${LABELING}/other_features.model ${TETRA})
+cli_test(label_output_twice failure "--output and -o both given" ${TOOL} label ${LABELING}/other_features.model ${TETRA} --output x.lab -o y.lab)
 cli_test(features_bad_vertex_signatures failure "shape \\(4, 2\\) where the vertex signatures .* have \\(4, 21\\)"
          bash -c "$<TARGET_FILE:toposig> signatures ${TETRA} --dim 2 -o ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy && $<TARGET_FILE:toposig> features ${TETRA} --vertex-signatures ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy")
+cli_test(features_vertex_signatures_without_ecc failure "a pair term is above half the eccentricity"
+         bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/knot.off --dim 21 --no-log --quiet -o ${OUT}/knot_noecc.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/knot.off --without-hks --quiet --vertex-signatures ${OUT}/knot_noecc.npy")
+cli_test(features_vertex_signatures_log failure "is below its straight-line distance to the farthest vertex"
+         bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/bunny.off --dim 21 --ecc --quiet -o ${OUT}/bunny_log.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/bunny.off --without-hks --quiet --vertex-signatures ${OUT}/bunny_log.npy")
+cli_test(train_label_too_large failure "big.labels: label 5000 is above 1023"
+         bash -c "printf '0\\n1\\n0\\n5000\\n' > ${OUT}/big.labels && $<TARGET_FILE:toposig> train --output ${OUT}/never.model ${TETRA} ${OUT}/big.labels")
+cli_test(train_smoothness_list failure "--smoothness must be a non-negative number, not \"1,2\""
+         ${TOOL} train --output x.model --smoothness 1,2 ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_grid_one_shape failure "--smoothness-grid needs two training shapes or more"
+         ${TOOL} train --output x.model --smoothness-grid 0,1 ${TETRA} ${LABELING}/tetrahedron.labels)
+# One byte of a model's payload changed: refused by its checksum, before the classifier reads it.
+cli_test(label_corrupt_model failure "corrupt model file \\(its payload does not match its checksum\\)"
+         bash -c "m=${OUT}/corrupt.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && n=$(stat -c %s $m) && b=$(tail -c 9 $m | head -c 1 | od -An -tu1 | tr -d ' ') && c=$([ $b = 0 ] && echo '\\001' || echo '\\000') && printf $c | dd of=$m bs=1 seek=$((n - 9)) conv=notrunc status=none && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 cli_test(features_signature_dim failure "--signature-dim must be between 1 and 20" ${TOOL} features ${TETRA} --signature-dim 21)
 # Shape matching: a mesh and a rigidly moved, re-indexed copy, whose true map
 # is known; the pipeline must find it (every vertex, so the mean error is 0),
@@ -241,6 +274,14 @@ cli_test(match_moved_copy success "map [^ ]*elephant_moved.map: mean 0 symmetry-
          bash -c "${MAKE_MOVED} && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED}.off --output ${MOVED}.map --basis-size 60 --fmap-size 30 --icp 5 --quiet && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED}.off ${MOVED}.map ${MOVED}.truth.txt --truth ${MOVED}.src.vts ${MOVED}.tgt.vts")
 cli_test(match_one_mesh failure "a SOURCE and a TARGET mesh are needed" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off --output x.txt)
 cli_test(match_no_output failure "--output MAP is needed" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off)
+cli_test(match_overflowing_weight failure "the map is not finite"
+         ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o ${OUT}/never.map --basis-size 10 --fmap-size 5 --zoomout-start 5 --signature-weight 1e200 --quiet)
+cli_test(match_zoomout_options_without_zoomout failure "--zoomout-start and --zoomout-step are for ZoomOut"
+         ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --no-zoomout --zoomout-start 5)
+cli_test(match_refine_with_alpha failure "--alpha is for the estimation of the map, which --refine-map skips"
+         ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --refine-map m.map --alpha 2)
+cli_test(evaluate_map_truth_twice failure "--truth given twice"
+         ${TOOL} evaluate-map ${TETRA} ${TETRA} m.map --truth a.vts b.vts --truth c.vts d.vts)
 cli_test(match_quads failure "not a triangle" ${TOOL} match ${TOPOSIG_TEST_DATA}/torus_quad.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
 cli_test(match_small_mesh failure "--basis-size 120 needs meshes of more vertices \\(4\\)" ${TOOL} match ${TOPOSIG_TEST_DATA}/tetrahedron.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
 cli_test(match_bad_alpha failure "--alpha must be a non-negative number" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --alpha -1)

@@ -230,6 +230,18 @@ BOOST_AUTO_TEST_CASE(row_by_row_solution_is_the_global_least_squares_minimum)
     for (int j = 0; j < k; ++j) BOOST_CHECK_SMALL(C(i, j) - x[i * k + j], 1e-8);
 }
 
+BOOST_AUTO_TEST_CASE(overflowing_descriptors_are_refused_not_turned_into_a_map_of_nans)
+{
+  // Descriptors of 1e200: B B^T overflows to infinity, the row systems give NaNs,
+  // whose nearest neighbours would send every point to one.
+  const int k = 4, q = 6;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Random(k, q), B = Eigen::MatrixXd::Random(k, q);
+  Eigen::VectorXd lambda(k), mu(k);
+  for (int i = 0; i < k; ++i) lambda[i] = mu[i] = i;
+  BOOST_CHECK_NO_THROW(TS::estimate_functional_map(A, B, lambda, mu, 0.1));
+  BOOST_CHECK_THROW(TS::estimate_functional_map(1e200 * A, 1e200 * B, lambda, mu, 0.1), std::overflow_error);
+}
+
 BOOST_AUTO_TEST_CASE(nearest_rows_agree_with_brute_force)
 {
   std::mt19937 random(5);

@@ -112,6 +112,9 @@ BOOST_AUTO_TEST_CASE(accuracy_is_area_weighted)
   const std::vector<int> truth{0, 1, 1, 2}, predicted{0, 1, 2, 2};
   BOOST_CHECK_CLOSE(TS::labeling_accuracy(predicted, truth, std::vector<double>{1, 2, 3, 4}), 0.7, 1e-9);
   BOOST_CHECK_CLOSE(TS::labeling_accuracy(predicted, truth, std::vector<double>(4, 0.)), 0.75, 1e-9);
+  // A NaN area (a NaN coordinate) is an error, not a silent fall back to counting faces.
+  BOOST_CHECK_THROW(TS::labeling_accuracy(predicted, truth, std::vector<double>{1, std::nan(""), 3, 4}),
+                    std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -11,6 +11,7 @@
 /// label), and the area-weighted labeling accuracy.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <numeric>
@@ -102,6 +103,7 @@ double labeling_accuracy(const std::vector<Label>& predicted, const std::vector<
     total += face_areas[f];
     if (predicted[f] == truth[f]) right += face_areas[f];
   }
+  if (!std::isfinite(total)) throw std::invalid_argument("labeling_accuracy: the face areas are not finite");
   if (total > 0) return right / total;
   if (truth.empty()) return 1.;
   std::size_t hits = 0;

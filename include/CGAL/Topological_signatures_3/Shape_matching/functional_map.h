@@ -107,6 +107,14 @@ inline Eigen::MatrixXd estimate_functional_map(const Eigen::MatrixXd& A, const E
   const std::vector<Eigen::LDLT<Eigen::MatrixXd>> rows = internal::separable_row_systems(BBt, lambda, mu, alpha);
   Eigen::MatrixXd C(k, k);
   for (Eigen::Index i = 0; i < k; ++i) C.row(i) = rows[static_cast<std::size_t>(i)].solve(BAt.col(i)).transpose();
+  // Descriptors or a weight so large that their squares overflow give a map of
+  // NaNs, whose nearest-neighbour conversion would send every point to one.
+  auto check_finite = [](const Eigen::MatrixXd& M) {
+    if (!M.allFinite())
+      throw std::overflow_error("estimate_functional_map: the map is not finite (descriptors, probe weights or alpha "
+                                "so large that their squares overflow)");
+  };
+  check_finite(C);
   if (beta <= 0 || source_operators.empty()) return C;
 
   // With the descriptor-commutativity term beta sum_f ||C Y_f - X_f C||^2
@@ -144,6 +152,7 @@ inline Eigen::MatrixXd estimate_functional_map(const Eigen::MatrixXd& A, const E
     P = Z + (rz_next / rz) * P;
     rz = rz_next;
   }
+  check_finite(C);
   return C;
 }
 
