@@ -68,10 +68,7 @@ CGAL::Topological_signatures_3::Persistence_diagram read_diagram(const std::stri
     diagram.push_back(p);
   }
   if (in.bad()) throw Usage_error("cannot read " + path);
-  // Every diagram of a base vertex has its essential point: a file without any
-  // point is a failed or truncated write, not an empty diagram.
-  if (diagram.empty()) throw Usage_error(path + ": no point (the diagram of a base vertex has at least its essential point, death inf)");
-  return diagram;
+  return diagram; // possibly empty: the empty diagram (of other tools; ours always have the essential point)
 }
 
 std::string format_number(double x)

@@ -13,6 +13,7 @@
 #include <CGAL/Topological_signatures_3/Segmentation/classical_face_features.h>
 #include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
 #include <CGAL/Topological_signatures_3/Segmentation/face_signatures.h>
+#include <CGAL/Topological_signatures_3/internal/connected_components.h>
 
 #include <chrono>
 #include <cmath>
@@ -122,6 +123,15 @@ std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, 
   rows = static_cast<std::size_t>(r);
   columns = static_cast<std::size_t>(c);
   if (columns != 0 && rows > (std::size_t(1) << 34) / columns) throw Usage_error(path + ": NPY array too large");
+  {
+    // The data must be exactly what the shape announces, checked before allocating.
+    const std::streampos here = in.tellg();
+    in.seekg(0, std::ios::end);
+    const unsigned long long left = static_cast<unsigned long long>(in.tellg() - here);
+    in.seekg(here);
+    if (rows * columns * 8 > left) throw Usage_error(path + ": NPY data shorter than its shape");
+    if (rows * columns * 8 < left) throw Usage_error(path + ": NPY data longer than its shape");
+  }
   std::vector<double> values(rows * columns);
   for (double& x : values) {
     unsigned char b[8];
@@ -217,8 +227,9 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
       // --ecc --no-log` writes them: finite and non-negative; each pair term at
       // most half the eccentricity (a distance to the diagonal), which a file
       // without --ecc fails; the eccentricity at least the Euclidean distance to
-      // the farthest vertex (a geodesic is no shorter; 5 % margin for the heat
-      // method), which log-scaled values, or another mesh's, fail.
+      // the farthest vertex of its component (a geodesic is no shorter; 5 % margin
+      // for the heat method), which log-scaled values of a mesh larger than about
+      // a unit (log(1 + t) < 0.95 t for t > 0.1), or another mesh's, fail.
       const std::string advice = ": compute them with toposig signatures MESH --dim 21 --ecc --no-log";
       for (std::size_t v = 0; v < nv; ++v)
         for (std::size_t c = 0; c < terms; ++c) {
@@ -229,16 +240,20 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
             throw Usage_error(vertex_signature_file + ": at vertex " + std::to_string(v) +
                               ", a pair term is above half the eccentricity (the first column)" + advice);
         }
+      std::vector<std::size_t> component; // the farthest vertex of its own component
+      TS::internal::connected_component_labels(mesh, get(boost::vertex_index, mesh), component);
       const std::size_t probes = std::min<std::size_t>(nv, 16);
       for (std::size_t k = 0; k < probes; ++k) {
         const std::size_t v = k * nv / probes;
         const auto p = mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(v)));
         double farthest = 0;
-        for (auto w : mesh.vertices()) farthest = std::max(farthest, std::sqrt(CGAL::squared_distance(p, mesh.point(w))));
+        for (auto w : mesh.vertices())
+          if (component[static_cast<std::size_t>(w)] == component[v])
+            farthest = std::max(farthest, std::sqrt(CGAL::squared_distance(p, mesh.point(w))));
         if (vertex_signatures[v * terms] < 0.95 * farthest)
           throw Usage_error(vertex_signature_file + ": the eccentricity of vertex " + std::to_string(v) + " (" +
                             std::to_string(vertex_signatures[v * terms]) + ") is below its straight-line distance to the "
-                            "farthest vertex (" + std::to_string(farthest) + "): log-scaled, or not of " + path + advice);
+                            "farthest vertex (" + std::to_string(farthest) + "): log-scaled, or not of " + path + "?" + advice);
       }
       if (!file.empty()) write_matrix(file, vertex_signatures, terms);
     } else if (file.empty() || !read_cached(file, nv, terms, vertex_signatures)) {

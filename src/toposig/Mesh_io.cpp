@@ -92,7 +92,7 @@ void check_ply_lists(const std::string& path)
     fail("unknown property type \"" + t + "\"");
     return 0;
   };
-  struct Property { std::string count_type, item_type; bool list; };
+  struct Property { std::size_t count_size, item_size; bool list, signed_count; };
   struct Element { unsigned long long count; std::vector<Property> properties; };
   std::vector<Element> elements;
   std::string line, format;
@@ -109,18 +109,20 @@ void check_ply_lists(const std::string& path)
       words >> name >> e.count;
       elements.push_back(e);
     } else if (keyword == "property" && !elements.empty()) {
-      std::string type;
+      std::string type, count_type, item_type;
       words >> type;
-      Property p{"", "", type == "list"};
-      if (p.list) words >> p.count_type >> p.item_type;
-      else p.item_type = type;
-      if (p.list) type_size(p.count_type);
-      type_size(p.item_type);
-      elements.back().properties.push_back(p);
+      const bool list = type == "list";
+      if (list) words >> count_type >> item_type;
+      else item_type = type;
+      const bool signed_count = count_type == "char" || count_type == "short" || count_type == "int" ||
+                                count_type == "int8" || count_type == "int16" || count_type == "int32";
+      elements.back().properties.push_back(
+          Property{list ? type_size(count_type) : 0, type_size(item_type), list, signed_count});
     }
   }
   if (!in) return; // no end_header: CGAL's reader says what is wrong
   const std::streampos start = in.tellg();
+  if (start == std::streampos(-1)) return; // nothing after the header
   in.seekg(0, std::ios::end);
   const long long size = static_cast<long long>(in.tellg());
   in.seekg(start);
@@ -134,8 +136,9 @@ void check_ply_lists(const std::string& path)
           if (!p.list) continue;
           char* end = nullptr;
           const long long c = std::strtoll(token.c_str(), &end, 10);
-          if (*end != '\0' || c < 0 || c > data_bytes / 2)
-            fail("a list size \"" + token + "\" is negative, not a whole number, or more than the file can hold");
+          if (*end != '\0') fail("a list size \"" + token + "\" is not a whole number");
+          if (c < 0) fail("a list size is negative (" + token + ")");
+          if (c > data_bytes / 2) fail("a list size (" + token + ") is more than the rest of the file can hold (truncated or corrupt)");
           for (long long i = 0; i < c; ++i)
             if (!(in >> token)) return;
         }
@@ -150,19 +153,17 @@ void check_ply_lists(const std::string& path)
     for (unsigned long long r = 0; r < e.count; ++r)
       for (const Property& p : e.properties) {
         if (!p.list) {
-          at += type_size(p.item_type);
+          at += p.item_size;
           if (at > data.size()) return; // truncated: CGAL's reader says so
           continue;
         }
-        const std::size_t n = type_size(p.count_type);
+        const std::size_t n = p.count_size;
         if (at + n > data.size()) return;
         unsigned long long c = 0;
         for (std::size_t b = 0; b < n; ++b) c |= static_cast<unsigned long long>(data[at + (little ? b : n - 1 - b)]) << (8 * b);
-        const bool is_signed = p.count_type == "char" || p.count_type == "short" || p.count_type == "int" ||
-                               p.count_type == "int8" || p.count_type == "int16" || p.count_type == "int32";
-        if (is_signed && n < 8 && (c >> (8 * n - 1)) != 0) fail("a list size is negative");
+        if (p.signed_count && (c >> (8 * n - 1)) != 0) fail("a list size is negative");
         at += n;
-        const unsigned long long bytes = c * type_size(p.item_type);
+        const unsigned long long bytes = c * p.item_size;
         if (c > data.size() || bytes > data.size() - at)
           fail("a list size (" + std::to_string(c) + ") is more than the rest of the file can hold (truncated or corrupt)");
         at += static_cast<std::size_t>(bytes);
@@ -171,7 +172,7 @@ void check_ply_lists(const std::string& path)
 
 /// Reads the body of a binary OFF file, from `start`, just after the "OFF BINARY"
 /// line: big-endian 32-bit counts and indices, 32-bit float coordinates (then 3
-/// normal and 3 colour floats for NOFF and COFF, as CGAL reads them).  A face
+/// normal, 3 colour and 2 texture floats for NOFF, COFF and STOFF, as CGAL reads them).  A face
 /// ends with a colour count from 0 to 4 and that many floats in Geomview's layout
 /// (and CGAL's writer); files without it (which CGAL's reader expects) are read
 /// too.  Every count is checked against what the file can still hold before
@@ -179,19 +180,22 @@ void check_ply_lists(const std::string& path)
 void read_binary_off(const std::string& path, const std::string& prefix, std::streampos start,
                      std::vector<Kernel::Point_3>& points, std::vector<std::vector<std::size_t> >& faces)
 {
-  if (prefix.find_first_of("ST") != std::string::npos)
-    throw Usage_error("cannot read " + path + " (binary OFF): texture coordinates are not supported");
   const bool normals = prefix.find('N') != std::string::npos, colors = prefix.find('C') != std::string::npos;
+  const bool textures = prefix.find("ST") != std::string::npos;
+  const std::size_t extra_words = (normals ? 3 : 0) + (colors ? 3 : 0) + (textures ? 2 : 0); // after x, y, z
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   const long long size = static_cast<long long>(in.tellg());
-  const long long body = size - static_cast<long long>(start);
+  // A header line that ends the file leaves no position: an empty body.
+  const long long body = start == std::streampos(-1) ? 0 : size - static_cast<long long>(start);
   std::vector<unsigned char> data(static_cast<std::size_t>(std::max(0LL, body)));
-  in.seekg(start);
-  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
   std::size_t at = 0;
   auto fail = [&](const std::string& what) {
     throw Usage_error("cannot read " + path + " (binary OFF): " + what);
   };
+  if (!data.empty()) {
+    in.seekg(start);
+    if (!in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()))) fail("read error");
+  }
   auto word = [&](const std::string& what) { // the next big-endian 32-bit word
     if (data.size() - at < 4) fail("the file ends before " + what + " (truncated)");
     const unsigned char* b = &data[at];
@@ -205,7 +209,7 @@ void read_binary_off(const std::string& path, const std::string& prefix, std::st
       fail(what + " (" + std::to_string(c) + ") is more than the rest of the file can hold (truncated or corrupt)");
     return static_cast<std::size_t>(c);
   };
-  const std::size_t nv = count("the vertex count", 3 + (normals ? 3 : 0) + (colors ? 3 : 0));
+  const std::size_t nv = count("the vertex count", 3 + extra_words);
   const std::size_t nf = count("the face count", 1);
   word("the edge count");
   points.clear();
@@ -218,7 +222,7 @@ void read_binary_off(const std::string& path, const std::string& prefix, std::st
       std::memcpy(&f, &w, 4);
       x = f;
     }
-    for (int k = 0; k < (normals ? 3 : 0) + (colors ? 3 : 0); ++k) word("vertex " + std::to_string(v));
+    for (std::size_t k = 0; k < extra_words; ++k) word("vertex " + std::to_string(v));
     points.emplace_back(c[0], c[1], c[2]);
   }
   const std::size_t faces_start = at;
@@ -250,7 +254,10 @@ void read_binary_off(const std::string& path, const std::string& prefix, std::st
     read_faces(true);
     // A file without colour counts can parse with them by accident: that layout
     // must then also end where the file ends.
-    if (at != data.size()) fail("data after the last face");
+    // (CGAL's writer ends the file with a newline.)
+    std::size_t end = data.size();
+    while (end > at && std::isspace(data[end - 1])) --end;
+    if (at != end) fail("data after the last face");
   } catch (const Usage_error& with_count) {
     const std::size_t read_with_count = faces.size();
     try {
@@ -362,7 +369,8 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
 
 Mesh read_mesh(const std::string& path)
 {
-  if (std::filesystem::is_directory(path)) throw Usage_error("cannot read " + path + ": it is a directory, not a mesh file");
+  std::error_code no_throw;
+  if (std::filesystem::is_directory(path, no_throw)) throw Usage_error("cannot read " + path + ": it is a directory, not a mesh file");
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw Usage_error("cannot open mesh file " + path + ": no such file or no permission");
   const std::string ext = extension_of(path);

@@ -67,28 +67,52 @@ void install_interrupt_handler()
 
 void set_progress_line_open(bool open) { progress_line_open = open ? 1 : 0; }
 
-Output_file::Output_file(const std::string& path) : m_path(path == "-" ? "" : path)
+namespace {
+
+// The names of standard output itself: opening them would truncate (or, through
+// a rename, replace) the file that standard output is redirected to.
+bool names_standard_output(const std::string& path)
+{
+  return path == "-" || path == "/dev/stdout" || path == "/dev/fd/1" || path == "/proc/self/fd/1";
+}
+
+// The file that a chain of symbolic links ends at, existing or not (a relative
+// link is relative to its own folder); the path itself when it is no link.
+std::string link_target(std::string path)
+{
+  for (int hops = 0; hops < 40; ++hops) {
+    struct stat info;
+    if (lstat(path.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return path;
+    char buffer[PATH_MAX];
+    const ssize_t n = readlink(path.c_str(), buffer, sizeof buffer - 1);
+    if (n <= 0) return path;
+    std::string next(buffer, static_cast<std::size_t>(n));
+    const std::size_t slash = path.find_last_of('/');
+    if (next[0] != '/' && slash != std::string::npos) next = path.substr(0, slash + 1) + next;
+    path = next;
+  }
+  throw Usage_error("cannot write " + path + ": too many levels of symbolic links");
+}
+
+} // namespace
+
+Output_file::Output_file(const std::string& path) : m_path(names_standard_output(path) ? "" : path)
 {
   if (m_path.empty()) return;
-  std::string target = m_path;
-  bool in_place = false;
-  struct stat link_info;
-  if (lstat(m_path.c_str(), &link_info) == 0 && S_ISLNK(link_info.st_mode)) {
-    // Renaming onto the link would replace the link: replace what it names, or
-    // write through it when it names nothing yet.
-    char resolved[PATH_MAX];
-    if (realpath(m_path.c_str(), resolved)) target = resolved;
-    else in_place = true;
-  }
+  // Renaming onto a link would replace the link: the file it names is replaced.
+  const std::string target = link_target(m_path);
   struct stat info;
   const bool exists = stat(target.c_str(), &info) == 0;
   if (exists && S_ISDIR(info.st_mode)) throw Usage_error("cannot write " + m_path + ": it is a directory");
-  if (in_place || (exists && !S_ISREG(info.st_mode))) { // a device, a FIFO, a dangling link: written in place
+  if (exists && !S_ISREG(info.st_mode)) { // a device or a FIFO: written in place
     m_file.open(target, std::ios::binary);
     if (!m_file) throw Usage_error("cannot write " + m_path + ": cannot open it for writing");
     return;
   }
-  m_temporary = target + ".part" + std::to_string(static_cast<long>(getpid()));
+  // The process id and a counter: two outputs of one command never share a temporary.
+  static int serial = 0;
+  m_temporary = target + ".part" + std::to_string(static_cast<long>(getpid())) + (serial ? "." + std::to_string(serial) : "");
+  ++serial;
   m_target = target;
   // Registered before it exists: a signal between the two finds nothing to remove.
   m_slot = register_temporary(m_temporary);

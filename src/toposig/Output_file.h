@@ -12,9 +12,10 @@ namespace toposig {
 
 /// Standard output, or a file written under a temporary name and renamed into
 /// place by `commit()`: an interrupted run never leaves a half-written result.
-/// A symbolic link is followed (its target is replaced, the link kept); a path
-/// that exists and is not a regular file (a device such as /dev/null, a FIFO) is
-/// written in place, since renaming over it would replace it.
+/// A symbolic link is followed (the file it names is replaced, the link kept); a
+/// path that exists and is not a regular file (a device such as /dev/null, a
+/// FIFO) is written in place, since renaming over it would replace it;
+/// /dev/stdout, /dev/fd/1 and /proc/self/fd/1 are standard output.
 class Output_file
 {
   std::string m_path, m_temporary; // m_temporary empty: written in place

@@ -37,8 +37,6 @@ cli_test(bottleneck_of_diagrams_output success "^0\\n$"
 cli_test(bottleneck_essential_counts success "^inf\\n$" ${TOOL} bottleneck ${DIAGRAMS}/a.txt ${DIAGRAMS}/finite_only.txt)
 cli_test(bottleneck_below_diagonal failure "line 2: death < birth" ${TOOL} bottleneck ${DIAGRAMS}/a.txt ${DIAGRAMS}/below_diagonal.txt)
 cli_test(bottleneck_two_vertices failure "several base vertices" ${TOOL} bottleneck ${DIAGRAMS}/two_vertices.txt ${DIAGRAMS}/a.txt)
-cli_test(bottleneck_empty_file failure "no point \\(the diagram of a base vertex has at least its essential point"
-         bash -c "printf '# nothing\\n' > ${CMAKE_CURRENT_BINARY_DIR}/empty_diagram.txt && $<TARGET_FILE:toposig> bottleneck ${DIAGRAMS}/a.txt ${CMAKE_CURRENT_BINARY_DIR}/empty_diagram.txt")
 cli_test(bottleneck_not_a_number failure "line 1: not a number" ${TOOL} bottleneck ${DIAGRAMS}/not_a_number.txt ${DIAGRAMS}/a.txt)
 cli_test(bottleneck_one_file failure "two diagram files" ${TOOL} bottleneck ${DIAGRAMS}/a.txt)
 cli_test(stability_noise success "Theorem 3.2 .*\\n.*\\nboth ratios <= 1"
@@ -124,11 +122,15 @@ cli_test(ply_huge_list_message failure "a list size \\(2000000000\\) is more tha
 cli_test(ply_nan_message failure "vertex 3 has a non-finite coordinate" ${TOOL} info ${BAD}/binary_ply_nan.ply)
 cli_test(directory_as_mesh failure "it is a directory, not a mesh file" ${TOOL} info ${TOPOSIG_TEST_DATA})
 # Standard output and -o: a full disk is an error; a device or a link is written through, never replaced.
-cli_test(stdout_full failure "cannot write to standard output" bash -c "$<TARGET_FILE:toposig> info ${TOPOSIG_TEST_DATA}/tetrahedron.off > /dev/full")
-cli_test(output_to_device success "^device kept\\n$"
-         bash -c "$<TARGET_FILE:toposig> signatures --vertices 0 -o /dev/null && test -c /dev/null && echo device kept")
-cli_test(output_through_link success "^link kept\\nvertex,s0"
-         bash -c "cd ${OUT} && rm -f link_target.csv link.csv && ln -s link_target.csv link.csv && $<TARGET_FILE:toposig> signatures --vertices 0 -o link.csv && test -L link.csv && echo link kept && cat link_target.csv")
+if(EXISTS /dev/full)
+  cli_test(stdout_full failure "cannot write to standard output" bash -c "$<TARGET_FILE:toposig> info ${TOPOSIG_TEST_DATA}/tetrahedron.off > /dev/full")
+endif()
+cli_test(output_to_fifo success "^fifo kept\\nvertex,s0"
+         bash -c "cd ${OUT} && rm -f out.fifo && mkfifo out.fifo && { cat out.fifo > fifo.csv & } && $<TARGET_FILE:toposig> signatures --vertices 0 -o out.fifo && wait && test -p out.fifo && echo fifo kept && cat fifo.csv")
+cli_test(output_through_link success "^link kept\\nvertex,s0[^\\n]*\\n0,[^\\n]*\\nlink kept\\nvertex,s0[^\\n]*\\n0,"
+         bash -c "cd ${OUT} && rm -f link_target.csv link.csv && ln -s link_target.csv link.csv && $<TARGET_FILE:toposig> signatures --vertices 0 -o link.csv && test -L link.csv && echo link kept && cat link_target.csv && $<TARGET_FILE:toposig> signatures --vertices 0 -o link.csv && test -L link.csv && echo link kept && cat link_target.csv")
+cli_test(output_to_standard_output_name success "^previous\\nvertex,s0"
+         bash -c "cd ${OUT} && echo previous > appended.txt && $<TARGET_FILE:toposig> signatures --vertices 0 -o /dev/stdout >> appended.txt && cat appended.txt")
 cli_test(one_vertex_mesh failure "has no edges \\(a point set\\)" ${TOOL} signatures ${TOPOSIG_TEST_DATA}/one_vertex.off)
 cli_test(non_manifold_message failure "do not form a manifold surface" ${TOOL} signatures ${BAD}/non_manifold_edge.off)
 cli_test(short_face_message failure "face 0 has fewer than 3 vertices" ${TOOL} signatures ${BAD}/two_vertex_face.off)
@@ -253,6 +255,8 @@ cli_test(features_vertex_signatures_without_ecc failure "a pair term is above ha
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/knot.off --dim 21 --no-log --quiet -o ${OUT}/knot_noecc.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/knot.off --without-hks --quiet --vertex-signatures ${OUT}/knot_noecc.npy")
 cli_test(features_vertex_signatures_log failure "is below its straight-line distance to the farthest vertex"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/bunny.off --dim 21 --ecc --quiet -o ${OUT}/bunny_log.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/bunny.off --without-hks --quiet --vertex-signatures ${OUT}/bunny_log.npy")
+cli_test(features_vertex_signatures_two_components success "8 faces, 46 features"
+         bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/two_tetrahedra.off --dim 21 --ecc --no-log -o ${OUT}/two.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/two_tetrahedra.off --without-hks --vertex-signatures ${OUT}/two.npy -o ${OUT}/two_features.npy")
 cli_test(train_label_too_large failure "big.labels: label 5000 is above 1023"
          bash -c "printf '0\\n1\\n0\\n5000\\n' > ${OUT}/big.labels && $<TARGET_FILE:toposig> train --output ${OUT}/never.model ${TETRA} ${OUT}/big.labels")
 cli_test(train_smoothness_list failure "--smoothness must be a non-negative number, not \"1,2\""
