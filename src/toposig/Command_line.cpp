@@ -77,6 +77,16 @@ bool print_help_if_asked(const Command_line& cl, const char* help)
   return true;
 }
 
+unsigned long long bytes_left(std::istream& in)
+{
+  const std::streampos here = in.tellg();
+  if (here == std::streampos(-1)) return 0;
+  in.seekg(0, std::ios::end);
+  const std::streampos end = in.tellg();
+  in.seekg(here);
+  return end > here ? static_cast<unsigned long long>(end - here) : 0;
+}
+
 std::string output_option(const Command_line& cl)
 {
   if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");

@@ -12,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 #include <functional>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,10 @@ std::vector<long long> read_numbers_per_line(const std::string& path, const std:
 /// Reads vertex indices from a file, one per line (`#` starts a comment, blank
 /// lines are ignored); each must be < `limit`.
 std::vector<std::size_t> read_index_file(const std::string& path, std::size_t limit);
+
+/// The bytes of `in` from its read position to its end (0 when the position is
+/// unknown): what a header's announced sizes are checked against before allocating.
+unsigned long long bytes_left(std::istream& in);
 
 /// Parses a whole number, with a message naming `what` when it is not one.
 long long parse_integer(const std::string& text, const std::string& what);

@@ -123,15 +123,10 @@ std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, 
   rows = static_cast<std::size_t>(r);
   columns = static_cast<std::size_t>(c);
   if (columns != 0 && rows > (std::size_t(1) << 34) / columns) throw Usage_error(path + ": NPY array too large");
-  {
-    // The data must be exactly what the shape announces, checked before allocating.
-    const std::streampos here = in.tellg();
-    in.seekg(0, std::ios::end);
-    const unsigned long long left = static_cast<unsigned long long>(in.tellg() - here);
-    in.seekg(here);
-    if (rows * columns * 8 > left) throw Usage_error(path + ": NPY data shorter than its shape");
-    if (rows * columns * 8 < left) throw Usage_error(path + ": NPY data longer than its shape");
-  }
+  // The data must be exactly what the shape announces, checked before allocating.
+  const unsigned long long left = bytes_left(in);
+  if (rows * columns * 8 > left) throw Usage_error(path + ": NPY data shorter than its shape");
+  if (rows * columns * 8 < left) throw Usage_error(path + ": NPY data longer than its shape");
   std::vector<double> values(rows * columns);
   for (double& x : values) {
     unsigned char b[8];
@@ -140,7 +135,6 @@ std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, 
     for (int i = 7; i >= 0; --i) bits = (bits << 8) | b[i];
     std::memcpy(&x, &bits, 8);
   }
-  if (in.peek() != std::char_traits<char>::eof()) throw Usage_error(path + ": NPY data longer than its shape");
   return values;
 }
 

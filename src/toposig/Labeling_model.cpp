@@ -134,13 +134,10 @@ Labeling_model read_model(const std::string& path)
   }
   const std::string checksum = version_3 ? field("checksum") : "";
   const std::size_t size = static_cast<std::size_t>(number("payload", 0, 1ll << 40));
-  {
-    std::ifstream sizer(path, std::ios::binary | std::ios::ate);
-    const unsigned long long rest = static_cast<unsigned long long>(sizer.tellg()) - static_cast<unsigned long long>(in.tellg());
-    if (size != rest)
-      throw Usage_error(path + ": model file truncated or with trailing bytes (payload of " + std::to_string(size) +
-                        " bytes expected, " + std::to_string(rest) + " found)");
-  }
+  const unsigned long long rest = bytes_left(in);
+  if (size != rest)
+    throw Usage_error(path + ": model file truncated or with trailing bytes (payload of " + std::to_string(size) +
+                      " bytes expected, " + std::to_string(rest) + " found)");
   m.payload.resize(size);
   if (!in.read(&m.payload[0], static_cast<std::streamsize>(size)) || in.peek() != std::char_traits<char>::eof())
     throw Usage_error(path + ": model file truncated or with trailing bytes (payload of " + std::to_string(size) +

@@ -151,13 +151,7 @@ bool read_matrix(std::istream& in, Eigen::MatrixXd& m)
       rows < 0 || cols < 0 || rows > (1 << 26) || cols > (1 << 20))
     return false;
   // No more than the rest of the file holds: a damaged size is a miss, not an allocation.
-  const std::streampos here = in.tellg();
-  in.seekg(0, std::ios::end);
-  const std::streamoff left = in.tellg() - here;
-  in.seekg(here);
-  if (here == std::streampos(-1) || static_cast<unsigned long long>(rows) * static_cast<unsigned long long>(cols) * 8 >
-                                        static_cast<unsigned long long>(left))
-    return false;
+  if (static_cast<unsigned long long>(rows) * static_cast<unsigned long long>(cols) * 8 > bytes_left(in)) return false;
   m.resize(rows, cols);
   return static_cast<bool>(
       in.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size())));

@@ -43,6 +43,15 @@ bool file_exists(const std::string& path)
   return in.good();
 }
 
+/// Each element takes at least one byte in any encoding: more announced than
+/// the file has bytes is a truncated or corrupt header.
+void refuse_more_elements_than_bytes(const std::string& path, unsigned long long announced, unsigned long long size)
+{
+  if (announced > size)
+    throw Usage_error("cannot read " + path + ": the header announces " + std::to_string(announced) +
+                      " elements, more than the " + std::to_string(size) + " bytes of the file can hold (truncated or corrupt)");
+}
+
 /// Refuses a header that announces more elements than the file can hold, before
 /// a reader reserves memory for them (a 40-byte OFF file announcing 10^8
 /// vertices would cost gigabytes).  Each element takes at least one byte in any
@@ -53,16 +62,8 @@ void check_announced_counts(const std::string& path, const std::string& ext, std
   const unsigned long long size = static_cast<unsigned long long>(in.tellg());
   in.seekg(0, std::ios::beg);
   unsigned long long announced = 0;
-  // OFF: read_ascii_off() checks its own counts.
-  if (ext == "ply") {
-    std::string line;
-    while (std::getline(in, line) && line.compare(0, 10, "end_header") != 0) {
-      std::istringstream words(line);
-      std::string keyword, name;
-      unsigned long long c = 0;
-      if (words >> keyword >> name >> c && keyword == "element") announced += c;
-    }
-  } else if (ext == "stl") {
+  // OFF: read_ascii_off() checks its own counts; PLY: check_ply_lists(), which parses the header anyway.
+  if (ext == "stl") {
     char header[84];
     if (in.read(header, 84) && std::string(header, 5) != "solid") {
       std::uint32_t triangles = 0;
@@ -72,17 +73,17 @@ void check_announced_counts(const std::string& path, const std::string& ext, std
   }
   in.clear();
   in.seekg(0, std::ios::beg);
-  if (announced > size)
-    throw Usage_error("cannot read " + path + ": the header announces " + std::to_string(announced) +
-                      " elements, more than the " + std::to_string(size) + " bytes of the file can hold (truncated or corrupt)");
+  refuse_more_elements_than_bytes(path, announced, size);
 }
 
-/// Walks the data of a PLY file and refuses a list (a face's vertex indices, for
-/// instance) longer than the rest of the file can hold, before CGAL's reader
-/// allocates it: a corrupt list size would otherwise ask for gigabytes.
-void check_ply_lists(const std::string& path)
+/// Refuses a PLY header whose element counts, or a list of its data (a face's
+/// vertex indices, for instance), are more than the file can hold, before CGAL's
+/// reader allocates them: a corrupt size would otherwise ask for gigabytes.
+void check_ply_counts(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const unsigned long long file_size = static_cast<unsigned long long>(in.tellg());
+  in.seekg(0);
   auto fail = [&](const std::string& what) { throw Usage_error("cannot read " + path + " (PLY): " + what); };
   auto type_size = [&](const std::string& t) -> std::size_t {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
@@ -120,13 +121,11 @@ void check_ply_lists(const std::string& path)
           Property{list ? type_size(count_type) : 0, type_size(item_type), list, signed_count});
     }
   }
+  unsigned long long announced = 0;
+  for (const Element& e : elements) announced += e.count;
+  refuse_more_elements_than_bytes(path, announced, file_size);
   if (!in) return; // no end_header: CGAL's reader says what is wrong
-  const std::streampos start = in.tellg();
-  if (start == std::streampos(-1)) return; // nothing after the header
-  in.seekg(0, std::ios::end);
-  const long long size = static_cast<long long>(in.tellg());
-  in.seekg(start);
-  const long long data_bytes = size - static_cast<long long>(start);
+  const long long data_bytes = static_cast<long long>(bytes_left(in));
   if (format == "ascii") {
     std::string token;
     for (const Element& e : elements)
@@ -380,7 +379,7 @@ Mesh read_mesh(const std::string& path)
   if (probe.peek() == std::ifstream::traits_type::eof()) throw Usage_error("cannot read " + path + ": the file is empty");
   check_announced_counts(path, ext, probe);
   probe.close();
-  if (ext == "ply") check_ply_lists(path);
+  if (ext == "ply") check_ply_counts(path);
 
   std::vector<Kernel::Point_3> points;
   std::vector<std::vector<std::size_t> > faces;
