@@ -96,18 +96,23 @@ double pipeline_all(const Mesh& mesh, const NP& np)
   return seconds_since(start);
 }
 
-// Stage times on one thread: distances alone, then distances + diagram; the
-// vector is the rest of the full pipeline.
+// Stage times on one thread, base vertices in the pipeline's groups (as
+// compute_vertex_signatures() runs them): distances alone, then distances +
+// diagram; the vector is the rest of the full pipeline.
 void stage_times(const Mesh& mesh, const std::vector<Vertex>& sources, double& distances, double& diagrams)
 {
-  auto np = TS::parameters::default_values();
-  TS::internal::Base_vertex_pipeline<Mesh, decltype(np)> pipeline(mesh, np);
+  auto np = TS::parameters::base_vertices(sources);
+  typedef TS::internal::Base_vertex_pipeline<Mesh, decltype(np)> Pipeline;
   double checksum = 0;
   auto start = std::chrono::steady_clock::now();
-  for (Vertex s : sources) checksum += pipeline.distances(s)[0];
+  TS::internal::for_each_base_vertex<CGAL::Sequential_tag>(mesh, np, [&](Pipeline& pipeline, std::size_t, Vertex s) {
+    checksum += pipeline.distances(pipeline.index_of(s))[0];
+  });
   distances = seconds_since(start);
   start = std::chrono::steady_clock::now();
-  for (Vertex s : sources) checksum += static_cast<double>(pipeline.diagram(s).size());
+  TS::internal::for_each_base_vertex<CGAL::Sequential_tag>(mesh, np, [&](Pipeline& pipeline, std::size_t, Vertex s) {
+    checksum += static_cast<double>(pipeline.diagram(pipeline.index_of(s)).size());
+  });
   diagrams = seconds_since(start);
   if (checksum < 0) std::cout << checksum;
 }

@@ -356,6 +356,104 @@ BOOST_AUTO_TEST_CASE(settle_record_sweep_equals_sorted_sweep)
   BOOST_TEST(without_ties > 0);
 }
 
+// Two tetrahedra apart and an isolated vertex: sources in different components.
+Mesh three_components()
+{
+  Mesh m = read(data("tetrahedron.off"));
+  Mesh second = read(data("tetrahedron.off"));
+  for (Vertex v : second.vertices()) second.point(v) = second.point(v) + K::Vector_3(5, 0, 0);
+  CGAL::copy_face_graph(second, m);
+  m.add_vertex(Point(9, 9, 9));
+  return m;
+}
+
+// Batches of nearby base vertices run together: one heap for up to six
+// distance fields, label-correcting.  Every lane must hold the doubles of a
+// single-source run, whatever the sources: each vertex with its ring (as the
+// drivers group them), far apart, repeated, in other components.
+BOOST_AUTO_TEST_CASE(multi_source_dijkstra_equals_single_source)
+{
+  typedef TS::internal::Compact_graph::Index Index;
+  std::vector<Mesh> meshes = {read(hand), read(data("knot.off")), flat_square(12), icosphere(2), three_components()};
+  std::mt19937 random(11);
+  for (const Mesh& m : meshes) {
+    auto np = TS::parameters::default_values();
+    TS::internal::Base_vertex_pipeline<Mesh, decltype(np)> pipeline(m, np);
+    const auto graph = pipeline.compact_graph();
+    TS::internal::Compact_dijkstra_solver single(graph);
+    TS::internal::Multi_source_dijkstra_solver multi(graph);
+    const std::size_t n = graph->number_of_vertices();
+    std::vector<double> d;
+    auto check = [&](const std::vector<Index>& sources) {
+      multi.run(sources.data(), sources.size());
+      for (std::size_t k = 0; k < sources.size(); ++k) {
+        single(sources[k], d);
+        BOOST_REQUIRE_MESSAGE(std::equal(d.begin(), d.end(), multi.lane(k)), "lane " << k << " source " << sources[k]);
+      }
+    };
+    for (std::size_t v = 0; v < n; v += std::max<std::size_t>(1, n / 60)) {
+      std::vector<Index> ring(1, static_cast<Index>(v));
+      for (Index e = graph->offsets[v]; e < graph->offsets[v + 1] && ring.size() < 6; ++e) ring.push_back(graph->targets[e]);
+      check(ring);
+    }
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<Index> far(1 + random() % 6);
+      for (Index& s : far) s = static_cast<Index>(random() % n);
+      check(far);
+    }
+    check({0, 0, static_cast<Index>(n - 1), 0});
+    const Index none[1] = {0};
+    BOOST_CHECK_THROW(multi.run(none, 0), std::invalid_argument);
+    const Index seven[7] = {0, 0, 0, 0, 0, 0, 0};
+    BOOST_CHECK_THROW(multi.run(seven, 7), std::invalid_argument);
+    const Index outside[2] = {0, static_cast<Index>(n)};
+    BOOST_CHECK_THROW(multi.run(outside, 2), std::invalid_argument);
+  }
+}
+
+// The drivers' groups: a partition of the base list into groups of at most six
+// nearby vertices; the batched distances and diagrams equal single runs (the
+// settle-record sweep, or the sort when distances tie), saddles and peaks included.
+BOOST_AUTO_TEST_CASE(batched_base_vertices_equal_single_runs)
+{
+  std::vector<Mesh> meshes = {read(hand), read(data("knot.off")), flat_square(12), three_components()};
+  for (const Mesh& m : meshes) {
+    auto np = TS::parameters::default_values();
+    typedef TS::internal::Base_vertex_pipeline<Mesh, decltype(np)> Pipeline;
+    Pipeline single(m, np), batched(m, np);
+    const std::size_t n = m.number_of_vertices();
+    std::vector<std::size_t> list(n);
+    for (std::size_t k = 0; k < n; ++k) list[k] = (k * 7) % n; // not the file's order
+    list.push_back(list[3]);                                   // a repeated base vertex
+    const auto groups = TS::internal::group_base_vertices(*single.compact_graph(), list, Pipeline::batch_size);
+    std::vector<int> seen(list.size(), 0);
+    for (std::size_t p : groups.positions) seen[p] += 1;
+    BOOST_TEST((seen == std::vector<int>(list.size(), 1)));
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      const std::size_t begin = groups.offsets[i], count = groups.offsets[i + 1] - begin;
+      BOOST_REQUIRE(count >= 1);
+      BOOST_REQUIRE(count <= Pipeline::batch_size);
+      std::vector<std::size_t> sources;
+      for (std::size_t j = 0; j < count; ++j) sources.push_back(list[groups.positions[begin + j]]);
+      batched.prepare(sources.data(), count);
+      for (std::size_t s : sources) {
+        BOOST_REQUIRE(batched.distances(s) == single.distances(s));
+        BOOST_REQUIRE_MESSAGE(batched.diagram(s) == single.diagram(s), "base vertex " << s);
+      }
+    }
+    if (n > 100) BOOST_TEST(groups.size() * 4 <= list.size()); // most groups are full on a closed mesh
+  }
+  const Mesh m = read(hand);
+  auto np = TS::parameters::default_values();
+  TS::internal::Base_vertex_pipeline<Mesh, decltype(np)> pipeline(m, np);
+  const std::vector<std::size_t> list = {5, 9, 5};
+  const auto alone = TS::internal::group_base_vertices(*pipeline.compact_graph(), list, 1);
+  BOOST_TEST((alone.positions == std::vector<std::size_t>{0, 1, 2}));
+  BOOST_TEST(alone.size() == 3u);
+  const std::size_t outside[2] = {0, m.number_of_vertices()};
+  BOOST_CHECK_THROW(pipeline.prepare(outside, 2), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_number_of_threads)
 {
   Mesh m = read(data("elephant.off"));

@@ -10,6 +10,7 @@
 
 #include <CGAL/Topological_signatures_3/signature_vector.h>
 #include <CGAL/Topological_signatures_3/superlevel_persistence.h>
+#include <CGAL/Topological_signatures_3/internal/Superlevel_order_sorter.h>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
@@ -240,6 +241,44 @@ BOOST_AUTO_TEST_CASE(grid_closed_form)
   BOOST_TEST(finite.peak == std::size_t(a2x * w + a2y));
   BOOST_TEST(essential.birth == double(h1));
   BOOST_TEST(essential.peak == std::size_t(a1x * w + a1y));
+}
+
+// The counting sort of the batched pipeline against a comparison sort with
+// SPEC's order (decreasing value, ties by increasing index), on values that
+// fill its buckets evenly, tie, crowd one bucket, span the doubles, or are not
+// finite (left out).
+BOOST_AUTO_TEST_CASE(counting_sort_equals_comparison_sort)
+{
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::vector<double> > cases = {{}, {2.5}, {inf, nan}, {0.0, -0.0, 0.0}, {1e308, -1e308, 0, 1e308},
+                                             {3, 3, 3, 3, 3}};
+  for (int c = 0; c < 6; ++c) {
+    std::vector<double> v(2000);
+    for (double& x : v) {
+      if (c == 0) x = unit(random);                       // even
+      if (c == 1) x = static_cast<double>(random() % 7);  // ties
+      if (c == 2) x = unit(random) * 1e-6;                // crowded: see the outlier below
+      if (c == 3) x = -50 + 100 * unit(random);           // negative
+      if (c == 4) x = random() % 5 == 0 ? inf : unit(random); // unreachable vertices
+      if (c == 5) x = std::ldexp(unit(random), static_cast<int>(random() % 2000) - 1000); // every scale
+    }
+    if (c == 2) v[17] = 1e12;
+    cases.push_back(v);
+  }
+  CGAL::Topological_signatures_3::internal::Superlevel_order_sorter sorter;
+  for (const std::vector<double>& values : cases) {
+    std::vector<std::size_t> expected;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (std::isfinite(values[i])) expected.push_back(i);
+    std::sort(expected.begin(), expected.end(), [&](std::size_t a, std::size_t b) {
+      return values[a] > values[b] || (values[a] == values[b] && a < b);
+    });
+    const auto& order = sorter(values.data(), values.size());
+    BOOST_REQUIRE((std::vector<std::size_t>(order.begin(), order.end()) == expected));
+    for (std::size_t r = 0; r < order.size(); ++r) BOOST_REQUIRE(sorter.sorted_values()[r] == values[order[r]]);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(nan_values_are_refused)

@@ -26,7 +26,11 @@ namespace Topological_signatures_3 {
 /// during the call.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default): the visitor is called
-///         in the order of the base vertices.  `CGAL::Parallel_tag` (needs TBB):
+///         from the calling thread, once per base vertex, in an order fixed by
+///         the mesh and the list of base vertices (with the default Dijkstra
+///         backend, nearby base vertices are computed together and visited one
+///         after another; with the other backends, in the order of the list).
+///         `CGAL::Parallel_tag` (needs TBB):
 ///         it is called concurrently from several threads, in no given order.
 /// \tparam Visitor callable as `visitor(vertex_descriptor, const Persistence_diagram&)`.
 /// \param np optional named parameters: those of `geodesic_distances()`;

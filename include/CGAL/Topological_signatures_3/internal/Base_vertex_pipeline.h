@@ -7,6 +7,8 @@
 #include <CGAL/Topological_signatures_3/Persistence_diagram.h>
 #include <CGAL/Topological_signatures_3/internal/Compact_graph.h>
 #include <CGAL/Topological_signatures_3/internal/Distance_solver_selector.h>
+#include <CGAL/Topological_signatures_3/internal/Multi_source_dijkstra_solver.h>
+#include <CGAL/Topological_signatures_3/internal/Superlevel_order_sorter.h>
 #include <CGAL/Topological_signatures_3/internal/Superlevel_persistence_engine.h>
 #include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
 
@@ -38,14 +40,39 @@ public:
   typedef typename Mesh_maps<Graph, NamedParameters>::Vertex_index_map Vertex_index_map;
   typedef typename Mesh_maps<Graph, NamedParameters>::Vertex_point_map Vertex_point_map;
 
+  /// Whether base vertices are best computed in batches of nearby ones (see
+  /// `prepare()`), and how many at most: the graph-distance backend runs them
+  /// together with `Multi_source_dijkstra_solver`.
+  static constexpr bool batches = std::is_same<Solver, Compact_dijkstra_solver>::value;
+  static constexpr std::size_t batch_size = batches ? Multi_source_dijkstra_solver::lanes : 1;
+
 private:
   Vertex_index_map m_vim;
   std::shared_ptr<const Compact_graph> m_graph;
   Solver m_solver;
   Superlevel_persistence_engine m_engine;
+  Superlevel_order_sorter m_sorter;
   std::vector<double> m_distances;
-  std::vector<std::size_t> m_order;
   Persistence_diagram m_diagram;
+  // The batch of the last prepare(), when it had several base vertices.
+  Multi_source_dijkstra_solver m_batch;
+  std::size_t m_batch_sources[batch_size];
+  std::size_t m_batch_count = 0;
+
+  const double* batch_lane(std::size_t source) const
+  {
+    for (std::size_t k = 0; k < m_batch_count; ++k)
+      if (m_batch_sources[k] == source) return m_batch.lane(k);
+    return nullptr;
+  }
+
+  // The sweep of any distances: sorted, then on the compact adjacency.
+  template <typename OutputIterator>
+  OutputIterator sorted_diagram(const double* distances, OutputIterator out)
+  {
+    const std::vector<Compact_graph::Index>& order = m_sorter(distances, number_of_vertices());
+    return m_engine.run(order, m_sorter.sorted_values(), *m_graph, out);
+  }
 
   static Vertex_point_map point_map(const Graph& g, const NamedParameters& np)
   {
@@ -99,14 +126,16 @@ public:
   Base_vertex_pipeline(const Graph& g, const NamedParameters& np)
     : m_vim(CGAL::get_initialized_vertex_index_map(g, np)),
       m_graph(checked_compact_graph(g, m_vim, np)),
-      m_solver(Selector::make(g, point_map(g, np), m_vim, np, m_graph))
+      m_solver(Selector::make(g, point_map(g, np), m_vim, np, m_graph)),
+      m_batch(m_graph)
   {}
 
   /// A pipeline for another thread, made from a first one: it shares the compact
   /// adjacency and what the solver can share (a copy of a solver shares its
   /// read-only parts: the heat method's factorizations, the edge lengths).
   Base_vertex_pipeline(const Base_vertex_pipeline& first, const Graph& g, const NamedParameters& np)
-    : m_vim(first.m_vim), m_graph(first.m_graph), m_solver(replica(first.m_solver, g, np, first.m_vim, first.m_graph))
+    : m_vim(first.m_vim), m_graph(first.m_graph), m_solver(replica(first.m_solver, g, np, first.m_vim, first.m_graph)),
+      m_batch(first.m_graph)
   {}
 
   std::shared_ptr<const Compact_graph> compact_graph() const { return m_graph; }
@@ -121,10 +150,35 @@ public:
     return i;
   }
 
+  /// Computes the base vertices `sources[0 .. count)` (vertex indices, at most
+  /// `batch_size`, best neighbours on the mesh) together, when the backend
+  /// batches; `distances()` and `diagram()` of these base vertices then read the
+  /// results, which are the same as those of single runs, bit for bit.
+  void prepare(const std::size_t* sources, std::size_t count)
+  {
+    m_batch_count = 0;
+    if constexpr (batches) {
+      if (count < 2) return; // one source: the single-source kernel and its settle record
+      if (count > batch_size) throw std::invalid_argument("too many base vertices for one batch");
+      Compact_graph::Index index[batch_size];
+      for (std::size_t k = 0; k < count; ++k) {
+        if (sources[k] >= number_of_vertices())
+          throw std::invalid_argument("base vertex " + std::to_string(sources[k]) + " is not a vertex of the mesh");
+        index[k] = static_cast<Compact_graph::Index>(sources[k]);
+        m_batch_sources[k] = sources[k];
+      }
+      m_batch.run(index, count);
+      m_batch_count = count;
+    }
+  }
+
   /// Distances from the base vertex, by vertex index; `+infinity` where unreachable.
   const std::vector<double>& distances(std::size_t source)
   {
-    m_solver(source, m_distances); // the settle order is only needed by diagram()
+    if (const double* lane = batch_lane(source))
+      m_distances.assign(lane, lane + number_of_vertices());
+    else
+      m_solver(source, m_distances); // the settle order is only needed by diagram()
     return m_distances;
   }
 
@@ -133,6 +187,10 @@ public:
   template <typename OutputIterator>
   OutputIterator diagram(std::size_t source, OutputIterator out, std::vector<double>* distances = nullptr)
   {
+    if (const double* lane = batch_lane(source)) {
+      if (distances) distances->assign(lane, lane + number_of_vertices());
+      return sorted_diagram(lane, out);
+    }
     if constexpr (std::is_same<Solver, Compact_dijkstra_solver>::value) {
       m_solver.run(source);
       if (distances) m_solver.copy_result(*distances);
@@ -140,26 +198,12 @@ public:
       // Without equal distances, the filtration is the settle order reversed,
       // and the earlier neighbours of a vertex are those the solver recorded.
       if (!record.has_ties) return settled_diagram(record, out);
-      m_solver.copy_result(m_distances, &m_order); // rare: sort the runs of equal distances
+      m_solver.copy_result(m_distances); // rare: sort, for the runs of equal distances
     } else {
-      m_order.clear();
-      m_solver(source, m_distances, &m_order);
+      m_solver(source, m_distances);
       if (distances) *distances = m_distances;
     }
-    if (m_order.empty()) { // the solver gives no settle order: sort
-      for (std::size_t i = 0; i < m_distances.size(); ++i)
-        if (std::isfinite(m_distances[i])) m_order.push_back(i);
-      sort_superlevel_order(m_order, m_distances);
-    } else {
-      superlevel_order_from_increasing(m_order, m_distances);
-    }
-    const Compact_graph::Index* offsets = m_graph->offsets.data();
-    const Compact_graph::Index* targets = m_graph->targets.data();
-    return m_engine.run(m_order, m_distances, number_of_vertices(),
-                        [offsets, targets](std::size_t i, auto&& visit) {
-                          for (Compact_graph::Index k = offsets[i]; k < offsets[i + 1]; ++k) visit(targets[k]);
-                        },
-                        out);
+    return sorted_diagram(m_distances.data(), out);
   }
 
   /// The diagram of the base vertex, in a buffer of the pipeline that the next

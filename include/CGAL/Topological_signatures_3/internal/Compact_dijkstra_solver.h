@@ -5,6 +5,7 @@
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_COMPACT_DIJKSTRA_SOLVER_H
 
 #include <CGAL/Topological_signatures_3/internal/Compact_graph.h>
+#include <CGAL/Topological_signatures_3/internal/Indexed_four_ary_heap.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -65,69 +66,15 @@ class Compact_dijkstra_solver
   static constexpr Index settled_base = State::settled_base;
   static constexpr Index not_in_heap = State::not_in_heap;
 
+  struct Distance_key
+  {
+    static double key(const State& s) { return s.distance; }
+  };
+
   std::shared_ptr<const Compact_graph> m_graph;
-  // Heap of vertex indices keyed by the states' distances.  (Measured on
-  // mannequin-devil: this layout beats a heap of (key, vertex) entries, a lazy
-  // binary heap, a radix heap and a bucket queue of width half the shortest edge.)
-  std::vector<Index> m_heap; // a 4-ary min-heap on distance
+  Indexed_four_ary_heap<Distance_key> m_heap;
   std::vector<State> m_state;
   Dijkstra_settle_record m_record;
-
-  void sift_up(std::size_t i, Index v, double key, State* state)
-  {
-    Index* heap = m_heap.data();
-    while (i > 0) {
-      const std::size_t parent = (i - 1) / 4;
-      const Index p = heap[parent];
-      if (state[p].distance <= key) break;
-      heap[i] = p;
-      state[p].position = static_cast<Index>(i);
-      i = parent;
-    }
-    heap[i] = v;
-    state[v].position = static_cast<Index>(i);
-  }
-
-  void sift_down(Index v, double key, std::size_t size, State* state)
-  {
-    Index* heap = m_heap.data();
-    std::size_t i = 0;
-    // Nodes below `full` have four children: one loop test per level for them.
-    const std::size_t full = size >= 5 ? (size - 5) / 4 + 1 : 0;
-    while (i < full) {
-      const std::size_t first = 4 * i + 1;
-      // A tournament without branches (their outcome is random), the first
-      // minimum winning ties as a left-to-right scan would.
-      const double k0 = state[heap[first]].distance, k1 = state[heap[first + 1]].distance;
-      const double k2 = state[heap[first + 2]].distance, k3 = state[heap[first + 3]].distance;
-      const std::size_t right01 = k1 < k0, right23 = k3 < k2;
-      const double m01 = std::min(k0, k1), m23 = std::min(k2, k3);
-      const std::size_t right = m23 < m01;
-      const std::size_t best = first + right01 + right * (2 + right23 - right01);
-      if (key <= std::min(m01, m23)) break;
-      heap[i] = heap[best];
-      state[heap[i]].position = static_cast<Index>(i);
-      i = best;
-    }
-    if (i >= full && 4 * i + 1 < size) { // the one node with one to three children
-      std::size_t best = 4 * i + 1;
-      double best_key = state[heap[best]].distance;
-      for (std::size_t c = best + 1; c < size; ++c) {
-        const double k = state[heap[c]].distance;
-        if (k < best_key) {
-          best_key = k;
-          best = c;
-        }
-      }
-      if (best_key < key) {
-        heap[i] = heap[best];
-        state[heap[i]].position = static_cast<Index>(i);
-        i = best;
-      }
-    }
-    heap[i] = v;
-    state[v].position = static_cast<Index>(i);
-  }
 
 public:
   explicit Compact_dijkstra_solver(std::shared_ptr<const Compact_graph> graph) : m_graph(std::move(graph)) {}
@@ -158,8 +105,8 @@ public:
     const std::size_t n = number_of_vertices();
     if (n >= not_in_heap) throw std::invalid_argument("the mesh has too many vertices (at most 2^31 - 2)");
     m_state.assign(n, State{std::numeric_limits<double>::infinity(), not_in_heap});
-    if (m_heap.size() < n) m_heap.resize(n);
-    std::size_t heap_size = 0;
+    m_heap.reserve(n);
+    m_heap.clear();
     const Index* offsets = m_graph->offsets.data();
     const Index* targets = m_graph->targets.data();
     const double* weights = m_graph->weights.data();
@@ -178,16 +125,10 @@ public:
     double previous = -1; // distance settled last (distances are >= 0)
 
     state[source].distance = 0;
-    state[source].position = 0;
-    m_heap[0] = static_cast<Index>(source);
-    heap_size = 1;
-    while (heap_size > 0) {
-      const Index u = m_heap[0];
-      --heap_size;
-      if (heap_size > 0) {
-        const Index last = m_heap[heap_size];
-        sift_down(last, state[last].distance, heap_size, state);
-      }
+    m_heap.push(static_cast<Index>(source), state);
+    while (!m_heap.empty()) {
+      const Index u = m_heap.top();
+      m_heap.pop(state);
       const double du = state[u].distance;
       ties |= du == previous;
       previous = du;
@@ -207,10 +148,7 @@ public:
         const double candidate = du + weights[k];
         if (candidate < sv.distance) {
           sv.distance = candidate;
-          const bool push = pos == not_in_heap;
-          const std::size_t place = push ? heap_size : pos;
-          heap_size += push;
-          sift_up(place, v, candidate, state);
+          m_heap.push_or_decrease(v, pos != not_in_heap, state);
         }
       }
     }

@@ -5,6 +5,7 @@
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_SUPERLEVEL_PERSISTENCE_ENGINE_H
 
 #include <CGAL/Topological_signatures_3/Persistence_diagram.h>
+#include <CGAL/Topological_signatures_3/internal/Compact_graph.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -26,21 +27,6 @@ void sort_superlevel_order(std::vector<std::size_t>& order, const Values& values
   std::sort(order.begin(), order.end(), [&values](std::size_t a, std::size_t b) {
     return values[a] > values[b] || (values[a] == values[b] && a < b);
   });
-}
-
-/// Makes an order produced by increasing values (a Dijkstra settle order, for
-/// instance) into the filtration order: reversed, then each run of equal values
-/// sorted by index.  Linear when the runs are short, as they are on meshes.
-template <typename Values>
-void superlevel_order_from_increasing(std::vector<std::size_t>& order, const Values& values)
-{
-  std::reverse(order.begin(), order.end());
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i + 1;
-    while (j < order.size() && values[order[j]] == values[order[i]]) ++j;
-    if (j - i > 1) std::sort(order.begin() + i, order.begin() + j);
-    i = j;
-  }
 }
 
 /// 0-dimensional persistence of a superlevel filtration on a graph whose vertices
@@ -139,6 +125,44 @@ public:
             const Index ru = m_rank[neighbor];
             if (ru < r) visit(ru); // not later, absent, or v itself
           });
+        },
+        out);
+  }
+
+  /// As `run()`, on a compact adjacency, with the order and its values
+  /// (`value[r]`: that of `order[r]`) as `Superlevel_order_sorter` gives them.  The earlier neighbours of a vertex are gathered without a branch
+  /// on the comparison of ranks, whose outcome is random: this halves the sweep.
+  template <typename OutputIterator>
+  OutputIterator run(const std::vector<Index>& order, const std::vector<double>& value, const Compact_graph& graph,
+                     OutputIterator out)
+  {
+    const std::size_t n = graph.number_of_vertices();
+    if (n >= absent) throw std::invalid_argument("too many vertices for the persistence sweep (at most 2^32 - 2)");
+    m_rank.assign(n, absent);
+    for (std::size_t r = 0; r < order.size(); ++r) m_rank[order[r]] = static_cast<Index>(r);
+    const Index* rank = m_rank.data();
+    const Compact_graph::Index* offsets = graph.offsets.data();
+    const Compact_graph::Index* targets = graph.targets.data();
+    return sweep(
+        order.size(), [&order](std::size_t r) { return static_cast<std::size_t>(order[r]); },
+        [&value](std::size_t r) { return value[r]; },
+        [&](std::size_t r, auto&& visit) {
+          const Index v = order[r], rv = static_cast<Index>(r);
+          const Compact_graph::Index first = offsets[v], last = offsets[v + 1];
+          constexpr Compact_graph::Index room = 64;
+          if (last - first > room) { // a vertex of very high degree
+            for (Compact_graph::Index e = first; e < last; ++e)
+              if (rank[targets[e]] < rv) visit(rank[targets[e]]);
+            return;
+          }
+          Index earlier[room];
+          Index count = 0;
+          for (Compact_graph::Index e = first; e < last; ++e) {
+            const Index q = rank[targets[e]];
+            earlier[count] = q; // kept only if earlier: absent ranks are the largest
+            count += q < rv;
+          }
+          for (Index i = 0; i < count; ++i) visit(earlier[i]);
         },
         out);
   }

@@ -5,6 +5,7 @@
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_FOR_EACH_BASE_VERTEX_H
 
 #include <CGAL/Topological_signatures_3/internal/Base_vertex_pipeline.h>
+#include <CGAL/Topological_signatures_3/internal/base_vertex_groups.h>
 #include <CGAL/Topological_signatures_3/parameters.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -17,6 +18,7 @@
 #include <tbb/task_arena.h>
 #endif
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <type_traits>
@@ -41,19 +43,36 @@ std::vector<typename boost::graph_traits<Graph>::vertex_descriptor> base_vertex_
 }
 
 /// Calls `body(pipeline, k, v)` for the k-th base vertex `v`, with a pipeline of
-/// the calling thread.  `ConcurrencyTag`: `CGAL::Sequential_tag` runs in order;
-/// `CGAL::Parallel_tag` spreads the base vertices over TBB threads (at most the
+/// the calling thread.  The base vertices go in groups of nearby ones (one
+/// `Base_vertex_pipeline::prepare()` per group, see `group_base_vertices()`;
+/// groups of one, in order, when the backend does not batch).
+/// `ConcurrencyTag`: `CGAL::Sequential_tag` runs the groups in order;
+/// `CGAL::Parallel_tag` spreads them over TBB threads (at most the
 /// `number_of_threads` named parameter, 0 for all), each with a pipeline of its
 /// own made from a first one (sharing the compact adjacency and the read-only
-/// parts of the distance solver).  Each base vertex is computed alone by
-/// deterministic code, so the results do not depend on the number of threads.
+/// parts of the distance solver).  Each base vertex's results are those of a
+/// single run by deterministic code, so they do not depend on the groups or on
+/// the number of threads.
 template <typename ConcurrencyTag, typename Graph, typename NamedParameters, typename Body>
 void for_each_base_vertex(const Graph& g, const NamedParameters& np, Body body)
 {
   typedef Base_vertex_pipeline<Graph, NamedParameters> Pipeline;
   const auto base = base_vertex_list(g, np);
   Pipeline first(g, np);
-  for (auto v : base) first.index_of(v); // refuse a bad base vertex before any work
+  std::vector<std::size_t> index(base.size());
+  for (std::size_t k = 0; k < base.size(); ++k)
+    index[k] = first.index_of(base[k]); // refuses a bad base vertex before any work
+  const Base_vertex_groups groups = group_base_vertices(*first.compact_graph(), index, Pipeline::batch_size);
+  auto run_group = [&](Pipeline& pipeline, std::size_t i) {
+    const std::size_t begin = groups.offsets[i], count = groups.offsets[i + 1] - begin;
+    std::size_t sources[Pipeline::batch_size];
+    for (std::size_t j = 0; j < count; ++j) sources[j] = index[groups.positions[begin + j]];
+    pipeline.prepare(sources, count);
+    for (std::size_t j = 0; j < count; ++j) {
+      const std::size_t k = groups.positions[begin + j];
+      body(pipeline, k, base[k]);
+    }
+  };
 
 #ifndef CGAL_LINKED_WITH_TBB
   static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
@@ -61,20 +80,22 @@ void for_each_base_vertex(const Graph& g, const NamedParameters& np, Body body)
 #else
   const std::size_t threads =
       parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_threads), std::size_t(0));
-  if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && threads != 1 && base.size() > 1) {
+  if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && threads != 1 && groups.size() > 1) {
     tbb::enumerable_thread_specific<std::unique_ptr<Pipeline> > pipelines;
     tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : static_cast<int>(threads));
+    const std::size_t grain = std::max<std::size_t>(1, 16 / Pipeline::batch_size);
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, base.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
-        std::unique_ptr<Pipeline>& local = pipelines.local();
-        if (!local) local.reset(new Pipeline(first, g, np));
-        for (std::size_t k = r.begin(); k != r.end(); ++k) body(*local, k, base[k]);
-      });
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, groups.size(), grain),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          std::unique_ptr<Pipeline>& local = pipelines.local();
+                          if (!local) local.reset(new Pipeline(first, g, np));
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) run_group(*local, i);
+                        });
     });
     return;
   }
 #endif
-  for (std::size_t k = 0; k < base.size(); ++k) body(first, k, base[k]);
+  for (std::size_t i = 0; i < groups.size(); ++i) run_group(first, i);
 }
 
 } // namespace internal
