@@ -367,7 +367,7 @@ Mesh three_components()
   return m;
 }
 
-// Batches of nearby base vertices run together: one heap for up to six
+// Batches of nearby base vertices run together: one heap for up to twelve
 // distance fields, label-correcting.  Every lane must hold the doubles of a
 // single-source run, whatever the sources: each vertex with its ring (as the
 // drivers group them), far apart, repeated, in other components.
@@ -393,26 +393,27 @@ BOOST_AUTO_TEST_CASE(multi_source_dijkstra_equals_single_source)
     };
     for (std::size_t v = 0; v < n; v += std::max<std::size_t>(1, n / 60)) {
       std::vector<Index> ring(1, static_cast<Index>(v));
-      for (Index e = graph->offsets[v]; e < graph->offsets[v + 1] && ring.size() < 6; ++e) ring.push_back(graph->targets[e]);
+      for (Index e = graph->offsets[v]; e < graph->offsets[v + 1]; ++e) ring.push_back(graph->targets[e]);
+      ring.resize(std::min(ring.size(), TS::internal::Multi_source_dijkstra_solver::lanes));
       check(ring);
     }
     for (int trial = 0; trial < 20; ++trial) {
-      std::vector<Index> far(1 + random() % 6);
+      std::vector<Index> far(1 + random() % TS::internal::Multi_source_dijkstra_solver::lanes);
       for (Index& s : far) s = static_cast<Index>(random() % n);
       check(far);
     }
     check({0, 0, static_cast<Index>(n - 1), 0});
     const Index none[1] = {0};
     BOOST_CHECK_THROW(multi.run(none, 0), std::invalid_argument);
-    const Index seven[7] = {0, 0, 0, 0, 0, 0, 0};
-    BOOST_CHECK_THROW(multi.run(seven, 7), std::invalid_argument);
+    const std::vector<Index> too_many(TS::internal::Multi_source_dijkstra_solver::lanes + 1, 0);
+    BOOST_CHECK_THROW(multi.run(too_many.data(), too_many.size()), std::invalid_argument);
     const Index outside[2] = {0, static_cast<Index>(n)};
     BOOST_CHECK_THROW(multi.run(outside, 2), std::invalid_argument);
   }
 }
 
-// The drivers' groups: a partition of the base list into groups of at most six
-// nearby vertices; the batched distances and diagrams equal single runs (the
+// The drivers' groups: a partition of the base list into groups of at most
+// twelve nearby vertices; the batched distances and diagrams equal single runs (the
 // settle-record sweep, or the sort when distances tie), saddles and peaks included.
 BOOST_AUTO_TEST_CASE(batched_base_vertices_equal_single_runs)
 {
@@ -441,7 +442,7 @@ BOOST_AUTO_TEST_CASE(batched_base_vertices_equal_single_runs)
         BOOST_REQUIRE_MESSAGE(batched.diagram(s) == single.diagram(s), "base vertex " << s);
       }
     }
-    if (n > 100) BOOST_TEST(groups.size() * 4 <= list.size()); // most groups are full on a closed mesh
+    if (n > 100) BOOST_TEST(groups.size() * 8 <= list.size()); // most groups are full on a closed mesh
   }
   const Mesh m = read(hand);
   auto np = TS::parameters::default_values();

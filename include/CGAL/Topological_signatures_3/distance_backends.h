@@ -14,8 +14,8 @@ namespace Topological_signatures_3 {
 /// weights from the `edge_weight_map` named parameter, the Euclidean edge length
 /// by default; any polygonal mesh (a CGAL graph-traits model with vertex points).  Runs Dijkstra
 /// with an indexed 4-ary heap on a compact copy of the adjacency made once per
-/// mesh (for many base vertices, six neighbouring ones per run, sharing one
-/// heap); the distances are the same doubles, bit for bit, as those of
+/// mesh (for many base vertices, twelve neighbouring ones per run, sharing
+/// one heap); the distances are the same doubles, bit for bit, as those of
 /// `Boost_dijkstra_distance` (the tests check it), several times faster.
 struct Dijkstra_distance {};
 

@@ -12,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -25,7 +26,9 @@ namespace internal {
 /// Why: from neighbouring sources the distance fields are nearly parallel, so a
 /// vertex is final in every lane at about the same time; the heap operations,
 /// which are most of a Dijkstra run, are then shared by the lanes (measured on
-/// mannequin-devil: 1.01-1.05 pops per vertex for six neighbouring sources).
+/// mannequin-devil: 1.01-1.05 pops per vertex for six neighbouring sources;
+/// per base vertex of the whole mesh, with 6, 8, 12 and 16 lanes, 0.22, 0.20,
+/// 0.18 and 0.17 ms, against 0.71 ms for a single-source run).
 ///
 /// Exactness: the loop is a label-correcting one (a vertex whose lane improves
 /// after its pop goes back into the heap), so it ends at the fixpoint where
@@ -39,13 +42,13 @@ class Multi_source_dijkstra_solver
 {
 public:
   typedef Compact_graph::Index Index;
-  static constexpr std::size_t lanes = 6; // a vertex and its ring, on a regular mesh
+  static constexpr std::size_t lanes = 12; // a vertex, its ring and half the next one // a vertex and its ring, on a regular mesh
 
 private:
   static constexpr Index not_in_heap = ~Index(0);
 
-  // One cache line per vertex: the lanes, the heap key (the smallest lane) and
-  // the heap position.
+  // Two cache lines per vertex: the lanes, the heap key (the smallest lane)
+  // and the heap position.
   struct alignas(64) State
   {
     double distance[lanes];
@@ -81,7 +84,7 @@ public:
   void run(const Index* sources, std::size_t count)
   {
     const std::size_t n = number_of_vertices();
-    if (count == 0 || count > lanes) throw std::invalid_argument("a batch holds from 1 to 6 sources");
+    if (count == 0 || count > lanes) throw std::invalid_argument("a batch holds from 1 to " + std::to_string(lanes) + " sources");
     if (n >= not_in_heap) throw std::invalid_argument("the mesh has too many vertices (at most 2^32 - 2)");
     for (std::size_t k = 0; k < count; ++k)
       if (sources[k] >= n) throw std::invalid_argument("a source is not a vertex of the graph");

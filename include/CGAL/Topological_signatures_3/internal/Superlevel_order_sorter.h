@@ -50,30 +50,25 @@ public:
     const std::size_t buckets = 2 * m;
     double scale = (static_cast<double>(buckets) - 1) / (highest - lowest);
     if (!(scale < std::numeric_limits<double>::infinity())) scale = 0; // one value, or a range that overflows
-    const Index none = static_cast<Index>(buckets);
-    m_bucket.resize(n);
+    // highest - x does not decrease as x does, nor does its product with
+    // scale >= 0: larger values never land in later buckets.
+    const auto bucket = [highest, scale, buckets](double x) {
+      return static_cast<Index>(std::min((highest - x) * scale, static_cast<double>(buckets - 1)));
+    };
     m_start.assign(buckets + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      // highest - x does not decrease as x does, nor does its product with
-      // scale >= 0: larger values never land in later buckets.
-      Index b = none;
-      if (std::isfinite(values[i])) {
-        b = static_cast<Index>(std::min((highest - values[i]) * scale, static_cast<double>(buckets - 1)));
-        ++m_start[b + 1];
-      }
-      m_bucket[i] = b;
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(values[i])) ++m_start[bucket(values[i]) + 1];
     Index crowded = 0;
     for (std::size_t b = 0; b < buckets; ++b) {
       crowded = std::max(crowded, m_start[b + 1]);
       m_start[b + 1] += m_start[b];
     }
-    m_next.assign(m_start.begin(), m_start.end() - 1);
     // By increasing index, so that ties come out sorted; each value beside its
     // vertex, so that the sorts below and the sweep read them in sequence.
+    // m_start[b] moves from the start of bucket b to that of b + 1.
     for (std::size_t i = 0; i < n; ++i)
-      if (m_bucket[i] != none) {
-        const Index place = m_next[m_bucket[i]]++;
+      if (std::isfinite(values[i])) {
+        const Index place = m_start[bucket(values[i])]++;
         m_order[place] = static_cast<Index>(i);
         m_sorted[place] = values[i];
       }
@@ -83,7 +78,7 @@ public:
       insertion_sort(order, sorted, 0, m);
     } else { // a crowded bucket (values far from uniform): each bucket alone
       for (std::size_t b = 0; b < buckets; ++b) {
-        const std::size_t first = m_start[b], last = m_start[b + 1];
+        const std::size_t first = b == 0 ? 0 : m_start[b - 1], last = m_start[b];
         if (last - first <= 32) {
           insertion_sort(order, sorted, first, last);
           continue;
@@ -104,7 +99,7 @@ public:
   const std::vector<double>& sorted_values() const { return m_sorted; }
 
 private:
-  std::vector<Index> m_order, m_bucket, m_start, m_next;
+  std::vector<Index> m_order, m_start;
   std::vector<double> m_sorted;
 
   static void insertion_sort(Index* order, double* sorted, std::size_t first, std::size_t last)
