@@ -81,22 +81,20 @@ public:
 
   std::size_t number_of_vertices() const { return m_graph->number_of_vertices(); }
 
-  /// Distances by vertex index, `+infinity` where unreachable; `settled`, when
-  /// given, receives the reached vertices by increasing distance.  The settle
+  /// Distances by vertex index, `+infinity` where unreachable.  The settle
   /// record of the run is then `settle_record()`.
-  void operator()(std::size_t source, std::vector<double>& distances, std::vector<std::size_t>* settled = nullptr)
+  void operator()(std::size_t source, std::vector<double>& distances)
   {
     run(source);
-    copy_result(distances, settled);
+    copy_result(distances);
   }
 
-  /// The distances and settle order of the last run, as `operator()` gives them.
-  void copy_result(std::vector<double>& distances, std::vector<std::size_t>* settled = nullptr) const
+  /// The distances of the last run, as `operator()` gives them.
+  void copy_result(std::vector<double>& distances) const
   {
     const std::size_t n = number_of_vertices();
     distances.resize(n);
     for (std::size_t i = 0; i < n; ++i) distances[i] = m_state[i].distance;
-    if (settled) settled->assign(m_record.order.begin(), m_record.order.begin() + m_record.size);
   }
 
   /// One run from `source`; its result is `settle_record()`.

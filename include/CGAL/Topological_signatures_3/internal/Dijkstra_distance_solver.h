@@ -45,17 +45,6 @@ euclidean_edge_lengths(const Graph& g, VertexPointMap vpm)
   return lengths;
 }
 
-/// Records the vertices in the order in which Dijkstra settles them
-/// (increasing distance), so that the filtration order needs no sort.
-template <typename VertexIndexMap>
-struct Settle_order_recorder : boost::default_dijkstra_visitor
-{
-  VertexIndexMap vim;
-  std::vector<std::size_t>* order;
-  template <typename Vertex, typename Graph>
-  void finish_vertex(Vertex v, const Graph&) { order->push_back(static_cast<std::size_t>(get(vim, v))); }
-};
-
 /// Single-source shortest paths on the 1-skeleton through Boost.Graph.
 template <typename Graph, typename VertexIndexMap, typename EdgeWeightMap>
 class Dijkstra_distance_solver
@@ -78,25 +67,17 @@ public:
   std::size_t number_of_vertices() const { return m_vertex_of.size(); }
 
   /// Distances by vertex index from vertex `source` (an index), `+infinity` where
-  /// unreachable.  When `settled` is given, it receives the reached vertices by
-  /// increasing distance.
-  void operator()(std::size_t source, std::vector<double>& distances,
-                  std::vector<std::size_t>* settled = nullptr) const
+  /// unreachable.
+  void operator()(std::size_t source, std::vector<double>& distances) const
   {
     const double inf = std::numeric_limits<double>::infinity();
     distances.assign(m_vertex_of.size(), inf);
     auto distance_map = boost::make_iterator_property_map(distances.begin(), m_vim);
-    std::vector<std::size_t> ignored;
-    Settle_order_recorder<VertexIndexMap> recorder;
-    recorder.vim = m_vim;
-    recorder.order = settled ? settled : &ignored;
-    recorder.order->clear();
     boost::dijkstra_shortest_paths(m_graph, m_vertex_of[source],
                                    boost::weight_map(m_weights)
                                        .vertex_index_map(m_vim)
                                        .distance_map(distance_map)
-                                       .distance_inf(inf)
-                                       .visitor(recorder));
+                                       .distance_inf(inf));
   }
 };
 

@@ -64,7 +64,6 @@ private:
   Indexed_four_ary_heap<Smallest_lane_key> m_heap;
   std::vector<State> m_state;
   std::vector<double> m_lanes; // by lane, then vertex: the result
-  std::size_t m_count = 0;
 
   static double smallest(const double* d)
   {
@@ -77,7 +76,6 @@ public:
   explicit Multi_source_dijkstra_solver(std::shared_ptr<const Compact_graph> graph) : m_graph(std::move(graph)) {}
 
   std::size_t number_of_vertices() const { return m_graph->number_of_vertices(); }
-  std::size_t number_of_sources() const { return m_count; }
 
   /// Runs from `sources[0 .. count)` (at most `lanes`, any vertices, repeats
   /// allowed; nearby ones make it fast).
@@ -96,7 +94,6 @@ public:
     m_state.assign(n, blank);
     m_heap.reserve(n);
     m_heap.clear();
-    m_count = count;
     const Index* offsets = m_graph->offsets.data();
     const Index* targets = m_graph->targets.data();
     const double* weights = m_graph->weights.data();

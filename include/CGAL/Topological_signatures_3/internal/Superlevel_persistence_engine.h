@@ -46,6 +46,15 @@ class Superlevel_persistence_engine
   std::vector<Index> m_rank;    // by vertex: position in the order, or `absent`
   std::vector<Index> m_parent;  // by rank: union-find forest
 
+  // m_rank from an order of some of the vertices 0..n-1.
+  template <typename Order>
+  void rank_vertices(const Order& order, std::size_t n)
+  {
+    if (n >= absent) throw std::invalid_argument("too many vertices for the persistence sweep (at most 2^32 - 2)");
+    m_rank.assign(n, absent);
+    for (std::size_t r = 0; r < order.size(); ++r) m_rank[order[r]] = static_cast<Index>(r);
+  }
+
   Index find(Index r)
   {
     while (m_parent[r] != r) {
@@ -114,9 +123,7 @@ public:
   OutputIterator run(const std::vector<std::size_t>& order, const Values& values, std::size_t n,
                      NeighborVisitor for_each_neighbor, OutputIterator out)
   {
-    if (n >= absent) throw std::invalid_argument("too many vertices for the persistence sweep (at most 2^32 - 2)");
-    m_rank.assign(n, absent);
-    for (std::size_t r = 0; r < order.size(); ++r) m_rank[order[r]] = static_cast<Index>(r);
+    rank_vertices(order, n);
     return sweep(
         order.size(), [&order](std::size_t r) { return order[r]; },
         [&order, &values](std::size_t r) { return static_cast<double>(values[order[r]]); },
@@ -130,16 +137,14 @@ public:
   }
 
   /// As `run()`, on a compact adjacency, with the order and its values
-  /// (`value[r]`: that of `order[r]`) as `Superlevel_order_sorter` gives them.  The earlier neighbours of a vertex are gathered without a branch
-  /// on the comparison of ranks, whose outcome is random: this halves the sweep.
+  /// (`value[r]`: that of `order[r]`) as `Superlevel_order_sorter` gives them.
+  /// The earlier neighbours of a vertex are gathered without a branch on the
+  /// comparison of ranks, whose outcome is random: this halves the sweep.
   template <typename OutputIterator>
   OutputIterator run(const std::vector<Index>& order, const std::vector<double>& value, const Compact_graph& graph,
                      OutputIterator out)
   {
-    const std::size_t n = graph.number_of_vertices();
-    if (n >= absent) throw std::invalid_argument("too many vertices for the persistence sweep (at most 2^32 - 2)");
-    m_rank.assign(n, absent);
-    for (std::size_t r = 0; r < order.size(); ++r) m_rank[order[r]] = static_cast<Index>(r);
+    rank_vertices(order, graph.number_of_vertices());
     const Index* rank = m_rank.data();
     const Compact_graph::Index* offsets = graph.offsets.data();
     const Compact_graph::Index* targets = graph.targets.data();
