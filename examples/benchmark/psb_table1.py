@@ -16,7 +16,8 @@ The data are unpacked into the build folder (never into the sources):
   examples/benchmark/psb_table1.py --toposig build/src/toposig --work build/psb_bench
 Options: --categories A,B (a subset), --jobs N (categories run in parallel),
 --threads N (per toposig), --smoothness-grid L1,L2,... (passed to train),
---runs NAME (the subfolder of the results), --without-hks (no heat kernel signature among the
+--runs NAME (the subfolder of the results), --segmentations (the CRF weight chosen against
+the training shapes' human segmentations), --without-hks (no heat kernel signature among the
 features of the XGBoost pipelines), --reuse (categories already run taken from their
 result.txt) and --rerun knn (with --reuse: only these pipelines run again), --vertex-signatures DIR (NPY files DIR/<Cat>/<id>.npy
 from `toposig signatures MESH --dim 21 --ecc --no-log`, imported instead of
@@ -94,8 +95,10 @@ def category_run(args, category, ids):
                 pairs += [os.path.join(psb, "%s.off" % i), os.path.join(psb, "%s.lab" % i)]
             grid = ["--smoothness-grid", args.smoothness_grid] if args.smoothness_grid and name != "knn" else []
             hks = ["--without-hks"] if args.without_hks and name != "knn" else []
+            # train reads only the segmentations named after its training meshes.
+            segs = ["--segmentations", os.path.join(psb, "seg")] if args.segmentations and name != "knn" else []
             run([args.toposig, "train", "--output", model, "--signature-dim", str(args.signature_dim)]
-                + options + hks + grid + common + pairs, log)
+                + options + hks + grid + segs + common + pairs, log)
             train_time = time.time() - t0
             t0 = time.time()
             acc, rie = [], []
@@ -128,6 +131,8 @@ def main():
     parser.add_argument("--vertex-signatures", default="")
     parser.add_argument("--markdown", default="")
     parser.add_argument("--smoothness-grid", default="", help="CRF weights tried by train (default: its own)")
+    parser.add_argument("--segmentations", action="store_true", help="the CRF weight chosen against the human "
+                        "segmentations of the training shapes (train --segmentations), not their label segments")
     parser.add_argument("--runs", default="runs", help="subfolder of --work for the models, labels and results")
     parser.add_argument("--without-hks", action="store_true", help="no heat kernel signature among the features of "
                         "the XGBoost pipelines (use another --runs folder)")

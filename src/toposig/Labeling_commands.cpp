@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <numeric>
@@ -63,8 +64,8 @@ const char* features_help =
 const char* train_help =
     "usage: toposig train --output MODEL [--without-signature] [--without-hks] [--classifier xgboost|knn [--knn-metric M]]\n"
     "                     [--signature-dim D] [--cache DIR] [--samples-per-shape N] [--rounds R]\n"
-    "                     [--smoothness L | --smoothness-grid L1,L2,...] [--threads N] [--quiet]\n"
-    "                     MESH LABELS [MESH LABELS ...]\n"
+    "                     [--smoothness L | --smoothness-grid L1,L2,...] [--segmentations DIR]\n"
+    "                     [--threads N] [--quiet] MESH LABELS [MESH LABELS ...]\n"
     "\n"
     "Trains a face labeler from meshes and their per-face labels (LABELS: one\n"
     "whole number from 0 to 1023 per line and face, in the face order of MESH, as\n"
@@ -90,6 +91,11 @@ const char* train_help =
     "  --smoothness L  the CRF weight, instead of choosing it\n"
     "  --smoothness-grid L1,...  the weights tried (default 0,0.02,0.05,0.1,0.2,0.5;\n"
     "                  with one training shape: 0, unless --smoothness is given)\n"
+    "  --segmentations DIR  choose the CRF weight against the segmentations of the\n"
+    "                  training meshes instead of their label segments: for\n"
+    "                  MESH = .../NAME.off, the files DIR/NAME.seg and DIR/NAME_*.seg\n"
+    "                  (one segment id per face and line, the Princeton benchmark's\n"
+    "                  human segmentations); every training mesh needs one\n"
     "  --threads N     threads (default 0: all cores)\n"
     "  --quiet         no progress on standard error\n";
 
@@ -186,7 +192,34 @@ struct Training_shape
   Face_features features;
   std::vector<std::size_t> labels;
   std::vector<std::size_t> sample; // the faces used for training
+  std::vector<std::vector<std::size_t> > segmentations; // what the CRF weight is chosen against, if given
 };
+
+// The segmentations of `mesh_path` in `dir`: NAME.seg and NAME_*.seg for
+// .../NAME.off, in the order of their names.
+std::vector<std::vector<std::size_t> > read_segmentations_of(const std::string& mesh_path, const std::string& dir,
+                                                             std::size_t faces)
+{
+  namespace fs = std::filesystem;
+  const std::string stem = fs::path(mesh_path).stem().string();
+  std::error_code error;
+  if (!fs::is_directory(dir, error)) throw Usage_error("--segmentations " + dir + ": not a folder");
+  std::vector<std::string> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, error)) {
+    const std::string name = e.path().filename().string();
+    const bool named = name == stem + ".seg" ||
+                       (name.size() > stem.size() + 5 && name.compare(0, stem.size() + 1, stem + "_") == 0 &&
+                        name.compare(name.size() - 4, 4, ".seg") == 0);
+    if (named) files.push_back(e.path().string());
+  }
+  if (error) throw Usage_error("--segmentations " + dir + ": cannot list the folder (" + error.message() + ")");
+  if (files.empty())
+    throw Usage_error("--segmentations " + dir + ": no " + stem + ".seg nor " + stem + "_*.seg for " + mesh_path);
+  std::sort(files.begin(), files.end());
+  std::vector<std::vector<std::size_t> > result;
+  for (const std::string& f : files) result.push_back(read_face_labels(f, faces));
+  return result;
+}
 
 std::vector<float> rows_of(const Training_shape& s, const std::vector<std::size_t>& faces)
 {
@@ -279,7 +312,8 @@ int run_train(const std::vector<std::string>& args)
 {
   const Command_line cl(args,
                         {"--output", "-o", "--classifier", "--knn-metric", "--signature-dim", "--cache",
-                         "--samples-per-shape", "--rounds", "--smoothness", "--smoothness-grid", "--threads"},
+                         "--samples-per-shape", "--rounds", "--smoothness", "--smoothness-grid", "--segmentations",
+                         "--threads"},
                         {"--without-signature", "--without-hks", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, train_help)) return 0;
   const std::string output = output_option(cl);
@@ -295,7 +329,8 @@ int run_train(const std::vector<std::string>& args)
     if (cl.has("--without-signature")) throw Usage_error("the knn classifier works on the signature: no --without-signature");
     model.features.with_hks = false;
     model.features.with_classical = false;
-    if (cl.has("--smoothness") || cl.has("--smoothness-grid")) throw Usage_error("the knn classifier has no CRF smoothness");
+    if (cl.has("--smoothness") || cl.has("--smoothness-grid") || cl.has("--segmentations"))
+      throw Usage_error("the knn classifier has no CRF smoothness");
     model.knn_metric = cl.value("--knn-metric", "chebyshev");
     if (model.knn_metric != "chebyshev" && model.knn_metric != "euclidean")
       throw Usage_error("--knn-metric must be chebyshev or euclidean, not \"" + model.knn_metric + "\"");
@@ -303,6 +338,8 @@ int run_train(const std::vector<std::string>& args)
     throw Usage_error("--knn-metric is for --classifier knn");
   }
   if (cl.has("--smoothness") && cl.has("--smoothness-grid")) throw Usage_error("--smoothness and --smoothness-grid exclude each other");
+  if (cl.has("--smoothness") && cl.has("--segmentations"))
+    throw Usage_error("--segmentations serve to choose the CRF weight, which --smoothness gives: not both");
   model.feature_names = face_feature_names(model.features);
   const std::size_t per_shape = static_cast<std::size_t>(cl.integer("--samples-per-shape", 6000, 1, 100000000));
   Xgboost_parameters xgb;
@@ -312,9 +349,9 @@ int run_train(const std::vector<std::string>& args)
       cl.has("--smoothness") ? std::vector<double>{cl.non_negative_number("--smoothness", 0)}
                              : parse_number_list(cl.value("--smoothness-grid", "0,0.02,0.05,0.1,0.2,0.5"), "--smoothness-grid");
 
-  if (cl.has("--smoothness-grid") && files.size() == 2 && model.classifier != "knn")
-    throw Usage_error("--smoothness-grid needs two training shapes or more (the weight is chosen by leaving one out); "
-                      "give --smoothness W for one");
+  if ((cl.has("--smoothness-grid") || cl.has("--segmentations")) && files.size() == 2 && model.classifier != "knn")
+    throw Usage_error(std::string(cl.has("--smoothness-grid") ? "--smoothness-grid" : "--segmentations") +
+                      " needs two training shapes or more (the weight is chosen by leaving one out); give --smoothness W for one");
   std::vector<Training_shape> shapes(files.size() / 2);
   // Every mesh and label file is read and checked before the first (costly) features.
   std::vector<Mesh> meshes(shapes.size());
@@ -329,6 +366,8 @@ int run_train(const std::vector<std::string>& args)
         throw Usage_error(files[2 * i + 1] + ": label " + std::to_string(l) + " is above " +
                           std::to_string(max_label_count - 1) + ", the largest label value train takes (renumber the labels "
                           "from 0)");
+    if (cl.has("--segmentations"))
+      s.segmentations = read_segmentations_of(s.mesh_path, cl.value("--segmentations", ""), meshes[i].number_of_faces());
   }
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     Training_shape& s = shapes[i];
@@ -351,7 +390,8 @@ int run_train(const std::vector<std::string>& args)
   } else {
     // The CRF weight: leave one training shape out, label it with a model of
     // the others (half the faces and rounds), keep the weight of the grid with the lowest mean Rand index
-    // error against its labels' segments.
+    // error against its labels' segments (or, with --segmentations, the mean
+    // error against its segmentations, as the benchmark scores).
     model.smoothness = grid.front();
     if (grid.size() > 1 && shapes.size() > 1) {
       std::vector<double> error(grid.size(), 0.);
@@ -371,7 +411,14 @@ int run_train(const std::vector<std::string>& args)
         const std::vector<std::size_t> truth = TS::label_connected_components(s.labels, s.features.adjacency);
         for (std::size_t g = 0; g < grid.size(); ++g) {
           const std::vector<std::size_t> labels = TS::crf_face_labeling(p, model.label_count, adjacency, grid[g]);
-          const double e = TS::rand_index_error(TS::label_connected_components(labels, s.features.adjacency), truth);
+          const std::vector<std::size_t> segments = TS::label_connected_components(labels, s.features.adjacency);
+          double e = 0;
+          if (s.segmentations.empty()) {
+            e = TS::rand_index_error(segments, truth);
+          } else {
+            for (const std::vector<std::size_t>& seg : s.segmentations) e += TS::rand_index_error(segments, seg);
+            e /= double(s.segmentations.size());
+          }
           error[g] += e / double(shapes.size());
         }
         if (!model.features.quiet)

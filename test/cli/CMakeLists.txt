@@ -206,7 +206,7 @@ cli_test(train_help success "usage: toposig train" ${TOOL} train --help)
 cli_test(label_help success "usage: toposig label" ${TOOL} label --help)
 cli_test(evaluate_help success "usage: toposig evaluate" ${TOOL} evaluate --help)
 cli_test(features_help success "usage: toposig features" ${TOOL} features --help)
-cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nwithout hks accuracy 0\\.9[0-9]*\\nknn accuracy"
+cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nwithout hks accuracy 0\\.9[0-9]*\\nsegmentations accuracy 0\\.9[0-9]*\\nknn accuracy"
          bash ${CMAKE_CURRENT_SOURCE_DIR}/labeling_end_to_end.sh ${TOOL} ${TOPOSIG_TEST_DATA}/elephant.off
          ${CMAKE_CURRENT_BINARY_DIR}/labeling)
 set_tests_properties(cli_labeling_end_to_end PROPERTIES TIMEOUT 300)
@@ -263,6 +263,14 @@ cli_test(train_smoothness_list failure "--smoothness must be a non-negative numb
          ${TOOL} train --output x.model --smoothness 1,2 ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_grid_one_shape failure "--smoothness-grid needs two training shapes or more"
          ${TOOL} train --output x.model --smoothness-grid 0,1 ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_segmentations_missing failure "--segmentations [^ ]*labeling: no tetrahedron.seg nor tetrahedron_\\*.seg for "
+         ${TOOL} train --output x.model --segmentations ${LABELING} ${TETRA} ${LABELING}/tetrahedron.labels ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_segmentations_not_a_folder failure "--segmentations [^ ]*tetrahedron.labels: not a folder"
+         ${TOOL} train --output x.model --segmentations ${LABELING}/tetrahedron.labels ${TETRA} ${LABELING}/tetrahedron.labels ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_segmentations_with_smoothness failure "--segmentations serve to choose the CRF weight, which --smoothness gives"
+         ${TOOL} train --output x.model --smoothness 1 --segmentations ${LABELING} ${TETRA} ${LABELING}/tetrahedron.labels ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_segmentations_knn failure "the knn classifier has no CRF smoothness"
+         ${TOOL} train --output x.model --classifier knn --segmentations ${LABELING} ${TETRA} ${LABELING}/tetrahedron.labels)
 # One byte of a model's payload changed: refused by its checksum, before the classifier reads it.
 cli_test(label_corrupt_model failure "corrupt model file \\(its payload does not match its checksum\\)"
          bash -c "m=${OUT}/corrupt.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && n=$(stat -c %s $m) && b=$(tail -c 9 $m | head -c 1 | od -An -tu1 | tr -d ' ') && c=$([ $b = 0 ] && echo '\\001' || echo '\\000') && printf $c | dd of=$m bs=1 seek=$((n - 9)) conv=notrunc status=none && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")

@@ -9,7 +9,7 @@
 set -euo pipefail
 TOOL=$1 MESH=$2 WORK=$3
 mkdir -p "$WORK"
-rm -f "$WORK"/*.lab "$WORK"/model "$WORK"/cache/* 2>/dev/null || true
+rm -f "$WORK"/*.lab "$WORK"/model "$WORK"/cache/* "$WORK"/seg/* 2>/dev/null || true
 # The mesh without its blank and comment lines: then line 2 is the counts.
 grep -v -e '^[[:space:]]*$' -e '^#' "$2" > "$WORK/mesh.off"
 MESH=$WORK/mesh.off
@@ -40,6 +40,17 @@ awk -v a="$accuracy" -v e="$error" 'BEGIN { exit !(a >= 0.85 && e <= 0.25) }'
   "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
 "$TOOL" label "$WORK/hks.model" "$WORK/copy2.off" --output "$WORK/hks.lab" --cache "$WORK/cache" --quiet
 "$TOOL" evaluate "$WORK/copy2.off" "$WORK/hks.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "without hks accuracy " $2; exit !($2 >= 0.85) }'
+# The CRF weight chosen against segmentations of the training meshes (here the
+# slabs, named as the Princeton benchmark's: NAME_N.seg, or NAME.seg).
+mkdir -p "$WORK/seg"
+cp "$WORK/truth.lab" "$WORK/seg/mesh_0.seg"
+cp "$WORK/truth.lab" "$WORK/seg/copy1.seg"
+"$TOOL" train --output "$WORK/seg.model" --cache "$WORK/cache" --rounds 30 --samples-per-shape 3000 \
+  --smoothness-grid 0,0.5 --segmentations "$WORK/seg" "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab" \
+  2> "$WORK/seg.log"
+grep -q -- "-> " "$WORK/seg.log"
+"$TOOL" label "$WORK/seg.model" "$WORK/copy2.off" --output "$WORK/seg.lab" --cache "$WORK/cache" --quiet
+"$TOOL" evaluate "$WORK/copy2.off" "$WORK/seg.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "segmentations accuracy " $2; exit !($2 >= 0.85) }'
 # The kNN baseline runs through the same commands.
 "$TOOL" train --classifier knn --output "$WORK/knn.model" --cache "$WORK/cache" --quiet "$MESH" "$WORK/truth.lab"
 "$TOOL" label "$WORK/knn.model" "$WORK/copy2.off" --output "$WORK/knn.lab" --cache "$WORK/cache" --quiet
