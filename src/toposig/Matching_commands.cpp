@@ -27,6 +27,7 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -530,10 +531,15 @@ int run_learn_weights(const std::vector<std::string>& args)
       throw Usage_error("the ground-truth files " + files[i + 2] + " and " + files[i + 3] +
                         " have different numbers of points (" + std::to_string(pair.source_points.size()) + ", " +
                         std::to_string(pair.target_points.size()) + ")");
-    if (pair.source_points.size() < static_cast<std::size_t>(p.fmap_size))
-      throw Usage_error("the ground-truth files " + files[i + 2] + " and " + files[i + 3] + " have " +
-                        std::to_string(pair.source_points.size()) + " points, fewer than --fmap-size " +
-                        std::to_string(p.fmap_size));
+    // The functional map of a pair is fitted to its correspondences: fewer
+    // distinct points than its size on either side leave it undetermined.
+    for (const std::vector<std::size_t>* side : {&pair.source_points, &pair.target_points}) {
+      const std::size_t distinct = std::set<std::size_t>(side->begin(), side->end()).size();
+      if (distinct < static_cast<std::size_t>(p.fmap_size))
+        throw Usage_error("the ground truth " + files[i + (side == &pair.source_points ? 2 : 3)] + " gives " +
+                          std::to_string(distinct) + (distinct == 1 ? " distinct vertex" : " distinct vertices") +
+                          ", fewer than --fmap-size " + std::to_string(p.fmap_size) + " (the map would be undetermined)");
+    }
     pairs.push_back(std::move(pair));
   }
   std::map<std::string, TS::Matching_shape> shapes;
