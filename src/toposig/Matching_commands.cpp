@@ -27,8 +27,8 @@
 #include <iostream>
 #include <iterator>
 #include <map>
-#include <set>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>

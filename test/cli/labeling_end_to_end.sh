@@ -9,7 +9,7 @@
 set -euo pipefail
 TOOL=$1 MESH=$2 WORK=$3
 mkdir -p "$WORK"
-rm -f "$WORK"/*.lab "$WORK"/model "$WORK"/cache/* "$WORK"/seg/* 2>/dev/null || true
+rm -f "$WORK"/*.lab "$WORK"/model "$WORK"/cache/* "$WORK"/seg/* "$WORK"/seg1/* 2>/dev/null || true
 # The mesh without its blank and comment lines: then line 2 is the counts.
 grep -v -e '^[[:space:]]*$' -e '^#' "$2" > "$WORK/mesh.off"
 MESH=$WORK/mesh.off
@@ -48,7 +48,19 @@ cp "$WORK/truth.lab" "$WORK/seg/copy1.seg"
 "$TOOL" train --output "$WORK/seg.model" --cache "$WORK/cache" --rounds 30 --samples-per-shape 3000 \
   --smoothness-grid 0,0.5 --segmentations "$WORK/seg" "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab" \
   2> "$WORK/seg.log"
-grep -q -- "-> " "$WORK/seg.log"
+# The leave-one-out errors are measured against the slabs: small.
+awk '/smoothness/ { for (i = 4; i < NF - 1; ++i) { split($i, p, ":"); if (p[2] >= 0.25) bad = 1 }; found = 1 }
+     END { exit !(found && !bad) }' "$WORK/seg.log"
+# Against one segment per mesh, the same labels split about 2/3 of the face
+# pairs: the errors must say so (the segmentations are read, not the labels).
+mkdir -p "$WORK/seg1"
+sed 's/.*/0/' "$WORK/truth.lab" > "$WORK/seg1/mesh.seg"
+cp "$WORK/seg1/mesh.seg" "$WORK/seg1/copy1.seg"
+"$TOOL" train --output "$WORK/seg1.model" --cache "$WORK/cache" --rounds 30 --samples-per-shape 3000 \
+  --smoothness-grid 0,0.5 --segmentations "$WORK/seg1" "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab" \
+  2> "$WORK/seg1.log"
+awk '/smoothness/ { for (i = 4; i < NF - 1; ++i) { split($i, p, ":"); if (p[2] <= 0.4) bad = 1 }; found = 1 }
+     END { exit !(found && !bad) }' "$WORK/seg1.log"
 "$TOOL" label "$WORK/seg.model" "$WORK/copy2.off" --output "$WORK/seg.lab" --cache "$WORK/cache" --quiet
 "$TOOL" evaluate "$WORK/copy2.off" "$WORK/seg.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "segmentations accuracy " $2; exit !($2 >= 0.85) }'
 # The kNN baseline runs through the same commands.
