@@ -26,7 +26,7 @@ import subprocess
 import numpy as np
 import xgboost
 
-from psb_table1 import PAPER
+from psb_table1 import PAPER, evaluate, read_categories
 
 
 def main():
@@ -39,12 +39,7 @@ def main():
     args = parser.parse_args()
     out_dir = os.path.join(args.work, "seed_study")
     os.makedirs(out_dir, exist_ok=True)
-    categories = {}
-    with open(os.path.join(args.work, "psb", "categories.tsv")) as f:
-        next(f)
-        for line in f:
-            name, ids = line.split("\t")[:2]
-            categories[name] = sorted(int(i) for i in ids.split(","))
+    categories = read_categories(args.work)
     names = subprocess.run([args.toposig, "features", "--names"], stdout=subprocess.PIPE, text=True,
                            check=True).stdout.split()
     classical = [i for i, n in enumerate(names) if not n.startswith("sig_")]
@@ -57,17 +52,11 @@ def main():
                             "--cache", os.path.join(args.work, "cache"), "--quiet", "-o", npy], check=True)
         return np.load(npy)
 
-    def evaluate(category, i, labels, tag):
-        psb = os.path.join(args.work, "psb", category)
+    def scored(category, i, labels, tag):
         lab = os.path.join(out_dir, "%s_%d_%s.lab" % (category, i, tag))
         np.savetxt(lab, labels, fmt="%d")
-        segs = sorted(os.path.join(psb, "seg", f) for f in os.listdir(os.path.join(psb, "seg"))
-                      if f.startswith("%d_" % i) and f.endswith(".seg"))
-        out = subprocess.run([args.toposig, "evaluate", os.path.join(psb, "%d.off" % i), lab, "--truth",
-                              os.path.join(psb, "%d.lab" % i), "--seg"] + segs,
-                             stdout=subprocess.PIPE, text=True, check=True).stdout
-        values = dict(line.split()[:2] for line in out.splitlines() if line.strip())
-        return 100 * float(values["accuracy"]), 100 * float(values["rand_index_error"])
+        accuracy, error = evaluate(args.toposig, os.path.join(args.work, "psb", category), i, lab)
+        return 100 * accuracy, 100 * error
 
     lines = ["| category | classical RI: mean (min-max) | +signature RI: mean (min-max) | difference | classical acc "
              "| +signature acc | averaged model RI (cl / sig) |", "|" + "---|" * 7]
@@ -95,11 +84,11 @@ def main():
                 for i in test:
                     p = model.predict(xgboost.DMatrix(x[i][:, columns]))
                     averaged[i] = averaged[i] + p / args.seeds
-                    score += np.array(evaluate(category, i, p.argmax(1), "%s_%d" % (name, seed))) / len(test)
+                    score += np.array(scored(category, i, p.argmax(1), "%s_%d" % (name, seed))) / len(test)
                 runs.append(score)
             score = np.zeros(2)
             for i in test:
-                score += np.array(evaluate(category, i, averaged[i].argmax(1), name + "_averaged")) / len(test)
+                score += np.array(scored(category, i, averaged[i].argmax(1), name + "_averaged")) / len(test)
             runs = np.array(runs)
             row[name] = (runs[:, 1].mean(), runs[:, 1].min(), runs[:, 1].max(), runs[:, 0].mean(), score[1])
         cl, sg = row["classical"], row["signature"]

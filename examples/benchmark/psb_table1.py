@@ -42,18 +42,39 @@ PAPER = {  # SB5, SB5+PDs, SB6, SB19 (Rand index error, %), the paper's Table 1
 PIPELINES = [("classical", ["--without-signature"]), ("signature", []), ("knn", ["--classifier", "knn"])]
 
 
-def run(cmd, log):
-    log.write("$ " + " ".join(cmd) + "\n")
-    log.flush()
+def run(cmd, log=None):
+    if log:
+        log.write("$ " + " ".join(cmd) + "\n")
+        log.flush()
     result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    log.write(result.stdout)
+    if log:
+        log.write(result.stdout)
     if result.returncode != 0:
         raise RuntimeError("failed (%d): %s\n%s" % (result.returncode, " ".join(cmd), result.stdout))
     return result.stdout
 
 
-def evaluate(args, mesh, labels, truth, segs, log):
-    out = run([args.toposig, "evaluate", mesh, labels, "--truth", truth, "--seg"] + segs, log)
+def read_categories(work):
+    """{category: its mesh ids sorted as numbers}, from the unpacked benchmark in `work`."""
+    categories = {}
+    with open(os.path.join(work, "psb", "categories.tsv")) as f:
+        next(f)
+        for line in f:
+            name, ids = line.split("\t")[:2]
+            categories[name] = sorted(int(i) for i in ids.split(","))
+    return categories
+
+
+def segmentations_of(psb, i):
+    """The human segmentations of mesh `i` of the category folder `psb`."""
+    return sorted(os.path.join(psb, "seg", f) for f in os.listdir(os.path.join(psb, "seg"))
+                  if f.startswith("%s_" % i) and f.endswith(".seg"))
+
+
+def evaluate(toposig, psb, i, labels, log=None):
+    """(accuracy, Rand index error) of the labels of mesh `i`, as fractions."""
+    out = run([toposig, "evaluate", os.path.join(psb, "%s.off" % i), labels, "--truth",
+               os.path.join(psb, "%s.lab" % i), "--seg"] + segmentations_of(psb, i), log)
     values = dict(line.split()[:2] for line in out.splitlines() if line.strip())
     return float(values["accuracy"]), float(values["rand_index_error"])
 
@@ -106,9 +127,7 @@ def category_run(args, category, ids):
                 mesh = os.path.join(psb, "%s.off" % i)
                 labels = os.path.join(out_dir, "%s.%s.lab" % (i, name))
                 run([args.toposig, "label", model, mesh, "--output", labels] + common, log)
-                segs = sorted(os.path.join(psb, "seg", f) for f in os.listdir(os.path.join(psb, "seg"))
-                              if f.startswith("%s_" % i) and f.endswith(".seg"))
-                a, r = evaluate(args, mesh, labels, os.path.join(psb, "%s.lab" % i), segs, log)
+                a, r = evaluate(args.toposig, psb, i, labels, log)
                 acc.append(a)
                 rie.append(r)
             results[name] = (100 * sum(acc) / len(acc), 100 * sum(rie) / len(rie), train_time, time.time() - t0)
@@ -144,12 +163,7 @@ def main():
     os.makedirs(args.work, exist_ok=True)
     if not os.path.exists(os.path.join(args.work, "psb", "categories.tsv")):
         subprocess.run(["tar", "xJf", args.data, "-C", args.work], check=True)
-    categories = {}
-    with open(os.path.join(args.work, "psb", "categories.tsv")) as f:
-        next(f)
-        for line in f:
-            name, ids = line.split("\t")[:2]
-            categories[name] = sorted(int(i) for i in ids.split(","))
+    categories = read_categories(args.work)
     chosen = args.categories.split(",") if args.categories else list(PAPER)
     for c in chosen:
         if c not in categories:

@@ -408,18 +408,17 @@ int run_train(const std::vector<std::string>& args)
         const std::vector<double> p = xgboost_predict(fold, as_float(all_face_rows(s.features)), s.features.columns,
                                                       model.label_count, xgb.threads);
         const TS::Face_adjacency adjacency = adjacency_of(s.features);
-        const std::vector<std::size_t> truth = TS::label_connected_components(s.labels, s.features.adjacency);
+        // What the labeling is scored against: the segmentations, or the segments of the labels.
+        const std::vector<std::vector<std::size_t> > label_segments =
+            s.segmentations.empty() ? std::vector<std::vector<std::size_t> >{TS::label_connected_components(s.labels, s.features.adjacency)}
+                                    : std::vector<std::vector<std::size_t> >{};
+        const std::vector<std::vector<std::size_t> >& references = s.segmentations.empty() ? label_segments : s.segmentations;
         for (std::size_t g = 0; g < grid.size(); ++g) {
           const std::vector<std::size_t> labels = TS::crf_face_labeling(p, model.label_count, adjacency, grid[g]);
           const std::vector<std::size_t> segments = TS::label_connected_components(labels, s.features.adjacency);
           double e = 0;
-          if (s.segmentations.empty()) {
-            e = TS::rand_index_error(segments, truth);
-          } else {
-            for (const std::vector<std::size_t>& seg : s.segmentations) e += TS::rand_index_error(segments, seg);
-            e /= double(s.segmentations.size());
-          }
-          error[g] += e / double(shapes.size());
+          for (const std::vector<std::size_t>& reference : references) e += TS::rand_index_error(segments, reference);
+          error[g] += e / double(references.size()) / double(shapes.size());
         }
         if (!model.features.quiet)
           std::cerr << "toposig train: fold " << out + 1 << "/" << shapes.size() << " done (" << seconds_since(start)

@@ -48,9 +48,15 @@ cp "$WORK/truth.lab" "$WORK/seg/copy1.seg"
 "$TOOL" train --output "$WORK/seg.model" --cache "$WORK/cache" --rounds 30 --samples-per-shape 3000 \
   --smoothness-grid 0,0.5 --segmentations "$WORK/seg" "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab" \
   2> "$WORK/seg.log"
+# every_error LOG below|above T: every leave-one-out error that train printed
+# ("smoothness W:E ... -> W") is below, or above, T.
+every_error() {
+  awk -v side="$2" -v t="$3" '/smoothness/ { for (i = 4; i < NF - 1; ++i) { split($i, p, ":");
+         if (side == "below" ? p[2] >= t : p[2] <= t) bad = 1 }; found = 1 }
+       END { exit !(found && !bad) }' "$1"
+}
 # The leave-one-out errors are measured against the slabs: small.
-awk '/smoothness/ { for (i = 4; i < NF - 1; ++i) { split($i, p, ":"); if (p[2] >= 0.25) bad = 1 }; found = 1 }
-     END { exit !(found && !bad) }' "$WORK/seg.log"
+every_error "$WORK/seg.log" below 0.25
 # Against one segment per mesh, the same labels split about 2/3 of the face
 # pairs: the errors must say so (the segmentations are read, not the labels).
 mkdir -p "$WORK/seg1"
@@ -59,8 +65,7 @@ cp "$WORK/seg1/mesh.seg" "$WORK/seg1/copy1.seg"
 "$TOOL" train --output "$WORK/seg1.model" --cache "$WORK/cache" --rounds 30 --samples-per-shape 3000 \
   --smoothness-grid 0,0.5 --segmentations "$WORK/seg1" "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab" \
   2> "$WORK/seg1.log"
-awk '/smoothness/ { for (i = 4; i < NF - 1; ++i) { split($i, p, ":"); if (p[2] <= 0.4) bad = 1 }; found = 1 }
-     END { exit !(found && !bad) }' "$WORK/seg1.log"
+every_error "$WORK/seg1.log" above 0.4
 "$TOOL" label "$WORK/seg.model" "$WORK/copy2.off" --output "$WORK/seg.lab" --cache "$WORK/cache" --quiet
 "$TOOL" evaluate "$WORK/copy2.off" "$WORK/seg.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "segmentations accuracy " $2; exit !($2 >= 0.85) }'
 # The kNN baseline runs through the same commands.

@@ -42,7 +42,7 @@ class Multi_source_dijkstra_solver
 {
 public:
   typedef Compact_graph::Index Index;
-  static constexpr std::size_t lanes = 12; // a vertex, its ring and half the next one // a vertex and its ring, on a regular mesh
+  static constexpr std::size_t lanes = 12; // a vertex, its ring and half the next one
 
 private:
   static constexpr Index not_in_heap = ~Index(0);
