@@ -20,6 +20,7 @@ python3-xgboost, not a dependency of the package).
       --markdown build/psb_bench/seed_study.md
 """
 import argparse
+import hashlib
 import os
 import subprocess
 
@@ -45,8 +46,12 @@ def main():
     classical = [i for i, n in enumerate(names) if not n.startswith("sig_")]
     pipelines = [("classical", classical), ("signature", list(range(len(names))))]
 
+    # The matrices kept here are named after the feature list, so that a change
+    # of the features (new columns, other names) never reads stale ones.
+    names_tag = hashlib.sha1(",".join(names).encode()).hexdigest()[:8]
+
     def features(category, i):
-        npy = os.path.join(out_dir, "%s_%d.npy" % (category, i))
+        npy = os.path.join(out_dir, "%s_%d-%s.npy" % (category, i, names_tag))
         if not os.path.exists(npy):
             subprocess.run([args.toposig, "features", os.path.join(args.work, "psb", category, "%d.off" % i),
                             "--cache", os.path.join(args.work, "cache"), "--quiet", "-o", npy], check=True)

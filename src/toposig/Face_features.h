@@ -28,6 +28,7 @@ struct Feature_options
   bool with_classical = true;      // SDF, curvatures, PCA, average geodesic distance
   bool with_hks = true;            // the heat kernel signature at hks_times times (face: mean of its vertices)
   std::size_t signature_dim = 10;  // pair terms of the signature kept (eccentricity added)
+  bool signature_quantiles = true; // each signature column as its area quantile on the mesh (else raw values)
   int threads = 0;                 // 0: all cores
   std::string cache_dir;           // "" : no cache
   bool quiet = false;
@@ -46,7 +47,8 @@ constexpr std::size_t hks_basis_size = 100;
 std::vector<double> face_heat_kernel_signatures(const Mesh& mesh, const std::string& path, double area);
 
 /// The column names, in order: the classical features, `hks_0` ...
-/// `hks_<hks_times-1>` with `with_hks`, then `sig_ecc`, `sig_0` ... `sig_<D-1>`.
+/// `hks_<hks_times-1>` with `with_hks`, then `sig_ecc`, `sig_0` ... `sig_<D-1>`
+/// (`sig_ecc_q`, `sig_0_q` ... with `signature_quantiles`).
 std::vector<std::string> face_feature_names(const Feature_options& options);
 
 struct Face_features

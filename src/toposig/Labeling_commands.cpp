@@ -36,15 +36,16 @@ namespace {
 
 const char* features_help =
     "usage: toposig features MESH [MESH ...] [--cache DIR] [--vertex-signatures FILE.npy]\n"
-    "                        [--without-signature] [--without-hks] [--signature-dim D] [-o FILE.npy] [--names]\n"
-    "                        [--threads N] [--quiet]\n"
+    "                        [--without-signature] [--without-hks] [--signature-dim D] [--signature-values V]\n"
+    "                        [-o FILE.npy] [--names] [--threads N] [--quiet]\n"
     "\n"
     "Computes the per-face features of `train` and `label` (and keeps them in the\n"
     "cache folder, where those commands find them): the classical descriptors\n"
     "(shape diameter function, curvatures and PCA at several scales, average\n"
     "geodesic distance) and the topological signature of each face (mean of its\n"
     "vertices' signatures: eccentricity and D pair terms, raw distances divided\n"
-    "by the mean eccentricity of the mesh).  Triangle meshes only.\n"
+    "by the mean eccentricity of the mesh; by default each of these columns then\n"
+    "replaced by its area quantile on the mesh).  Triangle meshes only.\n"
     "\n"
     "  --cache DIR     folder of the cached features (created if needed)\n"
     "  --vertex-signatures F  the vertex signatures computed earlier by\n"
@@ -56,6 +57,9 @@ const char* features_help =
     "                  operator of the mesh scaled to unit area; face: mean of its\n"
     "                  vertices)\n"
     "  --signature-dim D  signature pair terms kept (default 10, at most 20)\n"
+    "  --signature-values V  quantiles (default: each signature column as the\n"
+    "                  fraction of the mesh's area where it is smaller, columns\n"
+    "                  sig_ecc_q, sig_0_q ...) or raw (sig_ecc, sig_0 ...)\n"
     "  -o FILE.npy     the feature matrix (faces x features, float64; one MESH only)\n"
     "  --names         print the feature names, one per line\n"
     "  --threads N     threads of the signature computation (default 0: all cores)\n"
@@ -63,7 +67,8 @@ const char* features_help =
 
 const char* train_help =
     "usage: toposig train --output MODEL [--without-signature] [--without-hks] [--classifier xgboost|knn [--knn-metric M]]\n"
-    "                     [--signature-dim D] [--cache DIR] [--samples-per-shape N] [--rounds R]\n"
+    "                     [--signature-dim D] [--signature-values V] [--cache DIR] [--samples-per-shape N]\n"
+    "                     [--rounds R]\n"
     "                     [--smoothness L | --smoothness-grid L1,L2,...] [--segmentations DIR]\n"
     "                     [--threads N] [--quiet] MESH LABELS [MESH LABELS ...]\n"
     "\n"
@@ -84,6 +89,7 @@ const char* train_help =
     "  --knn-metric M  knn only: chebyshev (default: the infinity norm, as in the\n"
     "                  paper) or euclidean\n"
     "  --signature-dim D  signature pair terms (default 10, at most 20)\n"
+    "  --signature-values V  quantiles (default) or raw (see toposig features --help)\n"
     "  --cache DIR     folder of cached features (see toposig features)\n"
     "  --samples-per-shape N  training faces drawn per mesh, at random with a fixed\n"
     "                  seed (default 6000; all faces when fewer)\n"
@@ -159,6 +165,12 @@ Feature_options feature_options(const Command_line& cl)
   o.with_signature = !cl.has("--without-signature");
   o.with_hks = !cl.has("--without-hks");
   o.signature_dim = static_cast<std::size_t>(cl.integer("--signature-dim", 10, 1, cached_signature_terms));
+  const std::string values = cl.value("--signature-values", "quantiles");
+  if (values != "quantiles" && values != "raw")
+    throw Usage_error("--signature-values must be quantiles or raw, not \"" + values + "\"");
+  o.signature_quantiles = values == "quantiles";
+  if (cl.has("--signature-values") && !o.with_signature)
+    throw Usage_error("--signature-values and --without-signature both given: there is no signature to scale");
   o.threads = static_cast<int>(cl.integer("--threads", 0, 0, 1024));
   o.cache_dir = cl.value("--cache", "");
   o.quiet = cl.has("--quiet");
@@ -272,7 +284,7 @@ TS::Face_adjacency adjacency_of(const Face_features& f)
 
 int run_features(const std::vector<std::string>& args)
 {
-  const Command_line cl(args, {"--cache", "--vertex-signatures", "--signature-dim", "-o", "--threads"},
+  const Command_line cl(args, {"--cache", "--vertex-signatures", "--signature-dim", "--signature-values", "-o", "--threads"},
                         {"--without-signature", "--without-hks", "--names", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, features_help)) return 0;
   const Feature_options options = feature_options(cl);
@@ -311,7 +323,7 @@ int run_features(const std::vector<std::string>& args)
 int run_train(const std::vector<std::string>& args)
 {
   const Command_line cl(args,
-                        {"--output", "-o", "--classifier", "--knn-metric", "--signature-dim", "--cache",
+                        {"--output", "-o", "--classifier", "--knn-metric", "--signature-dim", "--signature-values", "--cache",
                          "--samples-per-shape", "--rounds", "--smoothness", "--smoothness-grid", "--segmentations",
                          "--threads"},
                         {"--without-signature", "--without-hks", "--quiet", "--help", "-h"});

@@ -17,11 +17,13 @@ namespace toposig {
 
 namespace {
 
-// Version 3 adds the payload's checksum (a corrupt XGBoost model can crash or
-// hang XGBoost's loader); version 2 the heat kernel signature flag and the kNN
-// metric.  Files of versions 1 (no HKS, Euclidean kNN) and 2 are still read,
-// without the check.
-const char* const magic = "toposig-labeling-model 3";
+// Version 4 adds the signature values (area quantiles or raw); version 3 the
+// payload's checksum (a corrupt XGBoost model can crash or hang XGBoost's
+// loader); version 2 the heat kernel signature flag and the kNN metric.  Files
+// of versions 1 (no HKS, Euclidean kNN), 2 (no checksum) and 3 (all three raw
+// signature values) are still read.
+const char* const magic = "toposig-labeling-model 4";
+const char* const magic_version_3 = "toposig-labeling-model 3";
 const char* const magic_version_2 = "toposig-labeling-model 2";
 const char* const magic_version_1 = "toposig-labeling-model 1";
 
@@ -67,6 +69,7 @@ void write_model(const std::string& path, const Labeling_model& m)
     << "with_classical " << (m.features.with_classical ? 1 : 0) << '\n'
     << "with_hks " << (m.features.with_hks ? 1 : 0) << '\n'
     << "signature_dim " << m.features.signature_dim << '\n'
+    << "signature_values " << (m.features.signature_quantiles ? "quantiles" : "raw") << '\n'
     << "features " << m.feature_names.size() << ' ' << join(m.feature_names) << '\n';
   s.precision(17);
   s << "smoothness " << m.smoothness << '\n'
@@ -84,9 +87,11 @@ Labeling_model read_model(const std::string& path)
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Usage_error("cannot open model file " + path);
   std::string line;
-  if (!std::getline(in, line) || (line != magic && line != magic_version_2 && line != magic_version_1))
+  if (!std::getline(in, line) ||
+      (line != magic && line != magic_version_3 && line != magic_version_2 && line != magic_version_1))
     throw Usage_error(path + ": not a toposig labeling model (written by toposig train)");
-  const bool version_1 = line == magic_version_1, version_3 = line == magic;
+  const bool version_1 = line == magic_version_1, version_4 = line == magic;
+  const bool with_checksum = version_4 || line == magic_version_3;
   Labeling_model m;
   auto field = [&](const std::string& name) {
     if (!std::getline(in, line) || line.compare(0, name.size() + 1, name + " ") != 0)
@@ -110,6 +115,13 @@ Labeling_model read_model(const std::string& path)
   m.features.with_classical = number("with_classical", 0, 1) == 1;
   m.features.with_hks = !version_1 && number("with_hks", 0, 1) == 1;
   m.features.signature_dim = static_cast<std::size_t>(number("signature_dim", 0, 1000));
+  m.features.signature_quantiles = false;
+  if (version_4) {
+    const std::string values = field("signature_values");
+    if (values != "quantiles" && values != "raw")
+      throw Usage_error(path + ": malformed model file (signature_values \"" + values + "\", not quantiles or raw)");
+    m.features.signature_quantiles = values == "quantiles";
+  }
   {
     std::istringstream is(field("features"));
     std::size_t count = 0;
@@ -132,7 +144,7 @@ Labeling_model read_model(const std::string& path)
     if (m.knn_metric != "chebyshev" && m.knn_metric != "euclidean")
       throw Usage_error(path + ": unknown kNN metric \"" + m.knn_metric + "\" in the model");
   }
-  const std::string checksum = version_3 ? field("checksum") : "";
+  const std::string checksum = with_checksum ? field("checksum") : "";
   const std::size_t size = static_cast<std::size_t>(number("payload", 0, 1ll << 40));
   const unsigned long long rest = bytes_left(in);
   if (size != rest)
@@ -142,7 +154,7 @@ Labeling_model read_model(const std::string& path)
   if (!in.read(&m.payload[0], static_cast<std::streamsize>(size)) || in.peek() != std::char_traits<char>::eof())
     throw Usage_error(path + ": model file truncated or with trailing bytes (payload of " + std::to_string(size) +
                       " bytes expected)");
-  if (version_3 && checksum != hex(fnv1a(m.payload)))
+  if (with_checksum && checksum != hex(fnv1a(m.payload)))
     throw Usage_error(path + ": corrupt model file (its payload does not match its checksum)");
   return m;
 }

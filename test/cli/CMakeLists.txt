@@ -214,9 +214,14 @@ cli_test(evaluate_itself success "^faces 4\\nsegments 2\\naccuracy 1\\nrand_inde
          ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --truth ${LABELING}/tetrahedron.labels)
 cli_test(evaluate_seg success "rand_index_error 0\\nsegmentations 2\\n$"
          ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --seg ${LABELING}/tetrahedron.labels ${LABELING}/tetrahedron.labels)
-cli_test(feature_names success "^sdf\\nsdf_normalized\\nk1@0.010\\n(.*\\n)*sig_ecc\\nsig_0\\n(.*\\n)*sig_9\\n$" ${TOOL} features --names)
-cli_test(feature_names_hks success "(.*\\n)*agd/min\\nhks_0\\n(.*\\n)*hks_7\\nsig_ecc\\n" ${TOOL} features --names)
-cli_test(feature_names_without_hks success "(.*\\n)*agd/min\\nsig_ecc\\n" ${TOOL} features --without-hks --names)
+cli_test(feature_names success "^sdf\\nsdf_normalized\\nk1@0.010\\n(.*\\n)*sig_ecc_q\\nsig_0_q\\n(.*\\n)*sig_9_q\\n$" ${TOOL} features --names)
+cli_test(feature_names_hks success "(.*\\n)*agd/min\\nhks_0\\n(.*\\n)*hks_7\\nsig_ecc_q\\n" ${TOOL} features --names)
+cli_test(feature_names_without_hks success "(.*\\n)*agd/min\\nsig_ecc_q\\n" ${TOOL} features --without-hks --names)
+cli_test(feature_names_raw success "(.*\\n)*hks_7\\nsig_ecc\\nsig_0\\n(.*\\n)*sig_9\\n$" ${TOOL} features --signature-values raw --names)
+cli_test(features_bad_signature_values failure "--signature-values must be quantiles or raw, not \"log\""
+         ${TOOL} features --signature-values log --names)
+cli_test(features_signature_values_without_signature failure "--signature-values and --without-signature both given"
+         ${TOOL} train --output x.model --without-signature --signature-values raw ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(features_hks_degenerate failure "zero_area_face.off: no heat kernel signature \\(.*\\): a degenerate mesh\\? \\(--without-hks leaves it out\\)"
          ${TOOL} features ${BAD}/zero_area_face.off -o ${CMAKE_CURRENT_BINARY_DIR}/never.npy)
 cli_test(features_hks_small_mesh success "4 faces, 54 features"
@@ -274,6 +279,12 @@ cli_test(train_segmentations_knn failure "the knn classifier has no CRF smoothne
 # One byte of a model's payload changed: refused by its checksum, before the classifier reads it.
 cli_test(label_corrupt_model failure "corrupt model file \\(its payload does not match its checksum\\)"
          bash -c "m=${OUT}/corrupt.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && n=$(stat -c %s $m) && b=$(tail -c 9 $m | head -c 1 | od -An -tu1 | tr -d ' ') && c=$([ $b = 0 ] && echo '\\001' || echo '\\000') && printf $c | dd of=$m bs=1 seek=$((n - 9)) conv=notrunc status=none && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
+# A model of version 3 (before the signature values were recorded: raw ones) is
+# read as raw: its feature names then match those `label` computes.
+cli_test(label_version_3_model success "^same labels\\n$"
+         bash -c "m=${OUT}/raw.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/raw.lab --quiet && sed -e '1s/ 4$/ 3/' -e '/^signature_values /d' $m > ${OUT}/v3.model && head -1 ${OUT}/v3.model | grep -q 'model 3$' && $<TARGET_FILE:toposig> label ${OUT}/v3.model ${TETRA} --output ${OUT}/v3.lab --quiet && cmp ${OUT}/raw.lab ${OUT}/v3.lab && echo same labels")
+cli_test(label_bad_signature_values failure "malformed model file \\(signature_values \"linear\", not quantiles or raw\\)"
+         bash -c "m=${OUT}/linear.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i 's/^signature_values quantiles$/signature_values linear/' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 cli_test(features_signature_dim failure "--signature-dim must be between 1 and 20" ${TOOL} features ${TETRA} --signature-dim 21)
 # Shape matching: a mesh and a rigidly moved, re-indexed copy, whose true map
 # is known; the pipeline must find it (every vertex, so the mean error is 0),

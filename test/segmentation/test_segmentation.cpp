@@ -11,6 +11,7 @@
 
 #include <CGAL/Topological_signatures_3/Segmentation/classical_face_features.h>
 #include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
+#include <CGAL/Topological_signatures_3/Segmentation/face_area_quantiles.h>
 #include <CGAL/Topological_signatures_3/Segmentation/face_signatures.h>
 #include <CGAL/Topological_signatures_3/Segmentation/knn_face_labeling.h>
 #include <CGAL/Topological_signatures_3/Segmentation/segmentation_evaluation.h>
@@ -273,6 +274,73 @@ BOOST_AUTO_TEST_CASE(face_signature_is_the_vertex_mean)
     BOOST_CHECK_CLOSE(face[f][0], s0 / 3, 1e-12);
     BOOST_CHECK_CLOSE(face[f][1], s1 / 3, 1e-12);
   }
+}
+
+// The area quantiles against their definition, face by face (the area of the
+// faces of smaller value plus half of those of equal value), with many ties.
+BOOST_AUTO_TEST_CASE(area_quantiles_match_their_definition)
+{
+  const Mesh mesh = read(data("elephant.off"));
+  std::vector<double> area(mesh.number_of_faces());
+  double total = 0;
+  for (Mesh::Face_index f : mesh.faces()) {
+    const Mesh::Halfedge_index h = mesh.halfedge(f);
+    const Point a = mesh.point(mesh.source(h)), b = mesh.point(mesh.target(h)), c = mesh.point(mesh.target(mesh.next(h)));
+    area[f] = std::sqrt(CGAL::cross_product(b - a, c - a).squared_length()) / 2;
+    total += area[f];
+  }
+  std::mt19937 rng(11);
+  std::vector<std::vector<double> > raw(mesh.number_of_faces());
+  for (auto& x : raw) x = {double(rng() % 37), std::ldexp(double(rng()), -20), -double(rng() % 5)};
+  std::vector<std::vector<double> > q = raw;
+  TS::face_area_quantiles(mesh, CGAL::make_property_map(q));
+  for (std::size_t c = 0; c < 3; ++c) {
+    double low = 1, high = 0;
+    for (std::size_t f = 0; f < raw.size(); ++f) {
+      double below = 0, equal = 0;
+      for (std::size_t g = 0; g < raw.size(); ++g) {
+        if (raw[g][c] < raw[f][c]) below += area[g];
+        if (raw[g][c] == raw[f][c]) equal += area[g];
+      }
+      BOOST_REQUIRE_SMALL(q[f][c] - (below + equal / 2) / total, 1e-12);
+      low = std::min(low, q[f][c]);
+      high = std::max(high, q[f][c]);
+    }
+    BOOST_CHECK(low > 0 && high < 1);
+  }
+}
+
+// Unchanged by an increasing transformation of the values (here the log
+// scaling of a signature after a scaling of the mesh), and by scaling the mesh.
+BOOST_AUTO_TEST_CASE(area_quantiles_are_invariant)
+{
+  const Mesh mesh = read(data("elephant.off"));
+  Mesh scaled = mesh;
+  for (Mesh::Vertex_index v : scaled.vertices()) scaled.point(v) = CGAL::ORIGIN + 4.5 * (mesh.point(v) - CGAL::ORIGIN);
+  std::mt19937 rng(5);
+  std::vector<std::vector<double> > a(mesh.number_of_faces()), b;
+  for (auto& x : a) x = {double(rng() % 1000) / 7, double(rng() % 50)};
+  b = a;
+  for (auto& x : b)
+    for (double& y : x) y = std::log1p(3.2 * y);
+  TS::face_area_quantiles(mesh, CGAL::make_property_map(a));
+  TS::face_area_quantiles(scaled, CGAL::make_property_map(b));
+  for (std::size_t f = 0; f < a.size(); ++f)
+    for (std::size_t c = 0; c < 2; ++c) BOOST_REQUIRE_SMALL(a[f][c] - b[f][c], 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(area_quantiles_refuse_bad_values)
+{
+  const Mesh mesh = read(data("tetrahedron.off"));
+  std::vector<std::vector<double> > v(mesh.number_of_faces(), std::vector<double>{1., 2.});
+  v[2] = {1.};
+  BOOST_CHECK_THROW(TS::face_area_quantiles(mesh, CGAL::make_property_map(v)), std::invalid_argument);
+  v[2] = {1., std::nan("")};
+  BOOST_CHECK_THROW(TS::face_area_quantiles(mesh, CGAL::make_property_map(v)), std::invalid_argument);
+  Mesh flat = mesh;
+  for (Mesh::Vertex_index w : flat.vertices()) flat.point(w) = Point(0, 0, 0);
+  v[2] = {1., 2.};
+  BOOST_CHECK_THROW(TS::face_area_quantiles(flat, CGAL::make_property_map(v)), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(invariant_under_rigid_motion_and_scaling)
