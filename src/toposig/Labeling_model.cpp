@@ -20,8 +20,8 @@ namespace {
 // Version 4 adds the signature values (area quantiles or raw); version 3 the
 // payload's checksum (a corrupt XGBoost model can crash or hang XGBoost's
 // loader); version 2 the heat kernel signature flag and the kNN metric.  Files
-// of versions 1 (no HKS, Euclidean kNN), 2 (no checksum) and 3 (all three raw
-// signature values) are still read.
+// of versions 1 (no HKS, Euclidean kNN), 2 (no checksum) and 3 are still read,
+// all three with raw signature values.
 const char* const magic = "toposig-labeling-model 4";
 const char* const magic_version_3 = "toposig-labeling-model 3";
 const char* const magic_version_2 = "toposig-labeling-model 2";

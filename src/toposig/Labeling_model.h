@@ -26,7 +26,7 @@ struct Labeling_model
 {
   std::string classifier;              // "xgboost" or "knn"
   std::size_t label_count = 0;
-  Feature_options features;            // with_signature, with_classical, signature_dim
+  Feature_options features;            // with_signature, with_classical, with_hks, signature_dim, signature_quantiles
   std::vector<std::string> feature_names;
   double smoothness = 0;               // CRF weight (xgboost only)
   std::size_t neighbours = 100;        // knn only
