@@ -174,21 +174,6 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
   for (double a : result.face_areas) area += a;
   if (!(area > 0) || !std::isfinite(area)) throw Usage_error(path + ": the mesh has no area");
 
-  std::vector<double> classical;
-  std::size_t classical_columns = 0;
-  if (options.with_classical) {
-    const TS::Classical_face_feature_options classical_options;
-    classical_columns = TS::classical_face_feature_names(classical_options).size();
-    const std::string file =
-        options.cache_dir.empty() ? "" : cache_file(options.cache_dir, path, std::string(classical_version) + ".classical");
-    if (file.empty() || !read_cached(file, nf, classical_columns, classical)) {
-      const auto start = std::chrono::steady_clock::now();
-      classical = TS::classical_face_features(mesh, classical_options);
-      if (!options.quiet) std::cerr << path << ": classical features in " << seconds_since(start) << " s\n";
-      if (!file.empty()) write_matrix(file, classical, classical_columns);
-    }
-  }
-
   // The heat kernel signature of the mesh scaled to unit area (scale-invariant,
   // its times set by the spectrum: those of the matching module), at every
   // vertex; a face takes the mean of its three vertices'.
@@ -202,6 +187,25 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
       face_hks = face_heat_kernel_signatures(mesh, path, area);
       if (!options.quiet) std::cerr << path << ": heat kernel signature in " << seconds_since(start) << " s\n";
       if (!file.empty()) write_matrix(file, face_hks, hks_columns);
+    }
+  }
+
+  std::vector<double> classical;
+  std::size_t classical_columns = 0;
+  if (options.with_classical) {
+    const TS::Classical_face_feature_options classical_options;
+    classical_columns = TS::classical_face_feature_names(classical_options).size();
+    const std::string file =
+        options.cache_dir.empty() ? "" : cache_file(options.cache_dir, path, std::string(classical_version) + ".classical");
+    if (file.empty() || !read_cached(file, nf, classical_columns, classical)) {
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        classical = TS::classical_face_features(mesh, classical_options);
+      } catch (const std::invalid_argument& e) {
+        throw Usage_error(path + ": " + e.what());
+      }
+      if (!options.quiet) std::cerr << path << ": classical features in " << seconds_since(start) << " s\n";
+      if (!file.empty()) write_matrix(file, classical, classical_columns);
     }
   }
 
@@ -300,8 +304,14 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
     for (std::size_t c = 0; c < signature_columns; ++c)
       row[classical_columns + hks_columns + c] = face_signature[f * signature_columns + c];
   }
-  for (double x : result.values)
-    if (!std::isfinite(x)) throw std::runtime_error(path + ": a face feature is not finite (degenerate mesh?)");
+  // The classifiers read single precision: a value beyond its range would be
+  // infinite there (XGBoost refuses it without naming it).
+  const std::vector<std::string> names = face_feature_names(options);
+  for (std::size_t i = 0; i < result.values.size(); ++i)
+    if (!std::isfinite(static_cast<float>(result.values[i])))
+      throw Usage_error(path + ": the feature " + names[i % result.columns] + " of face " +
+                        std::to_string(i / result.columns) + " is " +
+                        (std::isfinite(result.values[i]) ? "beyond single precision" : "not finite") + " (degenerate mesh?)");
   return result;
 }
 

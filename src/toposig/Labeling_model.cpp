@@ -69,7 +69,8 @@ void write_model(const std::string& path, const Labeling_model& m)
     << "with_classical " << (m.features.with_classical ? 1 : 0) << '\n'
     << "with_hks " << (m.features.with_hks ? 1 : 0) << '\n'
     << "signature_dim " << m.features.signature_dim << '\n'
-    << "signature_values " << (m.features.signature_quantiles ? "quantiles" : "raw") << '\n'
+    << "signature_values "
+    << (!m.features.with_signature ? "none" : m.features.signature_quantiles ? "quantiles" : "raw") << '\n'
     << "features " << m.feature_names.size() << ' ' << join(m.feature_names) << '\n';
   s.precision(17);
   s << "smoothness " << m.smoothness << '\n'
@@ -118,8 +119,9 @@ Labeling_model read_model(const std::string& path)
   m.features.signature_quantiles = false;
   if (version_4) {
     const std::string values = field("signature_values");
-    if (values != "quantiles" && values != "raw")
-      throw Usage_error(path + ": malformed model file (signature_values \"" + values + "\", not quantiles or raw)");
+    if (values != "quantiles" && values != "raw" && !(values == "none" && !m.features.with_signature))
+      throw Usage_error(path + ": malformed model file (signature_values \"" + values + "\", not quantiles or raw" +
+                        (m.features.with_signature ? ")" : " or none)"));
     m.features.signature_quantiles = values == "quantiles";
   }
   {

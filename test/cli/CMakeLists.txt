@@ -218,14 +218,22 @@ cli_test(feature_names success "^sdf\\nsdf_normalized\\nk1@0.010\\n(.*\\n)*sig_e
 cli_test(feature_names_hks success "(.*\\n)*agd/min\\nhks_0\\n(.*\\n)*hks_7\\nsig_ecc_q\\n" ${TOOL} features --names)
 cli_test(feature_names_without_hks success "(.*\\n)*agd/min\\nsig_ecc_q\\n" ${TOOL} features --without-hks --names)
 cli_test(feature_names_raw success "(.*\\n)*hks_7\\nsig_ecc\\nsig_0\\n(.*\\n)*sig_9\\n$" ${TOOL} features --signature-values raw --names)
+# The default signature columns against their definition, recomputed by numpy
+# from the raw ones and the face areas (the other columns must not change).
+cli_test(features_signature_quantiles success "^quantiles as defined\\n$"
+         bash -c "q=${CMAKE_CURRENT_BINARY_DIR}/quantiles && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --cache $q.cache --quiet -o $q.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --signature-values raw --cache $q.cache --quiet -o $q.raw.npy && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_signature_quantiles.py ${TOPOSIG_TEST_DATA}/elephant.off $q.npy $q.raw.npy 11")
 cli_test(features_bad_signature_values failure "--signature-values must be quantiles or raw, not \"log\""
          ${TOOL} features --signature-values log --names)
-cli_test(features_signature_values_without_signature failure "--signature-values and --without-signature both given"
+cli_test(train_signature_values_without_signature failure "--signature-values and --without-signature both given"
          ${TOOL} train --output x.model --without-signature --signature-values raw ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(features_hks_degenerate failure "zero_area_face.off: no heat kernel signature \\(.*\\): a degenerate mesh\\? \\(--without-hks leaves it out\\)"
          ${TOOL} features ${BAD}/zero_area_face.off -o ${CMAKE_CURRENT_BINARY_DIR}/never.npy)
 cli_test(features_hks_small_mesh success "4 faces, 54 features"
-         ${TOOL} features ${TETRA} -o ${CMAKE_CURRENT_BINARY_DIR}/tetrahedron_features.npy)
+         ${TOOL} features ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off -o ${CMAKE_CURRENT_BINARY_DIR}/tetrahedron_features.npy)
+# tetrahedron.off has its faces oriented inward: the shape diameter function's
+# rays, cast against the normals, meet nothing (CGAL then gives DBL_MAX).
+cli_test(features_inward_mesh failure "tetrahedron.off: no ray of the shape diameter function met the mesh: faces oriented inward"
+         ${TOOL} features ${TETRA} -o ${CMAKE_CURRENT_BINARY_DIR}/never.npy)
 cli_test(evaluate_nothing_to_compare failure "give --truth LABELS or --seg" ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(labels_too_few failure "too_few.labels: 2 labels for a mesh of 4 faces"
          ${TOOL} evaluate ${TETRA} ${LABELING}/too_few.labels --truth ${LABELING}/tetrahedron.labels)
@@ -255,7 +263,7 @@ cli_test(label_truncated_model failure "model file truncated"
 cli_test(label_no_output failure "--output LABELS is required" ${TOOL} label ${LABELING}/other_features.model ${TETRA})
 cli_test(label_output_twice failure "--output and -o both given" ${TOOL} label ${LABELING}/other_features.model ${TETRA} --output x.lab -o y.lab)
 cli_test(features_bad_vertex_signatures failure "shape \\(4, 2\\) where the vertex signatures .* have \\(4, 21\\)"
-         bash -c "$<TARGET_FILE:toposig> signatures ${TETRA} --dim 2 -o ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy && $<TARGET_FILE:toposig> features ${TETRA} --vertex-signatures ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy")
+         bash -c "$<TARGET_FILE:toposig> signatures ${TETRA} --dim 2 -o ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off --vertex-signatures ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy")
 cli_test(features_vertex_signatures_without_ecc failure "a pair term is above half the eccentricity"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/knot.off --dim 21 --no-log --quiet -o ${OUT}/knot_noecc.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/knot.off --without-hks --quiet --vertex-signatures ${OUT}/knot_noecc.npy")
 cli_test(features_vertex_signatures_log failure "is below its straight-line distance to the farthest vertex"
@@ -283,6 +291,11 @@ cli_test(label_corrupt_model failure "corrupt model file \\(its payload does not
 # read as raw: its feature names then match those `label` computes.
 cli_test(label_version_3_model success "^same labels\\n$"
          bash -c "m=${OUT}/raw.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/raw.lab --quiet && sed -e '1s/ 4$/ 3/' -e '/^signature_values /d' $m > ${OUT}/v3.model && head -1 ${OUT}/v3.model | grep -q 'model 3$' && $<TARGET_FILE:toposig> label ${OUT}/v3.model ${TETRA} --output ${OUT}/v3.lab --quiet && cmp ${OUT}/raw.lab ${OUT}/v3.lab && echo same labels")
+cli_test(label_model_without_signature_values failure "malformed model file \\(expected the field \"signature_values\"\\)"
+         bash -c "m=${OUT}/nosv.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i '/^signature_values /d' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
+# Without the signature the model says so ("none"), and labels with it.
+cli_test(train_without_signature_values_none success "^signature_values none\\nlabeled\\n$"
+         bash -c "m=${OUT}/none.model && $<TARGET_FILE:toposig> train --output $m --without-signature --quiet ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off ${LABELING}/tetrahedron.labels && grep -a '^signature_values ' $m && $<TARGET_FILE:toposig> label $m ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off --output ${OUT}/none.lab --quiet && echo labeled")
 cli_test(label_bad_signature_values failure "malformed model file \\(signature_values \"linear\", not quantiles or raw\\)"
          bash -c "m=${OUT}/linear.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i 's/^signature_values quantiles$/signature_values linear/' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 cli_test(features_signature_dim failure "--signature-dim must be between 1 and 20" ${TOOL} features ${TETRA} --signature-dim 21)

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <queue>
 #include <random>
@@ -329,6 +330,19 @@ BOOST_AUTO_TEST_CASE(area_quantiles_are_invariant)
     for (std::size_t c = 0; c < 2; ++c) BOOST_REQUIRE_SMALL(a[f][c] - b[f][c], 1e-12);
 }
 
+// A constant component is at the middle of the area everywhere; the empty
+// vectors of a mesh stay empty.
+BOOST_AUTO_TEST_CASE(area_quantiles_of_a_constant)
+{
+  const Mesh mesh = read(data("elephant.off"));
+  std::vector<std::vector<double> > v(mesh.number_of_faces(), std::vector<double>{-3.25});
+  TS::face_area_quantiles(mesh, CGAL::make_property_map(v));
+  for (const auto& x : v) BOOST_REQUIRE_SMALL(x.at(0) - 0.5, 1e-12);
+  std::vector<std::vector<double> > none(mesh.number_of_faces());
+  TS::face_area_quantiles(mesh, CGAL::make_property_map(none));
+  for (const auto& x : none) BOOST_REQUIRE(x.empty());
+}
+
 BOOST_AUTO_TEST_CASE(area_quantiles_refuse_bad_values)
 {
   const Mesh mesh = read(data("tetrahedron.off"));
@@ -337,6 +351,12 @@ BOOST_AUTO_TEST_CASE(area_quantiles_refuse_bad_values)
   BOOST_CHECK_THROW(TS::face_area_quantiles(mesh, CGAL::make_property_map(v)), std::invalid_argument);
   v[2] = {1., std::nan("")};
   BOOST_CHECK_THROW(TS::face_area_quantiles(mesh, CGAL::make_property_map(v)), std::invalid_argument);
+  v[2] = {1., std::numeric_limits<double>::infinity()};
+  BOOST_CHECK_THROW(TS::face_area_quantiles(mesh, CGAL::make_property_map(v)), std::invalid_argument);
+  v[0] = {1.};
+  v[2] = {1., 2.};
+  BOOST_CHECK_THROW(TS::face_area_quantiles(mesh, CGAL::make_property_map(v)), std::invalid_argument);
+  v[0] = {1., 2.};
   Mesh flat = mesh;
   for (Mesh::Vertex_index w : flat.vertices()) flat.point(w) = Point(0, 0, 0);
   v[2] = {1., 2.};

@@ -150,7 +150,10 @@ void neighbourhood_features(const std::vector<Point>& points, const std::vector<
 /// - `agd`: the mean graph-geodesic distance from the face's vertices to
 ///   `geodesic_sources` vertices chosen by farthest-point sampling, divided by
 ///   `sqrt(area)`; `agd/min`: the same divided by its minimum over the mesh.
-/// Throws `std::invalid_argument` on a mesh that is not triangulated or has no area.
+/// Throws `std::invalid_argument` on a mesh that is not triangulated or has no
+/// area, or when no ray of the shape diameter function meets it (faces
+/// oriented inward: the rays go from each face against its normal; or an
+/// open or flat mesh).
 template <typename TriangleMesh>
 std::vector<double> classical_face_features(const TriangleMesh& mesh,
                                             const Classical_face_feature_options& options = Classical_face_feature_options())
@@ -223,6 +226,12 @@ std::vector<double> classical_face_features(const TriangleMesh& mesh,
     auto sdf_map = boost::make_iterator_property_map(sdf.begin(), face_index);
     const std::pair<double, double> range =
         CGAL::sdf_values(mesh, sdf_map, 2.0 / 3.0 * CGAL_PI, options.sdf_rays, true);
+    // CGAL gives a face no ray hit its neighbours' value, or the smallest one;
+    // when no ray hit anything that smallest value is DBL_MAX.
+    if (!(range.first < (std::numeric_limits<double>::max)()))
+      throw std::invalid_argument("no ray of the shape diameter function met the mesh: faces oriented inward "
+                                  "(CGAL::Polygon_mesh_processing::reverse_face_orientations()), or an open or "
+                                  "flat mesh?");
     for (double& x : sdf) x = (range.first + x * (range.second - range.first)) / scale;
   }
 

@@ -10,9 +10,9 @@
 /// one shape to another (the signature of a bird's head relative to its
 /// body differs more between birds than between the parts of one bird).
 
-#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Topological_signatures_3/parameters.h>
+
 #include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +28,9 @@ namespace Topological_signatures_3 {
 /// Replaces each component of the vector of every face by its area quantile
 /// on the mesh: the area of the faces where that component is smaller, plus
 /// half the area of those where it is equal, divided by the area of the mesh
-/// (a value in [0, 1]; the faces sharing a value share its quantile).
+/// (a value in [0, 1]; a constant component becomes 0.5 everywhere).  Equal
+/// means bit-identical: two face values that differ in their last bit (the
+/// means of the same vertex values summed in another order) are ordered.
 ///
 /// The result does not change under any increasing transformation of a
 /// component (scaling of the mesh, the `log(1 + t)` scaling of a signature)
@@ -36,17 +38,29 @@ namespace Topological_signatures_3 {
 /// it weighs the surface, not the face count.  It is not a Lipschitz function
 /// of the diagrams: the stability bound of the signature does not carry over.
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph`.
-/// \tparam FaceVectorMap a `ReadWritePropertyMap` from faces to `std::vector<double>`,
-///         all of the same length.
-/// \param np optional `vertex_point_map` and `geom_traits`, passed to
-///        `CGAL::Polygon_mesh_processing::face_area()`.
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
+/// \tparam FaceVectorMap a model of `ReadWritePropertyMap` with
+///         `boost::graph_traits<TriangleMesh>::face_descriptor` as key type and
+///         `std::vector<double>` as value type, all vectors of the same length
+///         (e.g. filled by `face_signatures()`).
+/// \tparam NamedParameters a sequence of named parameters.
+/// \param np optional named parameters, passed to
+///        `CGAL::Polygon_mesh_processing::face_area()`:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamDefault{a \cgal Kernel deduced from the point type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \throws std::invalid_argument when the vectors differ in length, a value is
 ///         not finite, or the mesh has no area.
-template <typename TriangleMesh, typename FaceVectorMap,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+template <typename TriangleMesh, typename FaceVectorMap, typename NamedParameters = parameters::Default_named_parameters>
 void face_area_quantiles(const TriangleMesh& tm, FaceVectorMap face_vector_map,
-                         const NamedParameters& np = CGAL::parameters::default_values())
+                         const NamedParameters& np = parameters::default_values())
 {
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   std::vector<face_descriptor> face_list;
