@@ -306,10 +306,9 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
   }
   // The classifiers read single precision: a value beyond its range would be
   // infinite there (XGBoost refuses it without naming it).
-  const std::vector<std::string> names = face_feature_names(options);
   for (std::size_t i = 0; i < result.values.size(); ++i)
     if (!std::isfinite(static_cast<float>(result.values[i])))
-      throw Usage_error(path + ": the feature " + names[i % result.columns] + " of face " +
+      throw Usage_error(path + ": the feature " + face_feature_names(options)[i % result.columns] + " of face " +
                         std::to_string(i / result.columns) + " is " +
                         (std::isfinite(result.values[i]) ? "beyond single precision" : "not finite") + " (degenerate mesh?)");
   return result;

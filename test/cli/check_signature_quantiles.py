@@ -12,14 +12,13 @@ import sys
 
 import numpy
 
-mesh, quantiles, raw, columns = sys.argv[1], numpy.load(sys.argv[2]), numpy.load(sys.argv[3]), int(sys.argv[4])
-words = open(mesh).read().split()
-assert words[0] == 'OFF'
-nv, nf = int(words[1]), int(words[2])
-points = numpy.array(words[4:4 + 3 * nv], float).reshape(nv, 3)
-faces = numpy.array(words[4 + 3 * nv:4 + 3 * nv + 4 * nf], int).reshape(nf, 4)
-assert (faces[:, 0] == 3).all()
-a, b, c = (points[faces[:, k]] for k in (1, 2, 3))
+from off_mesh import read_off
+
+quantiles, raw, columns = numpy.load(sys.argv[2]), numpy.load(sys.argv[3]), int(sys.argv[4])
+points, faces = read_off(sys.argv[1])
+points, faces, nf = numpy.array(points), numpy.array(faces), len(faces)
+assert faces.shape == (nf, 3), "triangles only"
+a, b, c = (points[faces[:, k]] for k in (0, 1, 2))
 area = numpy.linalg.norm(numpy.cross(b - a, c - a), axis=1) / 2
 
 assert quantiles.shape == raw.shape == (nf, raw.shape[1]), (quantiles.shape, raw.shape)

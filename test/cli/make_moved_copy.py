@@ -12,17 +12,10 @@ import math
 import random
 import sys
 
-words = [w for line in open(sys.argv[1]) for w in line.split("#")[0].split()]
-assert words[0] == "OFF"
-n, f = int(words[1]), int(words[2])
-values = words[4:]
-points = [tuple(float(x) for x in values[3 * i:3 * i + 3]) for i in range(n)]
-faces = []
-at = 3 * n
-for _ in range(f):
-    k = int(values[at])
-    faces.append([int(x) for x in values[at + 1:at + 1 + k]])
-    at += 1 + k
+from off_mesh import read_off
+
+points, faces = read_off(sys.argv[1])
+n, f = len(points), len(faces)
 order = list(range(n))
 random.Random(17).shuffle(order)
 new_index = [0] * n
