@@ -87,6 +87,13 @@ unsigned long long bytes_left(std::istream& in)
   return end > here ? static_cast<unsigned long long>(end - here) : 0;
 }
 
+void refuse_more_elements_than_bytes(const std::string& path, unsigned long long announced, unsigned long long size)
+{
+  if (announced > size)
+    throw Usage_error("cannot read " + path + ": the header announces " + std::to_string(announced) +
+                      " elements, more than the " + std::to_string(size) + " bytes of the file can hold (truncated or corrupt)");
+}
+
 std::string output_option(const Command_line& cl)
 {
   if (cl.has("--output") && cl.has("-o")) throw Usage_error("--output and -o both given: use one");

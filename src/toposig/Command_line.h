@@ -82,6 +82,11 @@ std::vector<std::size_t> read_index_file(const std::string& path, std::size_t li
 /// unknown): what a header's announced sizes are checked against before allocating.
 unsigned long long bytes_left(std::istream& in);
 
+/// Throws a `Usage_error` when a header announces more elements than the `size`
+/// bytes of its file: each element takes at least one byte in any encoding, so
+/// more is a truncated or corrupt header (and would reserve gigabytes).
+void refuse_more_elements_than_bytes(const std::string& path, unsigned long long announced, unsigned long long size);
+
 /// Parses a whole number, with a message naming `what` when it is not one.
 long long parse_integer(const std::string& text, const std::string& what);
 

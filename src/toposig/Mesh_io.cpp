@@ -3,6 +3,7 @@
 
 #include "Mesh_io.h"
 #include "Command_line.h"
+#include "Ply_check.h"
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -20,7 +21,6 @@
 #include <sstream>
 #include <iostream>
 #include <vector>
-#include <sstream>
 #include <unistd.h>
 
 namespace toposig {
@@ -43,15 +43,6 @@ bool file_exists(const std::string& path)
   return in.good();
 }
 
-/// Each element takes at least one byte in any encoding: more announced than
-/// the file has bytes is a truncated or corrupt header.
-void refuse_more_elements_than_bytes(const std::string& path, unsigned long long announced, unsigned long long size)
-{
-  if (announced > size)
-    throw Usage_error("cannot read " + path + ": the header announces " + std::to_string(announced) +
-                      " elements, more than the " + std::to_string(size) + " bytes of the file can hold (truncated or corrupt)");
-}
-
 /// Refuses a header that announces more elements than the file can hold, before
 /// a reader reserves memory for them (a 40-byte OFF file announcing 10^8
 /// vertices would cost gigabytes).  Each element takes at least one byte in any
@@ -62,7 +53,7 @@ void check_announced_counts(const std::string& path, const std::string& ext, std
   const unsigned long long size = static_cast<unsigned long long>(in.tellg());
   in.seekg(0, std::ios::beg);
   unsigned long long announced = 0;
-  // OFF: read_ascii_off() checks its own counts; PLY: check_ply_lists(), which parses the header anyway.
+  // OFF: read_ascii_off() checks its own counts; PLY: check_ply_file(), which parses the header anyway.
   if (ext == "stl") {
     char header[84];
     if (in.read(header, 84) && std::string(header, 5) != "solid") {
@@ -74,99 +65,6 @@ void check_announced_counts(const std::string& path, const std::string& ext, std
   in.clear();
   in.seekg(0, std::ios::beg);
   refuse_more_elements_than_bytes(path, announced, size);
-}
-
-/// Refuses a PLY header whose element counts, or a list of its data (a face's
-/// vertex indices, for instance), are more than the file can hold, before CGAL's
-/// reader allocates them: a corrupt size would otherwise ask for gigabytes.
-void check_ply_counts(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  const unsigned long long file_size = static_cast<unsigned long long>(in.tellg());
-  in.seekg(0);
-  auto fail = [&](const std::string& what) { throw Usage_error("cannot read " + path + " (PLY): " + what); };
-  auto type_size = [&](const std::string& t) -> std::size_t {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
-    if (t == "double" || t == "float64") return 8;
-    fail("unknown property type \"" + t + "\"");
-    return 0;
-  };
-  struct Property { std::size_t count_size, item_size; bool list, signed_count; };
-  struct Element { unsigned long long count; std::vector<Property> properties; };
-  std::vector<Element> elements;
-  std::string line, format;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "end_header") break;
-    if (keyword == "format") words >> format;
-    else if (keyword == "element") {
-      Element e{0, {}};
-      std::string name;
-      words >> name >> e.count;
-      elements.push_back(e);
-    } else if (keyword == "property" && !elements.empty()) {
-      std::string type, count_type, item_type;
-      words >> type;
-      const bool list = type == "list";
-      if (list) words >> count_type >> item_type;
-      else item_type = type;
-      const bool signed_count = count_type == "char" || count_type == "short" || count_type == "int" ||
-                                count_type == "int8" || count_type == "int16" || count_type == "int32";
-      elements.back().properties.push_back(
-          Property{list ? type_size(count_type) : 0, type_size(item_type), list, signed_count});
-    }
-  }
-  unsigned long long announced = 0;
-  for (const Element& e : elements) announced += e.count;
-  refuse_more_elements_than_bytes(path, announced, file_size);
-  if (!in) return; // no end_header: CGAL's reader says what is wrong
-  const long long data_bytes = static_cast<long long>(bytes_left(in));
-  if (format == "ascii") {
-    std::string token;
-    for (const Element& e : elements)
-      for (unsigned long long r = 0; r < e.count; ++r)
-        for (const Property& p : e.properties) {
-          if (!(in >> token)) return; // truncated: CGAL's reader says so
-          if (!p.list) continue;
-          char* end = nullptr;
-          const long long c = std::strtoll(token.c_str(), &end, 10);
-          if (*end != '\0') fail("a list size \"" + token + "\" is not a whole number");
-          if (c < 0) fail("a list size is negative (" + token + ")");
-          if (c > data_bytes / 2) fail("a list size (" + token + ") is more than the rest of the file can hold (truncated or corrupt)");
-          for (long long i = 0; i < c; ++i)
-            if (!(in >> token)) return;
-        }
-    return;
-  }
-  if (format != "binary_little_endian" && format != "binary_big_endian") return; // CGAL's reader refuses it
-  const bool little = format == "binary_little_endian";
-  std::vector<unsigned char> data(static_cast<std::size_t>(std::max(0LL, data_bytes)));
-  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
-  std::size_t at = 0;
-  for (const Element& e : elements)
-    for (unsigned long long r = 0; r < e.count; ++r)
-      for (const Property& p : e.properties) {
-        if (!p.list) {
-          at += p.item_size;
-          if (at > data.size()) return; // truncated: CGAL's reader says so
-          continue;
-        }
-        const std::size_t n = p.count_size;
-        if (at + n > data.size()) return;
-        unsigned long long c = 0;
-        for (std::size_t b = 0; b < n; ++b) c |= static_cast<unsigned long long>(data[at + (little ? b : n - 1 - b)]) << (8 * b);
-        if (p.signed_count && (c >> (8 * n - 1)) != 0) fail("a list size is negative");
-        at += n;
-        const unsigned long long bytes = c * p.item_size;
-        if (c > data.size() || bytes > data.size() - at)
-          fail("a list size (" + std::to_string(c) + ") is more than the rest of the file can hold (truncated or corrupt)");
-        at += static_cast<std::size_t>(bytes);
-      }
 }
 
 /// Reads the body of a binary OFF file, from `start`, just after the "OFF BINARY"
@@ -379,7 +277,7 @@ Mesh read_mesh(const std::string& path)
   if (probe.peek() == std::ifstream::traits_type::eof()) throw Usage_error("cannot read " + path + ": the file is empty");
   check_announced_counts(path, ext, probe);
   probe.close();
-  if (ext == "ply") check_ply_counts(path);
+  if (ext == "ply") check_ply_file(path);
 
   std::vector<Kernel::Point_3> points;
   std::vector<std::vector<std::size_t> > faces;

@@ -119,6 +119,18 @@ cli_test(binary_off_huge_face_message failure "the vertex count of face 0 \\(200
          ${TOOL} info ${BAD}/binary_off_huge_face.off)
 cli_test(ply_huge_list_message failure "a list size \\(2000000000\\) is more than the rest of the file can hold"
          ${TOOL} info ${BAD}/binary_ply_huge_list.ply)
+# Found by the fuzzer: CGAL's reader adds such a property to the last element of an empty list.
+cli_test(ply_property_before_element_message failure "\\(PLY\\): a property line comes before any element line"
+         ${TOOL} info ${BAD}/ply_property_before_element.ply)
+cli_test(ply_uchar_coordinate_message failure "\\(PLY\\): the vertex property \"x\" is of type uchar. CGAL.s reader takes float or double coordinates"
+         ${TOOL} info ${BAD}/ply_uchar_coordinate.ply)
+cli_test(ply_negative_count_message failure "\\(PLY\\): the count of the element \"vertex\" is not a whole number \\(\"-1\"\\)"
+         ${TOOL} info ${BAD}/ply_negative_count.ply)
+cli_test(ply_no_z_message failure "\\(PLY\\): the vertex element has no property \"z\"" ${TOOL} info ${BAD}/ply_no_z.ply)
+cli_test(ply_truncated_face_message failure "\\(PLY\\): the file ends in the property \"vertex_indices\" of face 3 \\(truncated\\)"
+         ${TOOL} info ${BAD}/ply_truncated_face.ply)
+cli_test(ply_fractional_index_message failure "\\(PLY\\): the property \"vertex_indices\" of face 3 is \"2.5\", not a whole number"
+         ${TOOL} info ${BAD}/ply_fractional_index.ply)
 cli_test(ply_nan_message failure "vertex 3 has a non-finite coordinate" ${TOOL} info ${BAD}/binary_ply_nan.ply)
 cli_test(directory_as_mesh failure "it is a directory, not a mesh file" ${TOOL} info ${TOPOSIG_TEST_DATA})
 # Standard output and -o: a full disk is an error; a device or a link is written through, never replaced.
