@@ -196,30 +196,36 @@ private:
   {
     std::string token;
     auto next = [&](const Ply_element& e, unsigned long long item, const Ply_property& p, const Ply_type& type) {
-      const std::string where = "property \"" + p.name + "\" of " + e.name + " " + std::to_string(item);
-      if (!(in >> token)) fail("the file ends in the " + where + " (truncated)");
-      const std::string shown = token.size() > 40 ? token.substr(0, 40) + "..." : token;
+      // Built only on failure: this runs for every value of the file.
+      auto refuse = [&](const std::string& what) {
+        const std::string shown = token.size() > 40 ? token.substr(0, 40) + "..." : token;
+        const std::string where = "the property \"" + p.name + "\" of " + e.name + " " + std::to_string(item);
+        fail(what.empty() ? "the file ends in " + where + " (truncated)" : where + " is \"" + shown + "\", " + what);
+      };
+      if (!(in >> token)) {
+        token.clear();
+        refuse("");
+      }
       const std::size_t start = token[0] == '+' || token[0] == '-' ? 1 : 0;
       char* end = nullptr;
       if (type.is_float()) {
         if (token.size() == start || token.find_first_not_of("0123456789.eE+-", start) != std::string::npos ||
             (std::strtod(token.c_str(), &end), *end != '\0'))
-          fail("the " + where + " is \"" + shown + "\", not a decimal number");
+          refuse("not a decimal number");
         return 0ULL;
       }
       if (token.size() == start || token.find_first_not_of("0123456789", start) != std::string::npos)
-        fail("the " + where + " is \"" + shown + "\", not a whole number");
+        refuse("not a whole number");
       const int bits = static_cast<int>(8 * type.bytes);
       errno = 0;
       if (token[0] == '-') {
         const long long v = std::strtoll(token.c_str(), nullptr, 10);
-        if (errno == ERANGE || !type.is_signed() || v < -(1LL << (bits - 1)))
-          fail("the " + where + " (" + shown + ") is out of the range of " + type.written);
+        if (errno == ERANGE || !type.is_signed() || v < -(1LL << (bits - 1))) refuse("out of the range of " + type.written);
         return 0ULL;
       }
       const unsigned long long v = std::strtoull(token.c_str(), nullptr, 10);
       if (errno == ERANGE || v > (type.is_signed() ? (1ULL << (bits - 1)) - 1 : (1ULL << (bits - 1) << 1) - 1))
-        fail("the " + where + " (" + shown + ") is out of the range of " + type.written);
+        refuse("out of the range of " + type.written);
       return v;
     };
     for (const Ply_element& e : elements_)
