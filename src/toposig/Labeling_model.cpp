@@ -186,9 +186,13 @@ void unpack_knn_payload(const std::string& payload, std::size_t columns, std::ve
   if (count > payload.size() / 8 / (columns + 1) || payload.size() != 16 + 8 * count * (columns + 1))
     throw Usage_error("the model's kNN data has a bad size");
   rows.resize(count * columns);
-  for (double& x : rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::uint64_t bits = get_u64(payload, at);
-    std::memcpy(&x, &bits, 8);
+    std::memcpy(&rows[i], &bits, 8);
+    // Files of version 2 have no checksum: a NaN would silently never be a neighbour.
+    if (!std::isfinite(rows[i]))
+      throw Usage_error("the model's kNN data has a non-finite value (training face " + std::to_string(i / columns) +
+                        ", feature " + std::to_string(i % columns) + ")");
   }
   labels.resize(count);
   for (std::size_t& l : labels) l = static_cast<std::size_t>(get_u64(payload, at));

@@ -301,6 +301,9 @@ cli_test(label_corrupt_model failure "corrupt model file \\(its payload does not
          bash -c "m=${OUT}/corrupt.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && n=$(stat -c %s $m) && b=$(tail -c 9 $m | head -c 1 | od -An -tu1 | tr -d ' ') && c=$([ $b = 0 ] && echo '\\001' || echo '\\000') && printf $c | dd of=$m bs=1 seek=$((n - 9)) conv=notrunc status=none && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 # A model of version 3 (before the signature values were recorded: raw ones) is
 # read as raw: its feature names then match those `label` computes.
+# A version 2 model (no checksum) whose kNN data holds a NaN: refused, not a silently wrong neighbour.
+cli_test(label_version_2_model_nan failure "the model's kNN data has a non-finite value \\(training face 0, feature 0\\)"
+         bash -c "m=${OUT}/nan4.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_nan_knn_model.py $m ${OUT}/nan2.model && $<TARGET_FILE:toposig> label ${OUT}/nan2.model ${TETRA} --output ${OUT}/never.lab --quiet")
 cli_test(label_version_3_model success "^same labels\\n$"
          bash -c "m=${OUT}/raw.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/raw.lab --quiet && sed -e '1s/ 4$/ 3/' -e '/^signature_values /d' $m > ${OUT}/v3.model && head -1 ${OUT}/v3.model | grep -q 'model 3$' && $<TARGET_FILE:toposig> label ${OUT}/v3.model ${TETRA} --output ${OUT}/v3.lab --quiet && cmp ${OUT}/raw.lab ${OUT}/v3.lab && echo same labels")
 cli_test(label_model_without_signature_values failure "malformed model file \\(expected the field \"signature_values\"\\)"
