@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -150,9 +151,12 @@ private:
   // type, without checking the type first.
   void check_properties(const Ply_element& e) const
   {
-    auto require = [&](const char* name, const char* canonical, const char* wanted) {
+    // A property of that name, if any, is a number of one of those types.
+    auto require = [&](const char* name, std::initializer_list<const char*> canonicals, const char* wanted) {
       const Ply_property* p = e.find(name);
-      if (p == nullptr || (p->list == false && p->type.canonical == canonical)) return;
+      if (p == nullptr) return;
+      for (const char* canonical : canonicals)
+        if (!p->list && p->type.canonical == canonical) return;
       fail("the " + e.name + " property \"" + name + "\" is " + (p->list ? "a list of " : "of type ") + p->type.written +
            "; CGAL's reader takes " + wanted);
     };
@@ -164,22 +168,19 @@ private:
       static const char* const long_tags[] = {"red", "green", "blue"}, * const short_tags[] = {"r", "g", "b"};
       const char* const* tags = e.has("red", "uint8", false) ? long_tags : short_tags;
       if (colors)
-        for (int c = 0; c < 3; ++c) require(tags[c], "uint8", "uchar colours");
+        for (int c = 0; c < 3; ++c) require(tags[c], {"uint8"}, "uchar colours");
     }
     if (vertex)
       for (const char* c : {"x", "y", "z"}) {
         if (e.find(c) == nullptr) fail("the " + e.name + " element has no property \"" + c + "\"");
-        const Ply_property* p = e.find(c);
-        if (p->list || !p->type.is_float())
-          fail("the " + e.name + " property \"" + c + "\" is " + (p->list ? "a list of " : "of type ") + p->type.written +
-               "; CGAL's reader takes float or double coordinates");
+        require(c, {"float32", "float64"}, "float or double coordinates");
       }
     if (face && !e.has("vertex_indices", "int32", true) && !e.has("vertex_indices", "uint32", true) &&
         !e.has("vertex_index", "int32", true) && !e.has("vertex_index", "uint32", true))
       fail("the " + e.name + " element has no list of int or uint named vertex_indices (or vertex_index)");
     if (e.name == "halfedge") {
-      require("source", "uint32", "uint vertex indices");
-      require("target", "uint32", "uint vertex indices");
+      require("source", {"uint32"}, "uint vertex indices");
+      require("target", {"uint32"}, "uint vertex indices");
     }
   }
 
@@ -195,7 +196,9 @@ private:
   void check_ascii_data(std::istream& in) const
   {
     std::string token;
-    auto next = [&](const Ply_element& e, unsigned long long item, const Ply_property& p, const Ply_type& type) {
+    // The value of the next token; `size`: a list size, which cannot be negative.
+    auto next = [&](const Ply_element& e, unsigned long long item, const Ply_property& p, const Ply_type& type,
+                    bool size) {
       // Built only on failure: this runs for every value of the file.
       auto refuse = [&](const std::string& what) {
         const std::string shown = token.size() > 40 ? token.substr(0, 40) + "..." : token;
@@ -221,6 +224,7 @@ private:
       if (token[0] == '-') {
         const long long v = std::strtoll(token.c_str(), nullptr, 10);
         if (errno == ERANGE || !type.is_signed() || v < -(1LL << (bits - 1))) refuse("out of the range of " + type.written);
+        if (size && v != 0) fail("a list size is negative (" + token.substr(0, 40) + ")");
         return 0ULL;
       }
       const unsigned long long v = std::strtoull(token.c_str(), nullptr, 10);
@@ -232,14 +236,12 @@ private:
       for (unsigned long long r = 0; r < e.count; ++r)
         for (const Ply_property& p : e.properties) {
           if (!p.list) {
-            next(e, r, p, p.type);
+            next(e, r, p, p.type, false);
             continue;
           }
-          const unsigned long long size = next(e, r, p, p.count_type);
-          if (token[0] == '-' && token.find_first_not_of('0', 1) != std::string::npos)
-            fail("a list size is negative (" + token.substr(0, 40) + ")");
+          const unsigned long long size = next(e, r, p, p.count_type, true);
           if (size > data_bytes_ / 2) refuse_huge_list(size);
-          for (unsigned long long i = 0; i < size; ++i) next(e, r, p, p.type);
+          for (unsigned long long i = 0; i < size; ++i) next(e, r, p, p.type, false);
         }
   }
 
