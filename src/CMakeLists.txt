@@ -5,7 +5,7 @@ add_executable(toposig
   toposig/Mesh_io.cpp
   toposig/Ply_check.cpp
   toposig/Diagram_io.cpp
-  toposig/Array_writers.cpp
+  toposig/Array_io.cpp
   toposig/Info_command.cpp
   toposig/Signature_commands.cpp
   toposig/Stability_commands.cpp
@@ -17,6 +17,7 @@ add_executable(toposig
   toposig/Face_features.cpp
   toposig/Face_hks.cpp
   toposig/Labeling_model.cpp
+  toposig/Xgboost_model_check.cpp
   toposig/Xgboost_classifier.cpp
   toposig/Labeling_commands.cpp)
 # XGBoost (Debian libxgboost-dev) is the classifier of `toposig train` and `label`.

@@ -104,16 +104,17 @@ if(TOPOSIG_SANITIZER_TESTS)
   sanitized_test(quads success " inf\\n$" ${SANITIZED_TOOL} diagrams ${TOPOSIG_TEST_DATA}/torus_quad.off --vertices 0-3)
 endif()
 
-# A short libFuzzer run of the mesh readers (and the signature of what they
-# accept), from the hostile corpus and a few good meshes: no crash, no sanitizer
+# Short libFuzzer runs of the mesh readers (and the signature of what they
+# accept), and of the other readers (models, labels, vertex indices, diagrams,
+# NPY), from the test files they read, hostile and good: no crash, no sanitizer
 # report, no hang.  Needs clang with its fuzzer runtime (Debian: clang,
 # libclang-rt-dev).
 find_program(TOPOSIG_CLANGXX NAMES clang++ clang++-14)
-option(TOPOSIG_FUZZ_TESTS "Build the libFuzzer target with clang and run it briefly" ON)
+option(TOPOSIG_FUZZ_TESTS "Build the libFuzzer targets with clang and run them briefly" ON)
 if(TOPOSIG_FUZZ_TESTS AND TOPOSIG_CLANGXX)
   set(TOPOSIG_FUZZ_DIR ${CMAKE_BINARY_DIR}/fuzz)
   add_test(NAME fuzz_build
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_variant.sh ${PROJECT_SOURCE_DIR} ${TOPOSIG_FUZZ_DIR} fuzz_mesh_reader
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_variant.sh ${PROJECT_SOURCE_DIR} ${TOPOSIG_FUZZ_DIR} fuzzers
             -DCMAKE_CXX_COMPILER=${TOPOSIG_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
             -DTOPOSIG_BUILD_FUZZER=ON -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
             -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
@@ -121,8 +122,11 @@ if(TOPOSIG_FUZZ_TESTS AND TOPOSIG_CLANGXX)
   add_test(NAME fuzz_mesh_readers
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${TOPOSIG_FUZZ_DIR}/test/fuzz/fuzz_mesh_reader
             ${TOPOSIG_FUZZ_DIR} ${TOPOSIG_TEST_DATA} 60)
-  set_tests_properties(fuzz_mesh_readers PROPERTIES FIXTURES_REQUIRED fuzzer TIMEOUT 300
+  add_test(NAME fuzz_text_readers
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${TOPOSIG_FUZZ_DIR}/test/fuzz/fuzz_text_readers
+            ${TOPOSIG_FUZZ_DIR} ${TOPOSIG_TEST_DATA} 30)
+  set_tests_properties(fuzz_mesh_readers fuzz_text_readers PROPERTIES FIXTURES_REQUIRED fuzzer TIMEOUT 300
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1")
 elseif(TOPOSIG_FUZZ_TESTS)
-  message(STATUS "clang++ not found: the fuzz test is left out (Debian: clang, libclang-rt-dev)")
+  message(STATUS "clang++ not found: the fuzz tests are left out (Debian: clang, libclang-rt-dev)")
 endif()

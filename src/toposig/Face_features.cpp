@@ -4,7 +4,7 @@
 #include "Face_features.h"
 #include "Fnv1a.h"
 
-#include "Array_writers.h"
+#include "Array_io.h"
 #include "Command_line.h"
 #include "Progress.h"
 #include "Output_file.h"
@@ -19,9 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -87,57 +85,6 @@ bool read_cached(const std::string& path, std::size_t rows, std::size_t columns,
 }
 
 } // namespace
-
-std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, std::size_t& columns)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Usage_error("cannot open NPY file " + path);
-  char magic[8];
-  if (!in.read(magic, 8) || std::memcmp(magic, "\x93NUMPY", 6) != 0)
-    throw Usage_error(path + ": not an NPY file");
-  std::size_t header_length = 0;
-  if (magic[6] == 1) {
-    unsigned char b[2];
-    if (!in.read(reinterpret_cast<char*>(b), 2)) throw Usage_error(path + ": truncated NPY header");
-    header_length = b[0] | (std::size_t(b[1]) << 8);
-  } else if (magic[6] == 2 || magic[6] == 3) {
-    unsigned char b[4];
-    if (!in.read(reinterpret_cast<char*>(b), 4)) throw Usage_error(path + ": truncated NPY header");
-    header_length = b[0] | (std::size_t(b[1]) << 8) | (std::size_t(b[2]) << 16) | (std::size_t(b[3]) << 24);
-  } else {
-    throw Usage_error(path + ": unknown NPY version");
-  }
-  if (header_length > 65536) throw Usage_error(path + ": NPY header too long");
-  std::string header(header_length, ' ');
-  if (!in.read(&header[0], static_cast<std::streamsize>(header_length))) throw Usage_error(path + ": truncated NPY header");
-  if (header.find("'descr': '<f8'") == std::string::npos) throw Usage_error(path + ": NPY data is not float64 little-endian");
-  if (header.find("'fortran_order': False") == std::string::npos) throw Usage_error(path + ": NPY data is not in C order");
-  const std::size_t shape = header.find("'shape': (");
-  if (shape == std::string::npos) throw Usage_error(path + ": NPY header without a shape");
-  std::istringstream dims(header.substr(shape + 10));
-  long long r = -1, c = -1;
-  char comma = 0;
-  char close = 0;
-  if (!(dims >> r >> comma) || comma != ',' || !(dims >> c) || r < 0 || c < 0 || !(dims >> close) ||
-      (close != ')' && !(close == ',' && dims >> close && close == ')')))
-    throw Usage_error(path + ": NPY array is not two-dimensional");
-  rows = static_cast<std::size_t>(r);
-  columns = static_cast<std::size_t>(c);
-  if (columns != 0 && rows > (std::size_t(1) << 34) / columns) throw Usage_error(path + ": NPY array too large");
-  // The data must be exactly what the shape announces, checked before allocating.
-  const unsigned long long left = bytes_left(in);
-  if (rows * columns * 8 > left) throw Usage_error(path + ": NPY data shorter than its shape");
-  if (rows * columns * 8 < left) throw Usage_error(path + ": NPY data longer than its shape");
-  std::vector<double> values(rows * columns);
-  for (double& x : values) {
-    unsigned char b[8];
-    if (!in.read(reinterpret_cast<char*>(b), 8)) throw Usage_error(path + ": NPY data shorter than its shape");
-    std::uint64_t bits = 0;
-    for (int i = 7; i >= 0; --i) bits = (bits << 8) | b[i];
-    std::memcpy(&x, &bits, 8);
-  }
-  return values;
-}
 
 std::vector<std::string> face_feature_names(const Feature_options& options)
 {

@@ -68,10 +68,6 @@ struct Face_features
 Face_features compute_face_features(const Mesh& mesh, const std::string& path, const Feature_options& options,
                                     const std::string& vertex_signature_file = "");
 
-/// Reads a float64 NPY file of two dimensions (C order); throws `Usage_error`
-/// naming the file when it is not one.
-std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, std::size_t& columns);
-
 } // namespace toposig
 
 #endif // TOPOSIG_FACE_FEATURES_H

@@ -4,7 +4,7 @@
 // `toposig features`, `train`, `label` and `evaluate`: supervised labeling and
 // segmentation of meshes (the paper's Section 5.2, after Kalogerakis et al. 2010).
 
-#include "Array_writers.h"
+#include "Array_io.h"
 #include "Command_line.h"
 #include "Progress.h"
 #include "Commands.h"

@@ -6,6 +6,7 @@
 #include "Command_line.h"
 #include "Fnv1a.h"
 #include "Output_file.h"
+#include "Xgboost_model_check.h"
 
 #include <cmath>
 #include <cstdint>
@@ -158,6 +159,11 @@ Labeling_model read_model(const std::string& path)
                       " bytes expected)");
   if (with_checksum && checksum != hex(fnv1a(m.payload)))
     throw Usage_error(path + ": corrupt model file (its payload does not match its checksum)");
+  // Even with a checksum: the one place where outside bytes reach XGBoost's loader.
+  if (m.classifier == "xgboost")
+    if (const std::string problem = xgboost_model_problem(m.payload, m.feature_names.size(), m.label_count);
+        !problem.empty())
+      throw Usage_error(path + ": corrupt model file (its XGBoost payload " + problem + ")");
   return m;
 }
 

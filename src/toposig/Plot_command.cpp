@@ -4,7 +4,7 @@
 // `toposig plot-diagram`: the persistence diagram of one base vertex as an SVG
 // picture, in the style of the paper's figures.
 
-#include "Array_writers.h"
+#include "Array_io.h"
 #include "Command_line.h"
 #include "Commands.h"
 #include "Mesh_io.h"

@@ -12,7 +12,7 @@
 
 #ifdef TOPOSIG_WITH_CAIRO
 
-#include "Array_writers.h"
+#include "Array_io.h"
 #include "Command_line.h"
 #include "Mesh_io.h"
 #include "Output_file.h"

@@ -3,7 +3,7 @@
 
 // `toposig signatures` and `toposig diagrams`.
 
-#include "Array_writers.h"
+#include "Array_io.h"
 #include "Command_line.h"
 #include "Commands.h"
 #include "Diagram_io.h"

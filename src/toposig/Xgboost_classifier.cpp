@@ -15,7 +15,12 @@ namespace {
 
 void check(int status, const char* what)
 {
-  if (status != 0) throw std::runtime_error(std::string("XGBoost ") + what + ": " + XGBGetLastError());
+  if (status == 0) return;
+  // XGBoost's message ends with a stack trace of its own internals: not for users.
+  std::string message = XGBGetLastError();
+  message = message.substr(0, message.find("Stack trace:"));
+  message.erase(message.find_last_not_of(" \n") + 1);
+  throw std::runtime_error(std::string("XGBoost ") + what + ": " + message);
 }
 
 // Owns the C handles, so that an exception frees them.

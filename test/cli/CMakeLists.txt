@@ -214,6 +214,7 @@ cli_test(interrupt_removes_temporary success "^1 temporary\\ntoposig: interrupte
 # Supervised labeling (train, label, evaluate, features).
 set(LABELING ${TOPOSIG_TEST_DATA}/labeling)
 set(TETRA ${TOPOSIG_TEST_DATA}/tetrahedron.off)
+set(TETRA_OUTWARD ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off)
 cli_test(train_help success "usage: toposig train" ${TOOL} train --help)
 cli_test(label_help success "usage: toposig label" ${TOOL} label --help)
 cli_test(evaluate_help success "usage: toposig evaluate" ${TOOL} evaluate --help)
@@ -241,7 +242,7 @@ cli_test(train_signature_values_without_signature failure "--signature-values an
 cli_test(features_hks_degenerate failure "zero_area_face.off: no heat kernel signature \\(.*\\): a degenerate mesh\\? \\(--without-hks leaves it out\\)"
          ${TOOL} features ${BAD}/zero_area_face.off -o ${CMAKE_CURRENT_BINARY_DIR}/never.npy)
 cli_test(features_hks_small_mesh success "4 faces, 54 features"
-         ${TOOL} features ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off -o ${CMAKE_CURRENT_BINARY_DIR}/tetrahedron_features.npy)
+         ${TOOL} features ${TETRA_OUTWARD} -o ${CMAKE_CURRENT_BINARY_DIR}/tetrahedron_features.npy)
 # tetrahedron.off has its faces oriented inward: the shape diameter function's
 # rays, cast against the normals, meet nothing (CGAL then gives DBL_MAX).
 cli_test(features_inward_mesh failure "tetrahedron.off: no ray of the shape diameter function met the mesh: faces oriented inward"
@@ -275,7 +276,7 @@ cli_test(label_truncated_model failure "model file truncated"
 cli_test(label_no_output failure "--output LABELS is required" ${TOOL} label ${LABELING}/other_features.model ${TETRA})
 cli_test(label_output_twice failure "--output and -o both given" ${TOOL} label ${LABELING}/other_features.model ${TETRA} --output x.lab -o y.lab)
 cli_test(features_bad_vertex_signatures failure "shape \\(4, 2\\) where the vertex signatures .* have \\(4, 21\\)"
-         bash -c "$<TARGET_FILE:toposig> signatures ${TETRA} --dim 2 -o ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off --vertex-signatures ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy")
+         bash -c "$<TARGET_FILE:toposig> signatures ${TETRA} --dim 2 -o ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy && $<TARGET_FILE:toposig> features ${TETRA_OUTWARD} --vertex-signatures ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy")
 cli_test(features_vertex_signatures_without_ecc failure "a pair term is above half the eccentricity"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/knot.off --dim 21 --no-log --quiet -o ${OUT}/knot_noecc.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/knot.off --without-hks --quiet --vertex-signatures ${OUT}/knot_noecc.npy")
 cli_test(features_vertex_signatures_log failure "is below its straight-line distance to the farthest vertex"
@@ -303,14 +304,28 @@ cli_test(label_corrupt_model failure "corrupt model file \\(its payload does not
 # read as raw: its feature names then match those `label` computes.
 # A version 2 model (no checksum) whose kNN data holds a NaN: refused, not a silently wrong neighbour.
 cli_test(label_version_2_model_nan failure "the model's kNN data has a non-finite value \\(training face 0, feature 0\\)"
-         bash -c "m=${OUT}/nan4.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_nan_knn_model.py $m ${OUT}/nan2.model && $<TARGET_FILE:toposig> label ${OUT}/nan2.model ${TETRA} --output ${OUT}/never.lab --quiet")
+         bash -c "m=${OUT}/nan4.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_version_2_model.py $m ${OUT}/nan2.model nan && $<TARGET_FILE:toposig> label ${OUT}/nan2.model ${TETRA} --output ${OUT}/never.lab --quiet")
+# A version 2 XGBoost model (no checksum) whose UBJSON announces a key longer
+# than the bytes: refused before XGBoost's loader, which would read past them.
+cli_test(label_version_2_model_key_length failure "corrupt model file \\(its XGBoost payload is not well-formed UBJSON: a key length of 4294967303 with [0-9]+ bytes left at byte 10\\)"
+         bash -c "m=${OUT}/keylength4.model && $<TARGET_FILE:toposig> train --output $m --without-signature --quiet ${TETRA_OUTWARD} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_version_2_model.py $m ${OUT}/keylength2.model key-length && $<TARGET_FILE:toposig> label ${OUT}/keylength2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet")
+# A version 2 XGBoost model whose first tree has a child out of range: refused
+# before XGBoost's predictor, which would follow it.
+cli_test(label_version_2_model_child_index failure "corrupt model file \\(its XGBoost payload is not a model XGBoost can use: tree 0, node 0: a child index of 5 for 1 nodes\\)"
+         bash -c "m=${OUT}/child4.model && $<TARGET_FILE:toposig> train --output $m --without-signature --quiet ${TETRA_OUTWARD} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_version_2_model.py $m ${OUT}/child2.model child-index && $<TARGET_FILE:toposig> label ${OUT}/child2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet")
+# A model that passes these checks but that XGBoost refuses (its version written
+# as int32, XGBoost wants int64): XGBoost's own message, without its stack trace.
+cli_test(label_ubjson_not_xgboost failure "XGBoost loading the model: (?![\\s\\S]*Stack trace)"
+         ${TOOL} label ${LABELING}/xgboost_int32_version_v2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet)
+cli_test(label_truncated_ubjson failure "corrupt model file \\(its XGBoost payload is not well-formed UBJSON: the bytes end inside a key length at byte 294\\)"
+         ${TOOL} label ${LABELING}/truncated_xgboost_v2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet)
 cli_test(label_version_3_model success "^same labels\\n$"
          bash -c "m=${OUT}/raw.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/raw.lab --quiet && sed -e '1s/ 4$/ 3/' -e '/^signature_values /d' $m > ${OUT}/v3.model && head -1 ${OUT}/v3.model | grep -q 'model 3$' && $<TARGET_FILE:toposig> label ${OUT}/v3.model ${TETRA} --output ${OUT}/v3.lab --quiet && cmp ${OUT}/raw.lab ${OUT}/v3.lab && echo same labels")
 cli_test(label_model_without_signature_values failure "malformed model file \\(expected the field \"signature_values\"\\)"
          bash -c "m=${OUT}/nosv.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i '/^signature_values /d' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 # Without the signature the model says so ("none"), and labels with it.
 cli_test(train_without_signature_values_none success "^signature_values none\\nlabeled\\n$"
-         bash -c "m=${OUT}/none.model && $<TARGET_FILE:toposig> train --output $m --without-signature --quiet ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off ${LABELING}/tetrahedron.labels && grep -a '^signature_values ' $m && $<TARGET_FILE:toposig> label $m ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off --output ${OUT}/none.lab --quiet && echo labeled")
+         bash -c "m=${OUT}/none.model && $<TARGET_FILE:toposig> train --output $m --without-signature --quiet ${TETRA_OUTWARD} ${LABELING}/tetrahedron.labels && grep -a '^signature_values ' $m && $<TARGET_FILE:toposig> label $m ${TETRA_OUTWARD} --output ${OUT}/none.lab --quiet && echo labeled")
 cli_test(label_bad_signature_values failure "malformed model file \\(signature_values \"linear\", not quantiles or raw\\)"
          bash -c "m=${OUT}/linear.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i 's/^signature_values quantiles$/signature_values linear/' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 cli_test(features_signature_dim failure "--signature-dim must be between 1 and 20" ${TOOL} features ${TETRA} --signature-dim 21)

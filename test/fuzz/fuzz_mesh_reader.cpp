@@ -9,6 +9,7 @@
 
 #include "../../src/toposig/Command_line.h"
 #include "../../src/toposig/Mesh_io.h"
+#include "fuzz_input_file.h"
 
 #include <CGAL/Topological_signatures_3.h>
 
@@ -16,20 +17,13 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   if (size == 0) return 0;
   static const char* extensions[] = {"off", "obj", "ply", "stl"};
-  const std::string path = "/tmp/toposig_fuzz_" + std::to_string(static_cast<long>(getpid())) + "." +
-                           extensions[data[0] % 4];
-  if (FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fwrite(data + 1, 1, size - 1, f);
-    std::fclose(f);
-  } else {
-    return 0;
-  }
+  const std::string path = write_fuzz_input("toposig_fuzz", extensions[data[0] % 4], data + 1, size - 1);
+  if (path.empty()) return 0;
   try {
     const toposig::Mesh mesh = toposig::read_mesh(path);
     if (mesh.number_of_vertices() > 0 && mesh.number_of_vertices() < 5000) {

@@ -1,11 +1,12 @@
 // Copyright (c) 2026 The Topological_signatures_3 authors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
-#ifndef TOPOSIG_ARRAY_WRITERS_H
-#define TOPOSIG_ARRAY_WRITERS_H
+#ifndef TOPOSIG_ARRAY_IO_H
+#define TOPOSIG_ARRAY_IO_H
 
-// The signatures as arrays for other tools: a NumPy .npy file, and a PLY mesh
-// carrying them as vertex properties.
+// Arrays to and from other tools: NumPy .npy files (the signatures written, the
+// feature cache and imported vertex signatures read), and a PLY mesh carrying
+// the signatures as vertex properties.
 
 #include "Mesh_io.h"
 
@@ -28,6 +29,10 @@ Rgb viridis(double t);
 /// each row must have `columns` values.
 void write_npy(std::ostream& out, const std::vector<const std::vector<double>*>& rows, std::size_t columns);
 
+/// Reads a float64 NPY file of two dimensions (C order); throws `Usage_error`
+/// naming the file when it is not one.
+std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, std::size_t& columns);
+
 /// Binary little-endian PLY of the whole mesh: vertex `x y z`, then `s0` ...
 /// `s<columns-1>` (NaN where `values[v]` is empty: not a base vertex), then
 /// `red green blue` from a viridis-like ramp of component `color_by` over the
@@ -38,4 +43,4 @@ void write_ply(std::ostream& out, const Mesh& mesh, const std::vector<std::vecto
 
 } // namespace toposig
 
-#endif // TOPOSIG_ARRAY_WRITERS_H
+#endif // TOPOSIG_ARRAY_IO_H

@@ -1,0 +1,367 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "Xgboost_model_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+namespace toposig {
+
+namespace {
+
+struct Problem
+{
+  std::string what;
+};
+
+[[noreturn]] void refuse(const std::string& what) { throw Problem{what}; }
+
+std::string number_text(double x)
+{
+  if (x == std::floor(x) && std::fabs(x) < 1e18) return std::to_string(static_cast<long long>(x));
+  return std::to_string(x);
+}
+
+// A UBJSON value.  The items of an array that are numbers go to `numbers`
+// (XGBoost's node arrays hold thousands of them), the others to `items`.
+struct Value
+{
+  enum Kind { null, boolean, number, string, array, object } kind = null;
+  double x = 0;
+  std::string text;
+  std::vector<double> numbers;
+  std::vector<Value> items;
+  std::vector<std::pair<std::string, Value> > members;
+
+  const Value* member(const char* key) const
+  {
+    if (kind != object) return nullptr;
+    for (const auto& m : members)
+      if (m.first == key) return &m.second;
+    return nullptr;
+  }
+};
+
+constexpr int max_depth = 64;
+
+class Ubjson_reader
+{
+public:
+  explicit Ubjson_reader(const std::string& bytes) : b_(bytes) {}
+
+  Value document()
+  {
+    Value v = value(next_byte("a value"), 0);
+    if (at_ != b_.size()) fail("bytes after the end of the document");
+    return v;
+  }
+
+private:
+  const std::string& b_;
+  std::size_t at_ = 0;
+
+  [[noreturn]] void fail(const std::string& what) const
+  {
+    refuse("is not well-formed UBJSON: " + what + " at byte " + std::to_string(at_));
+  }
+
+  std::size_t left() const { return b_.size() - at_; }
+
+  static std::string printable(char c)
+  {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u >= 32 && u < 127) return std::string(1, c);
+    static const char* hex = "0123456789abcdef";
+    return std::string("\\x") + hex[u >> 4] + hex[u & 15];
+  }
+
+  char next_byte(const char* expected)
+  {
+    if (at_ >= b_.size()) fail(std::string("the bytes end where ") + expected + " is expected");
+    return b_[at_++];
+  }
+
+  // `size` bytes, big-endian, as an unsigned integer.
+  std::uint64_t big_endian(int size, const char* what)
+  {
+    if (static_cast<std::size_t>(size) > left()) fail(std::string("the bytes end inside ") + what);
+    std::uint64_t x = 0;
+    for (int i = 0; i < size; ++i) x = (x << 8) | static_cast<unsigned char>(b_[at_ + i]);
+    at_ += size;
+    return x;
+  }
+
+  // Two's complement of `size` bytes: the sign bit extended, then the 8 bytes
+  // read as signed (no arithmetic that could overflow on -2^63).
+  static long long as_signed(std::uint64_t x, int size)
+  {
+    if (size < 8 && (x >> (8 * size - 1)) & 1) x |= ~std::uint64_t(0) << (8 * size);
+    long long r;
+    std::memcpy(&r, &x, 8);
+    return r;
+  }
+
+  static int integer_size(char marker)
+  {
+    switch (marker) {
+    case 'i': case 'U': case 'C': return 1;
+    case 'I': return 2;
+    case 'l': return 4;
+    case 'L': return 8;
+    default: return 0;
+    }
+  }
+
+  // A length or count: an integer, not negative and at most the bytes left
+  // (every item or character takes at least one byte, so more is corrupt, and
+  // would make a reader allocate or loop that many times).
+  std::size_t size(const char* what)
+  {
+    const std::string a_what = std::string("a ") + what;
+    const char marker = next_byte(a_what.c_str());
+    const int bytes = marker == 'C' ? 0 : integer_size(marker);
+    if (bytes == 0) {
+      --at_;
+      fail(a_what + " that is not an integer (marker '" + printable(marker) + "')");
+    }
+    const std::uint64_t raw = big_endian(bytes, a_what.c_str());
+    const long long n = marker == 'U' ? static_cast<long long>(raw) : as_signed(raw, bytes);
+    if (n < 0) fail(std::string("a negative ") + what + " (" + std::to_string(n) + ")");
+    if (static_cast<unsigned long long>(n) > left())
+      fail(a_what + " of " + std::to_string(n) + " with " + std::to_string(left()) + " bytes left");
+    return static_cast<std::size_t>(n);
+  }
+
+  Value value(char marker, int depth)
+  {
+    Value v;
+    switch (marker) {
+    case 'Z': return v;
+    case 'T': case 'F': v.kind = Value::boolean; v.x = marker == 'T'; return v;
+    case 'i': case 'U': case 'C': case 'I': case 'l': case 'L': {
+      const int bytes = integer_size(marker);
+      const std::uint64_t raw = big_endian(bytes, "a number");
+      v.kind = Value::number;
+      v.x = (marker == 'U' || marker == 'C') ? static_cast<double>(raw) : static_cast<double>(as_signed(raw, bytes));
+      return v;
+    }
+    case 'd': {
+      const std::uint32_t raw = static_cast<std::uint32_t>(big_endian(4, "a number"));
+      float f;
+      std::memcpy(&f, &raw, 4);
+      v.kind = Value::number;
+      v.x = f;
+      return v;
+    }
+    case 'D': {
+      const std::uint64_t raw = big_endian(8, "a number");
+      std::memcpy(&v.x, &raw, 8);
+      v.kind = Value::number;
+      return v;
+    }
+    case 'S': case 'H': {
+      const std::size_t n = size("string length");
+      v.kind = Value::string;
+      v.text = b_.substr(at_, n);
+      at_ += n;
+      return v;
+    }
+    case '[': case '{': container(v, marker == '{', depth + 1); return v;
+    default: --at_; fail("an unknown marker '" + printable(marker) + "'");
+    }
+  }
+
+  void container(Value& v, bool object, int depth)
+  {
+    if (depth > max_depth) fail("containers nested more than " + std::to_string(max_depth) + " deep");
+    v.kind = object ? Value::object : Value::array;
+    char type = 0;
+    if (at_ < b_.size() && b_[at_] == '$') {
+      ++at_;
+      type = next_byte("the type of a typed container");
+      if (type == 'N' || !std::strchr("ZTFiUCIlLdDSH[{", type) || type == '\0') {
+        --at_;
+        fail("an unknown container type '" + printable(type) + "'");
+      }
+      if (at_ >= b_.size() || b_[at_] != '#') fail("a typed container without its count");
+    }
+    bool counted = false;
+    std::size_t count = 0;
+    if (at_ < b_.size() && b_[at_] == '#') {
+      ++at_;
+      counted = true;
+      count = size("container count");
+    }
+    const char close = object ? '}' : ']';
+    for (std::size_t i = 0; !counted || i < count; ++i) {
+      if (!counted) {
+        const char* expected = object ? "a key or '}'" : "a value or ']'";
+        char c = next_byte(expected);
+        while (c == 'N') c = next_byte(expected); // no-op
+        if (c == close) return;
+        --at_;
+      }
+      std::string key;
+      if (object) {
+        const std::size_t n = size("key length");
+        key = b_.substr(at_, n);
+        at_ += n;
+      }
+      Value item = value(type ? type : next_byte("a value"), depth);
+      // Items of no bytes (a typed array of nulls or booleans) are counted, not
+      // kept: no model has them, and each would take a Value for no byte read.
+      if (!object && (type == 'Z' || type == 'T' || type == 'F')) continue;
+      if (object)
+        v.members.emplace_back(std::move(key), std::move(item));
+      else if (item.kind == Value::number)
+        v.numbers.push_back(item.x);
+      else
+        v.items.push_back(std::move(item));
+    }
+  }
+};
+
+// The checks of the model, as XGBoost's predictor reads it.
+
+const Value& need(const Value& v, const char* key, const std::string& where)
+{
+  const Value* m = v.member(key);
+  if (m == nullptr) refuse("is not a model XGBoost can use: no \"" + std::string(key) + "\" in " + where);
+  return *m;
+}
+
+// XGBoost writes its parameters as strings ("43"), a few as numbers.
+double number_of(const Value& v, const std::string& what)
+{
+  if (v.kind == Value::number) return v.x;
+  if (v.kind == Value::string && !v.text.empty()) {
+    char* end = nullptr;
+    const double x = std::strtod(v.text.c_str(), &end);
+    if (end == v.text.c_str() + v.text.size()) return x;
+  }
+  refuse("is not a model XGBoost can use: " + what + " is not a number");
+}
+
+long long whole_number_of(const Value& v, const std::string& what, double low, double high)
+{
+  const double x = number_of(v, what);
+  if (!(x >= low && x <= high) || x != std::floor(x))
+    refuse("is not a model XGBoost can use: " + what + " is " + number_text(x) + ", not a whole number from " +
+           number_text(low) + " to " + number_text(high));
+  return static_cast<long long>(x);
+}
+
+const std::vector<double>& node_values(const Value& tree, const char* key, const std::string& where, std::size_t nodes)
+{
+  const Value& v = need(tree, key, where);
+  if (v.kind != Value::array || !v.items.empty())
+    refuse("is not a model XGBoost can use: " + where + ": " + key + " is not an array of numbers");
+  if (v.numbers.size() != nodes)
+    refuse("is not a model XGBoost can use: " + where + ": " + key + " has " + std::to_string(v.numbers.size()) +
+           " values for " + std::to_string(nodes) + " nodes");
+  return v.numbers;
+}
+
+void check_tree(const Value& tree, const std::string& where, long long features)
+{
+  if (tree.kind != Value::object) refuse("is not a model XGBoost can use: " + where + " is not an object");
+  const std::size_t nodes = static_cast<std::size_t>(
+      whole_number_of(need(need(tree, "tree_param", where), "num_nodes", where + "'s tree_param"), where + " num_nodes",
+                      1, 1 << 30));
+  const auto& left = node_values(tree, "left_children", where, nodes);
+  const auto& right = node_values(tree, "right_children", where, nodes);
+  const auto& feature = node_values(tree, "split_indices", where, nodes);
+  const auto& threshold = node_values(tree, "split_conditions", where, nodes); // the leaf value at a leaf
+  const auto& split_type = node_values(tree, "split_type", where, nodes);
+  for (const char* key : {"parents", "default_left", "base_weights"}) node_values(tree, key, where, nodes);
+  // From the root, each node reached once: no child out of range, no cycle.
+  std::vector<char> reached(nodes, 0);
+  std::vector<std::size_t> stack{0};
+  while (!stack.empty()) {
+    const std::size_t node = stack.back();
+    stack.pop_back();
+    const std::string at = where + ", node " + std::to_string(node) + ": ";
+    if (reached[node]) refuse("is not a model XGBoost can use: " + at + "reached twice (its nodes are not a tree)");
+    reached[node] = 1;
+    if (!std::isfinite(threshold[node]))
+      refuse("is not a model XGBoost can use: " + at + "a non-finite " + (left[node] == -1 ? "leaf value" : "threshold"));
+    if (left[node] == -1 && right[node] == -1) continue;
+    for (double child : {left[node], right[node]})
+      if (!(child >= 1 && child < static_cast<double>(nodes)) || child != std::floor(child))
+        refuse("is not a model XGBoost can use: " + at + "a child index of " + number_text(child) + " for " +
+               std::to_string(nodes) + " nodes");
+    if (split_type[node] != 0)
+      refuse("is not a model XGBoost can use: " + at + "a categorical split (toposig trains numerical ones)");
+    if (!(feature[node] >= 0 && feature[node] < static_cast<double>(features)) || feature[node] != std::floor(feature[node]))
+      refuse("is not a model XGBoost can use: " + at + "a split on feature " + number_text(feature[node]) + " of " +
+             std::to_string(features));
+    stack.push_back(static_cast<std::size_t>(left[node]));
+    stack.push_back(static_cast<std::size_t>(right[node]));
+  }
+}
+
+void check_model(const Value& root, std::size_t feature_count, std::size_t label_count)
+{
+  const Value& learner = need(root, "learner", "the document");
+  const Value& parameters = need(learner, "learner_model_param", "learner");
+  const long long features =
+      whole_number_of(need(parameters, "num_feature", "learner_model_param"),
+                      "num_feature (the model file has " + std::to_string(feature_count) + " features)",
+                      static_cast<double>(feature_count), static_cast<double>(feature_count));
+  const long long classes =
+      whole_number_of(need(parameters, "num_class", "learner_model_param"),
+                      "num_class (the model file has " + std::to_string(label_count) + " labels)",
+                      static_cast<double>(label_count), static_cast<double>(label_count));
+  if (!std::isfinite(number_of(need(parameters, "base_score", "learner_model_param"), "base_score")))
+    refuse("is not a model XGBoost can use: a non-finite base_score");
+  const Value& booster = need(learner, "gradient_booster", "learner");
+  const Value& name = need(booster, "name", "gradient_booster");
+  if (name.kind != Value::string || name.text != "gbtree")
+    refuse("is not a model XGBoost can use: a booster other than gbtree (the only one toposig trains)");
+  const Value& model = need(booster, "model", "gradient_booster");
+  const Value& trees = need(model, "trees", "the gbtree model");
+  if (trees.kind != Value::array || !trees.numbers.empty())
+    refuse("is not a model XGBoost can use: trees is not an array of trees");
+  const double count = static_cast<double>(trees.items.size());
+  whole_number_of(need(need(model, "gbtree_model_param", "the gbtree model"), "num_trees", "gbtree_model_param"),
+                  "num_trees (" + number_text(count) + " trees)", count, count);
+  whole_number_of(need(need(model, "gbtree_model_param", "the gbtree model"), "num_parallel_tree", "gbtree_model_param"),
+                  "num_parallel_tree", 1, 1);
+  const Value& groups = need(model, "tree_info", "the gbtree model");
+  if (groups.kind != Value::array || !groups.items.empty() || groups.numbers.size() != trees.items.size())
+    refuse("is not a model XGBoost can use: tree_info does not give one output group per tree");
+  // XGBoost puts each tree at the place its "id" says: every place must be filled.
+  std::vector<char> placed(trees.items.size(), 0);
+  for (std::size_t t = 0; t < trees.items.size(); ++t) {
+    const std::size_t id = static_cast<std::size_t>(whole_number_of(
+        need(trees.items[t], "id", "tree " + std::to_string(t)), "the id of tree " + std::to_string(t), 0, count - 1));
+    if (placed[id]) refuse("is not a model XGBoost can use: two trees have the id " + std::to_string(id));
+    placed[id] = 1;
+    const double group = groups.numbers[t];
+    if (!(group >= 0 && group < std::max<double>(1, classes)) || group != std::floor(group))
+      refuse("is not a model XGBoost can use: tree " + std::to_string(t) + " has the output group " +
+             number_text(group) + " of " + std::to_string(classes));
+    check_tree(trees.items[t], "tree " + std::to_string(t), features);
+  }
+}
+
+} // namespace
+
+std::string xgboost_model_problem(const std::string& bytes, std::size_t feature_count, std::size_t label_count)
+{
+  try {
+    check_model(Ubjson_reader(bytes).document(), feature_count, label_count);
+  } catch (const Problem& p) {
+    return p.what;
+  }
+  return "";
+}
+
+} // namespace toposig
