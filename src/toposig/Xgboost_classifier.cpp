@@ -5,6 +5,7 @@
 
 #include <xgboost/c_api.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -17,9 +18,11 @@ void check(int status, const char* what)
 {
   if (status == 0) return;
   // XGBoost's message ends with a stack trace of its own internals: not for users.
+  // Some quote the whole model (megabytes of JSON): the first 300 characters say enough.
   std::string message = XGBGetLastError();
   message = message.substr(0, message.find("Stack trace:"));
   message.erase(message.find_last_not_of(" \n") + 1);
+  if (message.size() > 300) message = message.substr(0, 300) + " [...]";
   throw std::runtime_error(std::string("XGBoost ") + what + ": " + message);
 }
 
@@ -84,6 +87,11 @@ std::vector<double> xgboost_predict(const std::string& model, const std::vector<
   if (length != rows * label_count)
     throw std::runtime_error("XGBoost prediction: " + std::to_string(length) + " values for " + std::to_string(rows) +
                              " rows of " + std::to_string(label_count) + " labels (the model has another label count)");
+  // Finite leaf values can still sum beyond a float (a corrupt old model file).
+  for (bst_ulong i = 0; i < length; ++i)
+    if (!std::isfinite(result[i]))
+      throw std::runtime_error("XGBoost prediction: a non-finite probability (row " + std::to_string(i / label_count) +
+                               "): the model is corrupt");
   return std::vector<double>(result, result + length);
 }
 

@@ -66,6 +66,7 @@ public:
 private:
   const std::string& b_;
   std::size_t at_ = 0;
+  std::size_t values_ = 0; // kept, other than numbers
 
   [[noreturn]] void fail(const std::string& what) const
   {
@@ -111,7 +112,7 @@ private:
   static int integer_size(char marker)
   {
     switch (marker) {
-    case 'i': case 'U': case 'C': return 1;
+    case 'i': case 'U': return 1;
     case 'I': return 2;
     case 'l': return 4;
     case 'L': return 8;
@@ -126,7 +127,7 @@ private:
   {
     const std::string a_what = std::string("a ") + what;
     const char marker = next_byte(a_what.c_str());
-    const int bytes = marker == 'C' ? 0 : integer_size(marker);
+    const int bytes = integer_size(marker);
     if (bytes == 0) {
       --at_;
       fail(a_what + " that is not an integer (marker '" + printable(marker) + "')");
@@ -145,11 +146,11 @@ private:
     switch (marker) {
     case 'Z': return v;
     case 'T': case 'F': v.kind = Value::boolean; v.x = marker == 'T'; return v;
-    case 'i': case 'U': case 'C': case 'I': case 'l': case 'L': {
+    case 'i': case 'U': case 'I': case 'l': case 'L': {
       const int bytes = integer_size(marker);
       const std::uint64_t raw = big_endian(bytes, "a number");
       v.kind = Value::number;
-      v.x = (marker == 'U' || marker == 'C') ? static_cast<double>(raw) : static_cast<double>(as_signed(raw, bytes));
+      v.x = marker == 'U' ? static_cast<double>(raw) : static_cast<double>(as_signed(raw, bytes));
       return v;
     }
     case 'd': {
@@ -166,7 +167,7 @@ private:
       v.kind = Value::number;
       return v;
     }
-    case 'S': case 'H': {
+    case 'S': {
       const std::size_t n = size("string length");
       v.kind = Value::string;
       v.text = b_.substr(at_, n);
@@ -174,6 +175,11 @@ private:
       return v;
     }
     case '[': case '{': container(v, marker == '{', depth + 1); return v;
+    case 'C': case 'H':
+      // XGBoost reads neither: 'C' as a signed char where UBJSON says unsigned,
+      // so that a value checked here could be another one there.
+      --at_;
+      fail("a marker XGBoost does not read ('" + printable(marker) + "')");
     default: --at_; fail("an unknown marker '" + printable(marker) + "'");
     }
   }
@@ -186,9 +192,12 @@ private:
     if (at_ < b_.size() && b_[at_] == '$') {
       ++at_;
       type = next_byte("the type of a typed container");
-      if (type == 'N' || !std::strchr("ZTFiUCIlLdDSH[{", type) || type == '\0') {
+      // Typed containers of numbers only, as XGBoost writes them: no typed
+      // object, nor items of no bytes (a count of them costs time, not bytes).
+      if (object || type == '\0' || !std::strchr("iUIlLdD", type)) {
         --at_;
-        fail("an unknown container type '" + printable(type) + "'");
+        fail("a typed " + std::string(object ? "object" : "array") + " of type '" + printable(type) +
+             "' (XGBoost writes typed arrays of numbers only)");
       }
       if (at_ >= b_.size() || b_[at_] != '#') fail("a typed container without its count");
     }
@@ -215,9 +224,10 @@ private:
         at_ += n;
       }
       Value item = value(type ? type : next_byte("a value"), depth);
-      // Items of no bytes (a typed array of nulls or booleans) are counted, not
-      // kept: no model has them, and each would take a Value for no byte read.
-      if (!object && (type == 'Z' || type == 'T' || type == 'F')) continue;
+      // Memory: a Value takes some 100 bytes, and can come of 1 or 2 bytes read
+      // ('Z', "[]"); XGBoost's models have about one per 100 bytes.
+      if (item.kind != Value::number && ++values_ > b_.size() / 16 + 1024)
+        fail("more values than bytes / 16 (no XGBoost model has as many)");
       if (object)
         v.members.emplace_back(std::move(key), std::move(item));
       else if (item.kind == Value::number)
@@ -277,34 +287,51 @@ void check_tree(const Value& tree, const std::string& where, long long features)
                       1, 1 << 30));
   const auto& left = node_values(tree, "left_children", where, nodes);
   const auto& right = node_values(tree, "right_children", where, nodes);
+  const auto& parent = node_values(tree, "parents", where, nodes);
   const auto& feature = node_values(tree, "split_indices", where, nodes);
   const auto& threshold = node_values(tree, "split_conditions", where, nodes); // the leaf value at a leaf
   const auto& split_type = node_values(tree, "split_type", where, nodes);
-  for (const char* key : {"parents", "default_left", "base_weights"}) node_values(tree, key, where, nodes);
-  // From the root, each node reached once: no child out of range, no cycle.
+  for (const char* key : {"default_left", "base_weights"}) node_values(tree, key, where, nodes);
+  auto bad = [&](std::size_t node, const std::string& what) {
+    refuse("is not a model XGBoost can use: " + where + ", node " + std::to_string(node) + ": " + what);
+  };
+  // XGBoost reads the categories of every node whose split type is not 0,
+  // indexing its arrays with values of the model: toposig trains none.
+  for (std::size_t node = 0; node < nodes; ++node)
+    if (split_type[node] != 0) bad(node, "a categorical split (toposig trains numerical ones)");
+  for (const char* key : {"categories", "categories_nodes", "categories_segments", "categories_sizes"})
+    if (const Value* v = tree.member(key))
+      if (v->kind != Value::array || !v->numbers.empty() || !v->items.empty())
+        refuse("is not a model XGBoost can use: " + where + ": " + key + " is not empty (toposig trains no categorical split)");
+  // From the root, every node reached once, and from its parent: no child out
+  // of range, no cycle, no node left out (XGBoost follows the parent of every
+  // node as it loads, the children as it predicts).
   std::vector<char> reached(nodes, 0);
   std::vector<std::size_t> stack{0};
+  std::size_t count = 0;
   while (!stack.empty()) {
     const std::size_t node = stack.back();
     stack.pop_back();
-    const std::string at = where + ", node " + std::to_string(node) + ": ";
-    if (reached[node]) refuse("is not a model XGBoost can use: " + at + "reached twice (its nodes are not a tree)");
+    if (reached[node]) bad(node, "reached twice (its nodes are not a tree)");
     reached[node] = 1;
-    if (!std::isfinite(threshold[node]))
-      refuse("is not a model XGBoost can use: " + at + "a non-finite " + (left[node] == -1 ? "leaf value" : "threshold"));
+    ++count;
+    if (!std::isfinite(threshold[node])) bad(node, left[node] == -1 ? "a non-finite leaf value" : "a non-finite threshold");
     if (left[node] == -1 && right[node] == -1) continue;
-    for (double child : {left[node], right[node]})
+    for (double child : {left[node], right[node]}) {
       if (!(child >= 1 && child < static_cast<double>(nodes)) || child != std::floor(child))
-        refuse("is not a model XGBoost can use: " + at + "a child index of " + number_text(child) + " for " +
-               std::to_string(nodes) + " nodes");
-    if (split_type[node] != 0)
-      refuse("is not a model XGBoost can use: " + at + "a categorical split (toposig trains numerical ones)");
+        bad(node, "a child index of " + number_text(child) + " for " + std::to_string(nodes) + " nodes");
+      if (parent[static_cast<std::size_t>(child)] != static_cast<double>(node))
+        bad(static_cast<std::size_t>(child), "its parent is " + number_text(parent[static_cast<std::size_t>(child)]) +
+                                                 ", not the node " + std::to_string(node) + " whose child it is");
+    }
     if (!(feature[node] >= 0 && feature[node] < static_cast<double>(features)) || feature[node] != std::floor(feature[node]))
-      refuse("is not a model XGBoost can use: " + at + "a split on feature " + number_text(feature[node]) + " of " +
-             std::to_string(features));
+      bad(node, "a split on feature " + number_text(feature[node]) + " of " + std::to_string(features));
     stack.push_back(static_cast<std::size_t>(left[node]));
     stack.push_back(static_cast<std::size_t>(right[node]));
   }
+  if (count != nodes)
+    refuse("is not a model XGBoost can use: " + where + ": " + std::to_string(nodes - count) +
+           " of its nodes are not reached from the root");
 }
 
 void check_model(const Value& root, std::size_t feature_count, std::size_t label_count)
@@ -321,6 +348,14 @@ void check_model(const Value& root, std::size_t feature_count, std::size_t label
                       static_cast<double>(label_count), static_cast<double>(label_count));
   if (!std::isfinite(number_of(need(parameters, "base_score", "learner_model_param"), "base_score")))
     refuse("is not a model XGBoost can use: a non-finite base_score");
+  // The objective gives the meaning of the outputs: softmax over the labels.
+  const Value& objective = need(learner, "objective", "learner");
+  const Value& objective_name = need(objective, "name", "objective");
+  if (objective_name.kind != Value::string || objective_name.text != "multi:softprob")
+    refuse("is not a model XGBoost can use: an objective other than multi:softprob (the one toposig trains)");
+  whole_number_of(need(need(objective, "softmax_multiclass_param", "objective"), "num_class", "softmax_multiclass_param"),
+                  "the objective's num_class (the model file has " + std::to_string(label_count) + " labels)",
+                  static_cast<double>(label_count), static_cast<double>(label_count));
   const Value& booster = need(learner, "gradient_booster", "learner");
   const Value& name = need(booster, "name", "gradient_booster");
   if (name.kind != Value::string || name.text != "gbtree")

@@ -17,17 +17,19 @@
 
 namespace toposig {
 
-/// Returns an empty string when `bytes` is one well-formed UBJSON document
-/// (every marker known, every length and count within the bytes left,
-/// containers closed, nesting at most 64 deep, nothing after it) holding a
-/// gbtree model whose trees XGBoost's predictor can walk: per tree, its arrays
-/// of `num_nodes` values, children in range and each node reached once from
-/// the root, split features below `num_feature`, numerical splits, finite
-/// values, and a `tree_info` output group below `num_class` for each tree;
-/// `num_feature` and `num_class` those of the model file (`feature_count`,
-/// `label_count`), which `label` checks against what it computes.
-/// Otherwise returns what is wrong: "is not well-formed UBJSON: ... at byte N"
-/// or "is not a model XGBoost can use: ...".
+/// Returns an empty string when `bytes` is one well-formed UBJSON document,
+/// of the markers XGBoost reads (every length and count within the bytes
+/// left, typed arrays of numbers only, containers closed, nesting at most 64
+/// deep, nothing after it), holding a gbtree model of objective
+/// multi:softprob whose `num_feature` and `num_class` are those of the model
+/// file (`feature_count`, `label_count`, which `label` checks against what it
+/// computes), whose tree ids fill their places and `tree_info` output groups
+/// are below `num_class`, and whose trees XGBoost can load and walk: per tree,
+/// arrays of `num_nodes` values, every node reached once from the root and
+/// from the parent it names, children in range, split features below
+/// `num_feature`, numerical splits only, finite values.  Otherwise returns
+/// what is wrong: "is not well-formed UBJSON: ... at byte N" or "is not a
+/// model XGBoost can use: ...".
 std::string xgboost_model_problem(const std::string& bytes, std::size_t feature_count, std::size_t label_count);
 
 } // namespace toposig

@@ -313,10 +313,14 @@ cli_test(label_version_2_model_key_length failure "corrupt model file \\(its XGB
 # before XGBoost's predictor, which would follow it.
 cli_test(label_version_2_model_child_index failure "corrupt model file \\(its XGBoost payload is not a model XGBoost can use: tree 0, node 0: a child index of 5 for 1 nodes\\)"
          bash -c "m=${OUT}/child4.model && $<TARGET_FILE:toposig> train --output $m --without-signature --quiet ${TETRA_OUTWARD} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_version_2_model.py $m ${OUT}/child2.model child-index && $<TARGET_FILE:toposig> label ${OUT}/child2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet")
-# A model that passes these checks but that XGBoost refuses (its version written
-# as int32, XGBoost wants int64): XGBoost's own message, without its stack trace.
+# Version 2 copies of a trained model, corrupted where XGBoost 1.7 trusts the
+# model (a parent, the categories, a char marker read signed): each refused by name.
+cli_test(label_version_2_models_corrupt_trees success "parent: status 2: [^\\n]*tree 0, node 1: its parent is 2147483632, not the node 0 whose child it is\\)\\ncategories: status 2: [^\\n]*tree 0: categories_nodes is not empty[^\\n]*\\nchar-marker: status 2: [^\\n]*not well-formed UBJSON: a marker XGBoost does not read \\('C'\\) at byte [0-9]+\\)\\n"
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_xgboost_models.sh ${TOOL} ${TOPOSIG_TEST_DATA}/elephant.off ${OUT}/corrupt_xgboost)
+# A model that passes these checks but that XGBoost refuses (its version a typed
+# array, XGBoost wants an untyped one): XGBoost's own message, without its stack trace.
 cli_test(label_ubjson_not_xgboost failure "XGBoost loading the model: (?![\\s\\S]*Stack trace)"
-         ${TOOL} label ${LABELING}/xgboost_int32_version_v2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet)
+         ${TOOL} label ${LABELING}/xgboost_typed_version_v2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet)
 cli_test(label_truncated_ubjson failure "corrupt model file \\(its XGBoost payload is not well-formed UBJSON: the bytes end inside a key length at byte 294\\)"
          ${TOOL} label ${LABELING}/truncated_xgboost_v2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet)
 cli_test(label_version_3_model success "^same labels\\n$"
