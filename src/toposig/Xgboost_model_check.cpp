@@ -240,10 +240,12 @@ private:
 
 // The checks of the model, as XGBoost's predictor reads it.
 
+[[noreturn]] void unusable(const std::string& what) { refuse("is not a model XGBoost can use: " + what); }
+
 const Value& need(const Value& v, const char* key, const std::string& where)
 {
   const Value* m = v.member(key);
-  if (m == nullptr) refuse("is not a model XGBoost can use: no \"" + std::string(key) + "\" in " + where);
+  if (m == nullptr) unusable("no \"" + std::string(key) + "\" in " + where);
   return *m;
 }
 
@@ -256,14 +258,14 @@ double number_of(const Value& v, const std::string& what)
     const double x = std::strtod(v.text.c_str(), &end);
     if (end == v.text.c_str() + v.text.size()) return x;
   }
-  refuse("is not a model XGBoost can use: " + what + " is not a number");
+  unusable(what + " is not a number");
 }
 
 long long whole_number_of(const Value& v, const std::string& what, double low, double high)
 {
   const double x = number_of(v, what);
   if (!(x >= low && x <= high) || x != std::floor(x))
-    refuse("is not a model XGBoost can use: " + what + " is " + number_text(x) + ", not a whole number from " +
+    unusable(what + " is " + number_text(x) + ", not a whole number from " +
            number_text(low) + " to " + number_text(high));
   return static_cast<long long>(x);
 }
@@ -272,16 +274,16 @@ const std::vector<double>& node_values(const Value& tree, const char* key, const
 {
   const Value& v = need(tree, key, where);
   if (v.kind != Value::array || !v.items.empty())
-    refuse("is not a model XGBoost can use: " + where + ": " + key + " is not an array of numbers");
+    unusable(where + ": " + key + " is not an array of numbers");
   if (v.numbers.size() != nodes)
-    refuse("is not a model XGBoost can use: " + where + ": " + key + " has " + std::to_string(v.numbers.size()) +
+    unusable(where + ": " + key + " has " + std::to_string(v.numbers.size()) +
            " values for " + std::to_string(nodes) + " nodes");
   return v.numbers;
 }
 
 void check_tree(const Value& tree, const std::string& where, long long features)
 {
-  if (tree.kind != Value::object) refuse("is not a model XGBoost can use: " + where + " is not an object");
+  if (tree.kind != Value::object) unusable(where + " is not an object");
   const std::size_t nodes = static_cast<std::size_t>(
       whole_number_of(need(need(tree, "tree_param", where), "num_nodes", where + "'s tree_param"), where + " num_nodes",
                       1, 1 << 30));
@@ -293,7 +295,7 @@ void check_tree(const Value& tree, const std::string& where, long long features)
   const auto& split_type = node_values(tree, "split_type", where, nodes);
   for (const char* key : {"default_left", "base_weights"}) node_values(tree, key, where, nodes);
   auto bad = [&](std::size_t node, const std::string& what) {
-    refuse("is not a model XGBoost can use: " + where + ", node " + std::to_string(node) + ": " + what);
+    unusable(where + ", node " + std::to_string(node) + ": " + what);
   };
   // XGBoost reads the categories of every node whose split type is not 0,
   // indexing its arrays with values of the model: toposig trains none.
@@ -302,7 +304,7 @@ void check_tree(const Value& tree, const std::string& where, long long features)
   for (const char* key : {"categories", "categories_nodes", "categories_segments", "categories_sizes"})
     if (const Value* v = tree.member(key))
       if (v->kind != Value::array || !v->numbers.empty() || !v->items.empty())
-        refuse("is not a model XGBoost can use: " + where + ": " + key + " is not empty (toposig trains no categorical split)");
+        unusable(where + ": " + key + " is not empty (toposig trains no categorical split)");
   // From the root, every node reached once, and from its parent: no child out
   // of range, no cycle, no node left out (XGBoost follows the parent of every
   // node as it loads, the children as it predicts).
@@ -330,7 +332,7 @@ void check_tree(const Value& tree, const std::string& where, long long features)
     stack.push_back(static_cast<std::size_t>(right[node]));
   }
   if (count != nodes)
-    refuse("is not a model XGBoost can use: " + where + ": " + std::to_string(nodes - count) +
+    unusable(where + ": " + std::to_string(nodes - count) +
            " of its nodes are not reached from the root");
 }
 
@@ -338,52 +340,52 @@ void check_model(const Value& root, std::size_t feature_count, std::size_t label
 {
   const Value& learner = need(root, "learner", "the document");
   const Value& parameters = need(learner, "learner_model_param", "learner");
+  // A count of the payload that must be the one the model file's header gives.
+  auto file_count = [](const Value& v, const std::string& name, std::size_t expected, const char* unit) {
+    const double n = static_cast<double>(expected);
+    return whole_number_of(v, name + " (the model file has " + std::to_string(expected) + " " + unit + ")", n, n);
+  };
   const long long features =
-      whole_number_of(need(parameters, "num_feature", "learner_model_param"),
-                      "num_feature (the model file has " + std::to_string(feature_count) + " features)",
-                      static_cast<double>(feature_count), static_cast<double>(feature_count));
+      file_count(need(parameters, "num_feature", "learner_model_param"), "num_feature", feature_count, "features");
   const long long classes =
-      whole_number_of(need(parameters, "num_class", "learner_model_param"),
-                      "num_class (the model file has " + std::to_string(label_count) + " labels)",
-                      static_cast<double>(label_count), static_cast<double>(label_count));
+      file_count(need(parameters, "num_class", "learner_model_param"), "num_class", label_count, "labels");
   if (!std::isfinite(number_of(need(parameters, "base_score", "learner_model_param"), "base_score")))
-    refuse("is not a model XGBoost can use: a non-finite base_score");
+    unusable("a non-finite base_score");
   // The objective gives the meaning of the outputs: softmax over the labels.
   const Value& objective = need(learner, "objective", "learner");
   const Value& objective_name = need(objective, "name", "objective");
   if (objective_name.kind != Value::string || objective_name.text != "multi:softprob")
-    refuse("is not a model XGBoost can use: an objective other than multi:softprob (the one toposig trains)");
-  whole_number_of(need(need(objective, "softmax_multiclass_param", "objective"), "num_class", "softmax_multiclass_param"),
-                  "the objective's num_class (the model file has " + std::to_string(label_count) + " labels)",
-                  static_cast<double>(label_count), static_cast<double>(label_count));
+    unusable("an objective other than multi:softprob (the one toposig trains)");
+  file_count(need(need(objective, "softmax_multiclass_param", "objective"), "num_class", "softmax_multiclass_param"),
+             "the objective's num_class", label_count, "labels");
   const Value& booster = need(learner, "gradient_booster", "learner");
   const Value& name = need(booster, "name", "gradient_booster");
   if (name.kind != Value::string || name.text != "gbtree")
-    refuse("is not a model XGBoost can use: a booster other than gbtree (the only one toposig trains)");
+    unusable("a booster other than gbtree (the only one toposig trains)");
   const Value& model = need(booster, "model", "gradient_booster");
   const Value& trees = need(model, "trees", "the gbtree model");
   if (trees.kind != Value::array || !trees.numbers.empty())
-    refuse("is not a model XGBoost can use: trees is not an array of trees");
+    unusable("trees is not an array of trees");
   const double count = static_cast<double>(trees.items.size());
-  whole_number_of(need(need(model, "gbtree_model_param", "the gbtree model"), "num_trees", "gbtree_model_param"),
-                  "num_trees (" + number_text(count) + " trees)", count, count);
-  whole_number_of(need(need(model, "gbtree_model_param", "the gbtree model"), "num_parallel_tree", "gbtree_model_param"),
-                  "num_parallel_tree", 1, 1);
+  const Value& tree_counts = need(model, "gbtree_model_param", "the gbtree model");
+  whole_number_of(need(tree_counts, "num_trees", "gbtree_model_param"), "num_trees (" + number_text(count) + " trees)",
+                  count, count);
+  whole_number_of(need(tree_counts, "num_parallel_tree", "gbtree_model_param"), "num_parallel_tree", 1, 1);
   const Value& groups = need(model, "tree_info", "the gbtree model");
   if (groups.kind != Value::array || !groups.items.empty() || groups.numbers.size() != trees.items.size())
-    refuse("is not a model XGBoost can use: tree_info does not give one output group per tree");
+    unusable("tree_info does not give one output group per tree");
   // XGBoost puts each tree at the place its "id" says: every place must be filled.
   std::vector<char> placed(trees.items.size(), 0);
   for (std::size_t t = 0; t < trees.items.size(); ++t) {
-    const std::size_t id = static_cast<std::size_t>(whole_number_of(
-        need(trees.items[t], "id", "tree " + std::to_string(t)), "the id of tree " + std::to_string(t), 0, count - 1));
-    if (placed[id]) refuse("is not a model XGBoost can use: two trees have the id " + std::to_string(id));
+    const std::string where = "tree " + std::to_string(t);
+    const std::size_t id =
+        static_cast<std::size_t>(whole_number_of(need(trees.items[t], "id", where), "the id of " + where, 0, count - 1));
+    if (placed[id]) unusable("two trees have the id " + std::to_string(id));
     placed[id] = 1;
     const double group = groups.numbers[t];
     if (!(group >= 0 && group < std::max<double>(1, classes)) || group != std::floor(group))
-      refuse("is not a model XGBoost can use: tree " + std::to_string(t) + " has the output group " +
-             number_text(group) + " of " + std::to_string(classes));
-    check_tree(trees.items[t], "tree " + std::to_string(t), features);
+      unusable(where + " has the output group " + number_text(group) + " of " + std::to_string(classes));
+    check_tree(trees.items[t], where, features);
   }
 }
 

@@ -302,17 +302,24 @@ cli_test(label_corrupt_model failure "corrupt model file \\(its payload does not
          bash -c "m=${OUT}/corrupt.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && n=$(stat -c %s $m) && b=$(tail -c 9 $m | head -c 1 | od -An -tu1 | tr -d ' ') && c=$([ $b = 0 ] && echo '\\001' || echo '\\000') && printf $c | dd of=$m bs=1 seek=$((n - 9)) conv=notrunc status=none && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 # A model of version 3 (before the signature values were recorded: raw ones) is
 # read as raw: its feature names then match those `label` computes.
-# A version 2 model (no checksum) whose kNN data holds a NaN: refused, not a silently wrong neighbour.
-cli_test(label_version_2_model_nan failure "the model's kNN data has a non-finite value \\(training face 0, feature 0\\)"
-         bash -c "m=${OUT}/nan4.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_version_2_model.py $m ${OUT}/nan2.model nan && $<TARGET_FILE:toposig> label ${OUT}/nan2.model ${TETRA} --output ${OUT}/never.lab --quiet")
-# A version 2 XGBoost model (no checksum) whose UBJSON announces a key longer
-# than the bytes: refused before XGBoost's loader, which would read past them.
-cli_test(label_version_2_model_key_length failure "corrupt model file \\(its XGBoost payload is not well-formed UBJSON: a key length of 4294967303 with [0-9]+ bytes left at byte 10\\)"
-         bash -c "m=${OUT}/keylength4.model && $<TARGET_FILE:toposig> train --output $m --without-signature --quiet ${TETRA_OUTWARD} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_version_2_model.py $m ${OUT}/keylength2.model key-length && $<TARGET_FILE:toposig> label ${OUT}/keylength2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet")
-# A version 2 XGBoost model whose first tree has a child out of range: refused
-# before XGBoost's predictor, which would follow it.
-cli_test(label_version_2_model_child_index failure "corrupt model file \\(its XGBoost payload is not a model XGBoost can use: tree 0, node 0: a child index of 5 for 1 nodes\\)"
-         bash -c "m=${OUT}/child4.model && $<TARGET_FILE:toposig> train --output $m --without-signature --quiet ${TETRA_OUTWARD} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_version_2_model.py $m ${OUT}/child2.model child-index && $<TARGET_FILE:toposig> label ${OUT}/child2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet")
+# A model trained on MESH (with TRAIN_OPTIONS) and tetrahedron.labels, rewritten
+# as version 2 (no checksum) with the corruption MODE of make_version_2_model.py,
+# then labeled: refused with a message matching REGEX.
+function(corrupt_model_test name regex mode mesh train_options)
+  cli_test(${name} failure "${regex}"
+           bash -c "m=${OUT}/${mode}4.model && $<TARGET_FILE:toposig> train --output $m ${train_options} --quiet ${mesh} ${LABELING}/tetrahedron.labels && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_version_2_model.py $m ${OUT}/${mode}2.model ${mode} && $<TARGET_FILE:toposig> label ${OUT}/${mode}2.model ${mesh} --output ${OUT}/never.lab --quiet")
+endfunction()
+# kNN data holding a NaN: refused, not a silently wrong neighbour.
+corrupt_model_test(label_version_2_model_nan "the model's kNN data has a non-finite value \\(training face 0, feature 0\\)"
+                   nan ${TETRA} "--classifier knn --signature-values raw")
+# UBJSON announcing a key longer than the bytes: refused before XGBoost's
+# loader, which would read past them.
+corrupt_model_test(label_version_2_model_key_length "corrupt model file \\(its XGBoost payload is not well-formed UBJSON: a key length of 4294967303 with [0-9]+ bytes left at byte 10\\)"
+                   key-length ${TETRA_OUTWARD} --without-signature)
+# The first tree with a child out of range: refused before XGBoost's
+# predictor, which would follow it.
+corrupt_model_test(label_version_2_model_child_index "corrupt model file \\(its XGBoost payload is not a model XGBoost can use: tree 0, node 0: a child index of 5 for 1 nodes\\)"
+                   child-index ${TETRA_OUTWARD} --without-signature)
 # Version 2 copies of a trained model, corrupted where XGBoost 1.7 trusts the
 # model (a parent, the categories, a char marker read signed): each refused by name.
 cli_test(label_version_2_models_corrupt_trees success "parent: status 2: [^\\n]*tree 0, node 1: its parent is 2147483632, not the node 0 whose child it is\\)\\ncategories: status 2: [^\\n]*tree 0: categories_nodes is not empty[^\\n]*\\nchar-marker: status 2: [^\\n]*not well-formed UBJSON: a marker XGBoost does not read \\('C'\\) at byte [0-9]+\\)\\n"
