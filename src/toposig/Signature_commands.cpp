@@ -36,7 +36,8 @@ const std::string base_vertex_help =
 
 const std::string signatures_help = std::string(
     "usage: toposig signatures [MESH] [--dim D] [--vertices I,J,... | --vertices-file F | --sample K [--seed N]]\n"
-    "                          [--no-log] [--ecc] [--distance dijkstra|exact|heat|boost-dijkstra] [--threads N]\n"
+    "                          [--no-log] [--ecc] [--ball-radius R]\n"
+    "                          [--distance dijkstra|exact|heat|boost-dijkstra] [--threads N]\n"
     "                          [-o FILE] [--format csv|npy|ply] [--color-by K] [--quiet]\n"
     "\n"
     "Writes the topological signature of each base vertex.  CSV: a header\n"
@@ -53,6 +54,9 @@ const std::string signatures_help = std::string(
     + base_vertex_help +
     "  --no-log        raw distances instead of the log(1 + t) scaling\n"
     "  --ecc           first component: the (scaled) eccentricity; counts in D\n"
+    "  --ball-radius R local signatures: those of the geodesic balls of radius R\n"
+    "                  (in the mesh's units), the vectors of the diagrams of\n"
+    "                  min(f_x, R) (default: none, the whole mesh)\n"
     "  --distance B    dijkstra (graph distance, default), exact (polyhedral\n"
     "                  geodesics, slow), heat (heat method, intrinsic Delaunay), or\n"
     "                  boost-dijkstra (the graph distance through Boost.Graph: the\n"
@@ -189,9 +193,10 @@ void write_vertex_ids(const Job& job)
 int run_signatures(const std::vector<std::string>& args)
 {
   Command_line cl(args, {"--dim", "--vertices", "--vertices-file", "--sample", "--seed", "--distance", "--threads",
-                         "-o", "--format", "--color-by"},
+                         "-o", "--format", "--color-by", "--ball-radius"},
                   {"--no-log", "--ecc", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, signatures_help.c_str())) return 0;
+  const double ball_radius = cl.non_negative_number("--ball-radius", std::numeric_limits<double>::infinity());
   const long long dim = cl.integer("--dim", static_cast<long long>(TS::default_signature_dimension), 1, 100000);
   const bool use_log = !cl.has("--no-log");
   const bool ecc = cl.has("--ecc");
@@ -228,7 +233,8 @@ int run_signatures(const std::vector<std::string>& args)
     TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(job.mesh, signature_map,
                                                       np.signature_dimension(static_cast<std::size_t>(dim))
                                                           .use_log_scaling(use_log)
-                                                          .add_eccentricity_term(ecc));
+                                                          .add_eccentricity_term(ecc)
+                                                          .ball_radius(ball_radius));
   });
 
   if (format == "npy") {

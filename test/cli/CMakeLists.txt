@@ -89,6 +89,10 @@ cli_test(signatures_ply success "^consistent\\n$"
          bash -c "$<TARGET_FILE:toposig> signatures --vertices 0,5,7 -o ${OUT}/p.csv && $<TARGET_FILE:toposig> signatures --vertices 0,5,7 --format ply --color-by 3 -o ${OUT}/p.out && ${CHECK_ARRAYS} ply ${OUT}/p.out ${OUT}/p.csv 1197")
 cli_test(signatures_ply_reads_back success "\\nvertices: 1197\\nedges: 3585\\nfaces: 2390 \\(all triangles\\)\\n(.*\\n)*genus: 0\\n"
          bash -c "$<TARGET_FILE:toposig> signatures --vertices 0-9 --dim 3 -o ${OUT}/r.ply && $<TARGET_FILE:toposig> info ${OUT}/r.ply")
+cli_test(signatures_ball_radius success "^consistent\\n$"
+         bash -c "$<TARGET_FILE:toposig> diagrams --vertices 0-39 -o ${OUT}/b.txt && $<TARGET_FILE:toposig> signatures --vertices 0-39 --no-log --ecc --dim 8 --ball-radius 0.9 -o ${OUT}/b.csv && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ball_signatures.py ${OUT}/b.txt ${OUT}/b.csv 0.9")
+cli_test(signatures_ball_radius_nan failure "--ball-radius must be a non-negative number, not \"nan\""
+         ${TOOL} signatures --vertices 0 --ball-radius nan)
 cli_test(signatures_npy_stdout failure "--format npy is binary and needs -o FILE" ${TOOL} signatures --vertices 0 --format npy)
 cli_test(signatures_bad_format failure "--format must be csv, npy or ply" ${TOOL} signatures --format xml)
 cli_test(signatures_color_by_range failure "--color-by 99 is out of range: the signatures have 10 components"

@@ -466,10 +466,11 @@ BOOST_AUTO_TEST_CASE(signature_stability)
     }
     return d;
   };
-  auto vector_of = [](const Diagram& d, std::size_t D, bool use_log, bool ecc) {
+  auto vector_of = [](const Diagram& d, std::size_t D, bool use_log, bool ecc, double radius = inf) {
     std::vector<double> v;
     TS::signature_vector(d, std::back_inserter(v),
-                         TS::parameters::signature_dimension(D).use_log_scaling(use_log).add_eccentricity_term(ecc));
+                         TS::parameters::signature_dimension(D).use_log_scaling(use_log).add_eccentricity_term(ecc)
+                             .ball_radius(radius));
     return v;
   };
   // The factor 2 is reached: two points closer to each other than to the
@@ -506,9 +507,12 @@ BOOST_AUTO_TEST_CASE(signature_stability)
     for (int use_log = 0; use_log < 2; ++use_log) {
       const double db = use_log ? TS::bottleneck_distance(log_scaled(a), log_scaled(b))
                                 : TS::bottleneck_distance(a, b);
+      // Local signatures (a ball radius) are bounded by the bottleneck distance of the whole diagrams.
+      const double radius = round % 5 == 0 ? inf : (grid ? double(rng() % 8) : 10 * unit(rng));
       for (std::size_t D : dimensions)
         for (int ecc = 0; ecc < 2; ++ecc) {
-          const std::vector<double> x = vector_of(a, D, use_log != 0, ecc != 0), y = vector_of(b, D, use_log != 0, ecc != 0);
+          const std::vector<double> x = vector_of(a, D, use_log != 0, ecc != 0, radius),
+                                    y = vector_of(b, D, use_log != 0, ecc != 0, radius);
           double gap = 0;
           for (std::size_t k = 0; k < D; ++k) gap = std::max(gap, std::abs(x[k] - y[k]));
           BOOST_REQUIRE(gap <= 2 * db + 1e-12);

@@ -303,11 +303,13 @@ BOOST_AUTO_TEST_CASE(empty_and_edgeless_graphs)
 
 typedef std::vector<std::pair<double, double> > Raw_diagram;
 
-std::vector<double> vec(const Raw_diagram& d, std::size_t D, bool use_log = false, bool ecc = false)
+std::vector<double> vec(const Raw_diagram& d, std::size_t D, bool use_log = false, bool ecc = false,
+                        double radius = inf)
 {
   std::vector<double> v;
   TS::signature_vector(d, std::back_inserter(v),
-                       TS::parameters::signature_dimension(D).use_log_scaling(use_log).add_eccentricity_term(ecc));
+                       TS::parameters::signature_dimension(D).use_log_scaling(use_log).add_eccentricity_term(ecc)
+                           .ball_radius(radius));
   return v;
 }
 
@@ -412,4 +414,62 @@ BOOST_AUTO_TEST_CASE(vector_of_persistence_points_equals_vector_of_pairs)
   TS::signature_vector(raw, std::back_inserter(b));
   BOOST_TEST(a == b, boost::test_tools::per_element());
   BOOST_TEST(a.size() == TS::default_signature_dimension);
+}
+
+// A ball radius R gives the vector of min(f, R): checked against the diagram of
+// the clipped function itself, whose plateau at R is full of ties (SPEC's tie
+// rule decides which component of the plateau is the eldest, not the points).
+BOOST_AUTO_TEST_CASE(ball_radius_is_the_vector_of_the_clipped_function)
+{
+  std::mt19937 rng(20261217);
+  std::size_t compared = 0, truncated = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const std::size_t n = 1 + rng() % 40;
+    Graph g = random_graph(rng, n, std::uniform_real_distribution<double>(0.02, 0.3)(rng));
+    std::vector<double> f(n);
+    const bool heavy_ties = trial % 2 == 0;
+    for (auto& x : f)
+      x = heavy_ties ? static_cast<double>(rng() % 6) : std::uniform_real_distribution<double>(0, 5)(rng);
+    // A radius on a value (ties with it), between values, below or above them all.
+    double radius;
+    switch (trial % 4) {
+      case 0: radius = f[rng() % n]; break;
+      case 1: radius = std::uniform_real_distribution<double>(0, 5)(rng); break;
+      case 2: radius = trial % 8 == 2 ? -0.5 : 0.; break;
+      default: radius = trial % 8 == 3 ? 6. : inf;
+    }
+    std::vector<double> clipped(f);
+    for (auto& x : clipped) x = std::min(x, radius);
+    Raw_diagram whole, of_clipped;
+    for (const auto& p : persistence(g, f)) whole.emplace_back(p.birth, p.death);
+    for (const auto& p : persistence(g, clipped)) of_clipped.emplace_back(p.birth, p.death);
+    const std::size_t D = 1 + rng() % 20;
+    for (int ecc = 0; ecc < 2; ++ecc)
+      for (int use_log = 0; use_log < 2; ++use_log) {
+        const auto expected = vec(of_clipped, D, use_log != 0, ecc != 0);
+        BOOST_REQUIRE_MESSAGE(vec(whole, D, use_log != 0, ecc != 0, radius) == expected,
+                              "trial " << trial << ", radius " << radius); // bit for bit
+        ++compared;
+      }
+    truncated += vec(whole, D, false, true, radius) != vec(whole, D, false, true);
+  }
+  BOOST_TEST(truncated >= 500u); // the radius changes the vector in most trials
+  BOOST_TEST_MESSAGE(compared << " vectors with a ball radius equal to those of the clipped function");
+}
+
+BOOST_AUTO_TEST_CASE(ball_radius_closed_form_and_errors)
+{
+  typedef std::vector<double> V;
+  // R = 3: (0, 4) -> (0, 3), (1, 2) kept, (3, 8) left out (its saddle is at R),
+  // the essential point (5, inf) -> (3, inf).
+  BOOST_TEST(vec({{0, 4}, {1, 2}, {3, 8}}, 6, false, false, 3) == V({0.5, 0, 0, 0, 0, 0}),
+             boost::test_tools::per_element());
+  BOOST_TEST(vec({{0, 4}, {1, 2}, {3, 8}, {5, inf}}, 6, false, true, 3) == V({3, 1.5, 0.5, 0.5, 0, 0}),
+             boost::test_tools::per_element());
+  BOOST_TEST(vec({{0, 4}, {1, 2}, {3, 8}, {5, inf}}, 6, false, true, 100) ==
+                 vec({{0, 4}, {1, 2}, {3, 8}, {5, inf}}, 6, false, true),
+             boost::test_tools::per_element());
+  BOOST_CHECK_THROW(vec({{0, 4}}, 3, false, false, std::nan("")), std::invalid_argument);
+  BOOST_CHECK_THROW(vec({{0, 4}}, 3, true, false, -1), std::invalid_argument);
+  BOOST_TEST(vec({{0, 4}, {2, inf}}, 3, false, true, -1) == V({-1, 0, 0}), boost::test_tools::per_element());
 }

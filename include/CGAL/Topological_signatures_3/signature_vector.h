@@ -112,6 +112,16 @@ inline void largest_pairwise_terms(std::vector<Scaled_point>& points, std::size_
 ///   - `add_eccentricity_term(bool)`: default `false`; when `true` the first
 ///     component is the (scaled) eccentricity, the largest birth of an essential
 ///     point (0 when there is none), and it counts in `D`.
+///   - `ball_radius(R)`: default `+infinity`.  The vector of the diagram of
+///     `min(f, R)` instead of `f`: for a base vertex, the signature of its geodesic
+///     ball of radius `R`, a local signature.  Points whose birth (saddle value)
+///     is at least `R` are left out, the deaths (peak values) and the births of
+///     essential points are clipped to `R`; then the scaling and the vector as
+///     above.  `R` is in the units of the function, before the scaling.  The
+///     stability holds against the diagrams before truncation: clipping moves no
+///     point farther from another or from the diagonal, so `|X - Y|_inf <= 2
+///     d_bottleneck(PD1, PD2)` still.  A NaN radius, or one of at most -1 with
+///     the log scaling, throws `std::invalid_argument`.
 template <typename PointRange, typename OutputIterator, typename CGAL_NP_TEMPLATE_PARAMETERS>
 OutputIterator signature_vector(const PointRange& points, OutputIterator out,
                                 const CGAL_NP_CLASS& np = parameters::default_values())
@@ -125,8 +135,12 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
   const std::size_t dimension = static_cast<std::size_t>(requested);
   const bool use_log = choose_parameter(get_parameter(np, internal_np::use_log_scaling), true);
   const bool with_eccentricity = choose_parameter(get_parameter(np, internal_np::eccentricity_term), false);
-
   const double inf = std::numeric_limits<double>::infinity();
+  const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius), inf);
+  if (std::isnan(radius)) throw std::invalid_argument("signature_vector: the ball radius is NaN");
+  if (use_log && radius <= -1)
+    throw std::invalid_argument("signature_vector: with log(1 + t) scaling the ball radius must be above -1");
+
   std::vector<internal::Scaled_point> scaled;
   double eccentricity = -inf; // the largest essential birth; 0 when there is none
   for (const auto& p : points) {
@@ -138,6 +152,13 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
                                   "(death < birth); the package's convention is (saddle value, peak value)");
     if (b == inf)
       throw std::invalid_argument("signature_vector: a diagram point has an infinite birth");
+    // The diagram of min(f, R): a finite point whose saddle is at or above R
+    // dies inside the plateau at R (no persistence left); the others keep
+    // their saddle and see their peak, or the essential ones their maximum,
+    // clipped to R.
+    if (d != inf && b >= radius) continue;
+    b = (std::min)(b, radius);
+    if (d != inf) d = (std::min)(d, radius);
     if (use_log) {
       if (b <= -1)
         throw std::invalid_argument("signature_vector: log(1 + t) scaling needs coordinates above -1; "
