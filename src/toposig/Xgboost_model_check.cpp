@@ -261,10 +261,13 @@ double number_of(const Value& v, const std::string& what)
   unusable(what + " is not a number");
 }
 
+// Whether x is a whole number from low to high (false for NaN).
+bool whole_in(double x, double low, double high) { return x >= low && x <= high && x == std::floor(x); }
+
 long long whole_number_of(const Value& v, const std::string& what, double low, double high)
 {
   const double x = number_of(v, what);
-  if (!(x >= low && x <= high) || x != std::floor(x))
+  if (!whole_in(x, low, high))
     unusable(what + " is " + number_text(x) + ", not a whole number from " +
            number_text(low) + " to " + number_text(high));
   return static_cast<long long>(x);
@@ -320,13 +323,13 @@ void check_tree(const Value& tree, const std::string& where, long long features)
     if (!std::isfinite(threshold[node])) bad(node, left[node] == -1 ? "a non-finite leaf value" : "a non-finite threshold");
     if (left[node] == -1 && right[node] == -1) continue;
     for (double child : {left[node], right[node]}) {
-      if (!(child >= 1 && child < static_cast<double>(nodes)) || child != std::floor(child))
+      if (!whole_in(child, 1, static_cast<double>(nodes) - 1))
         bad(node, "a child index of " + number_text(child) + " for " + std::to_string(nodes) + " nodes");
       if (parent[static_cast<std::size_t>(child)] != static_cast<double>(node))
         bad(static_cast<std::size_t>(child), "its parent is " + number_text(parent[static_cast<std::size_t>(child)]) +
                                                  ", not the node " + std::to_string(node) + " whose child it is");
     }
-    if (!(feature[node] >= 0 && feature[node] < static_cast<double>(features)) || feature[node] != std::floor(feature[node]))
+    if (!whole_in(feature[node], 0, static_cast<double>(features) - 1))
       bad(node, "a split on feature " + number_text(feature[node]) + " of " + std::to_string(features));
     stack.push_back(static_cast<std::size_t>(left[node]));
     stack.push_back(static_cast<std::size_t>(right[node]));
@@ -383,7 +386,7 @@ void check_model(const Value& root, std::size_t feature_count, std::size_t label
     if (placed[id]) unusable("two trees have the id " + std::to_string(id));
     placed[id] = 1;
     const double group = groups.numbers[t];
-    if (!(group >= 0 && group < std::max<double>(1, classes)) || group != std::floor(group))
+    if (!whole_in(group, 0, std::max<double>(1, classes) - 1))
       unusable(where + " has the output group " + number_text(group) + " of " + std::to_string(classes));
     check_tree(trees.items[t], where, features);
   }

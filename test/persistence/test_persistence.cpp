@@ -303,6 +303,13 @@ BOOST_AUTO_TEST_CASE(empty_and_edgeless_graphs)
 
 typedef std::vector<std::pair<double, double> > Raw_diagram;
 
+Raw_diagram as_raw(const TS::Persistence_diagram& d)
+{
+  Raw_diagram raw;
+  for (const auto& p : d) raw.emplace_back(p.birth, p.death);
+  return raw;
+}
+
 std::vector<double> vec(const Raw_diagram& d, std::size_t D, bool use_log = false, bool ecc = false,
                         double radius = inf)
 {
@@ -407,11 +414,9 @@ BOOST_AUTO_TEST_CASE(vector_of_persistence_points_equals_vector_of_pairs)
   std::vector<double> f(60);
   for (auto& x : f) x = std::uniform_real_distribution<double>(0, 3)(rng);
   auto d = persistence(g, f);
-  Raw_diagram raw;
-  for (const auto& p : d) raw.emplace_back(p.birth, p.death);
   std::vector<double> a, b;
   TS::signature_vector(d, std::back_inserter(a));
-  TS::signature_vector(raw, std::back_inserter(b));
+  TS::signature_vector(as_raw(d), std::back_inserter(b));
   BOOST_TEST(a == b, boost::test_tools::per_element());
   BOOST_TEST(a.size() == TS::default_signature_dimension);
 }
@@ -440,9 +445,7 @@ BOOST_AUTO_TEST_CASE(ball_radius_is_the_vector_of_the_clipped_function)
     }
     std::vector<double> clipped(f);
     for (auto& x : clipped) x = std::min(x, radius);
-    Raw_diagram whole, of_clipped;
-    for (const auto& p : persistence(g, f)) whole.emplace_back(p.birth, p.death);
-    for (const auto& p : persistence(g, clipped)) of_clipped.emplace_back(p.birth, p.death);
+    const Raw_diagram whole = as_raw(persistence(g, f)), of_clipped = as_raw(persistence(g, clipped));
     const std::size_t D = 1 + rng() % 20;
     for (int ecc = 0; ecc < 2; ++ecc)
       for (int use_log = 0; use_log < 2; ++use_log) {

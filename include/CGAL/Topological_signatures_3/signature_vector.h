@@ -154,11 +154,14 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
       throw std::invalid_argument("signature_vector: a diagram point has an infinite birth");
     // The diagram of min(f, R): a finite point whose saddle is at or above R
     // dies inside the plateau at R (no persistence left); the others keep
-    // their saddle and see their peak, or the essential ones their maximum,
-    // clipped to R.
-    if (d != inf && b >= radius) continue;
-    b = (std::min)(b, radius);
-    if (d != inf) d = (std::min)(d, radius);
+    // their saddle and see their peak clipped to R, the essential ones their
+    // maximum.
+    if (d == inf) {
+      b = (std::min)(b, radius);
+    } else {
+      if (b >= radius) continue;
+      d = (std::min)(d, radius);
+    }
     if (use_log) {
       if (b <= -1)
         throw std::invalid_argument("signature_vector: log(1 + t) scaling needs coordinates above -1; "
