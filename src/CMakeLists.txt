@@ -17,6 +17,7 @@ add_executable(toposig
   toposig/Face_features.cpp
   toposig/Face_hks.cpp
   toposig/Labeling_model.cpp
+  toposig/Signature_radii.cpp
   toposig/Xgboost_model_check.cpp
   toposig/Xgboost_classifier.cpp
   toposig/Labeling_commands.cpp)

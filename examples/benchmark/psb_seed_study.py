@@ -28,9 +28,9 @@ section 4, without the eccentricity term), averaged over the 3 vertices of each
 face and replaced by its area quantile on the mesh, as `toposig features` does
 with the global signature.  The diagrams come from `toposig diagrams`, kept in
 WORK/seed_study/diagrams.  The library computes these vectors too
-(`ball_radius(R)`, `toposig signatures --ball-radius R`); their per-face
-columns are an experiment (segmentation.md), not yet a feature of
-`toposig features`.
+(`ball_radius(R)`, `toposig signatures --ball-radius R`), and `toposig
+features --signature-radii` these per-face columns (its table with the CRF:
+segmentation.md); here they are recomputed independently from the diagrams.
 """
 import argparse
 import hashlib

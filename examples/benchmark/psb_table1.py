@@ -18,7 +18,9 @@ Options: --categories A,B (a subset), --jobs N (categories run in parallel),
 --threads N (per toposig), --smoothness-grid L1,L2,... (passed to train),
 --runs NAME (the subfolder of the results), --segmentations (the CRF weight chosen against
 the training shapes' human segmentations), --without-hks (no heat kernel signature among the
-features of the XGBoost pipelines), --reuse (categories already run taken from their
+features of the XGBoost pipelines), --signature-radii LIST (passed to train for the signature
+pipeline: global by default, or local signatures of geodesic balls; the kNN baseline keeps the
+paper's global signature), --reuse (categories already run taken from their
 result.txt) and --rerun knn (with --reuse: only these pipelines run again), --vertex-signatures DIR (NPY files DIR/<Cat>/<id>.npy
 from `toposig signatures MESH --dim 21 --ecc --no-log`, imported instead of
 recomputed), --markdown FILE (the table as markdown).
@@ -94,12 +96,13 @@ def category_run(args, category, ids):
     cache = os.path.join(args.work, "cache")
     train, test = ids[:5], ids[5:]
     common = ["--cache", cache, "--threads", str(args.threads), "--quiet"]
+    radii = ["--signature-radii", args.signature_radii] if args.signature_radii else []
     with open(os.path.join(out_dir, "log.txt"), "a" if loaded else "w") as log:
         # Features first (cached): the times below are then those of the classifier.
         t0 = time.time()
         for i in ids:
             mesh = os.path.join(psb, "%s.off" % i)
-            cmd = [args.toposig, "features", mesh, "--signature-dim", str(args.signature_dim)] + common
+            cmd = [args.toposig, "features", mesh, "--signature-dim", str(args.signature_dim)] + radii + common
             if args.vertex_signatures:
                 npy = os.path.join(args.vertex_signatures, category, "%s.npy" % i)
                 if os.path.exists(npy):
@@ -119,7 +122,7 @@ def category_run(args, category, ids):
             # train reads only the segmentations named after its training meshes.
             segs = ["--segmentations", os.path.join(psb, "seg")] if args.segmentations and name != "knn" else []
             run([args.toposig, "train", "--output", model, "--signature-dim", str(args.signature_dim)]
-                + options + hks + grid + segs + common + pairs, log)
+                + options + hks + grid + segs + (radii if name == "signature" else []) + common + pairs, log)
             train_time = time.time() - t0
             t0 = time.time()
             acc, rie = [], []
@@ -155,6 +158,8 @@ def main():
     parser.add_argument("--runs", default="runs", help="subfolder of --work for the models, labels and results")
     parser.add_argument("--without-hks", action="store_true", help="no heat kernel signature among the features of "
                         "the XGBoost pipelines (use another --runs folder)")
+    parser.add_argument("--signature-radii", default="", help="of the signature pipeline (toposig train "
+                        "--signature-radii): global (default) and/or ball radii relative to the mean eccentricity")
     parser.add_argument("--reuse", action="store_true", help="take the categories already run from their result.txt")
     parser.add_argument("--rerun", default="", help="with --reuse: these pipelines (classical,signature,knn) "
                         "run again, the others taken from result.txt")

@@ -7,6 +7,7 @@
 #include "Array_io.h"
 #include "Command_line.h"
 #include "Progress.h"
+#include "Signature_radii.h"
 #include "Output_file.h"
 
 #include <CGAL/Topological_signatures_3.h>
@@ -34,6 +35,7 @@ namespace {
 // Bump when a feature's definition changes: old cache files are then ignored.
 const char* const classical_version = "classical-v1";
 const char* const signature_version = "vertex-signatures-v1:dijkstra:ecc:nolog:21";
+const char* const local_signature_version = "local-vertex-signatures-v1:dijkstra:ecc:nolog:21";
 const char* const hks_version = "hks-v1:unit-area:k100:t8";
 
 // The cache file of one mesh and one kind of feature: named after the mesh
@@ -84,6 +86,50 @@ bool read_cached(const std::string& path, std::size_t rows, std::size_t columns,
   }
 }
 
+// The vertex signatures of the geodesic balls of each finite radius of
+// `options` (r times `scale`, the mean eccentricity), laid out as the global
+// ones (the clipped eccentricity, then the pair terms; empty for the global
+// radius), from the cache when there: the radii missing from it are computed
+// in one pass over the diagrams.
+std::vector<std::vector<double> > local_vertex_signatures(const Mesh& mesh, const std::string& path,
+                                                         const Feature_options& options, double scale)
+{
+  const std::size_t nv = mesh.number_of_vertices(), terms = 1 + cached_signature_terms;
+  const std::vector<double>& radii = options.signature_radii;
+  std::vector<std::vector<double> > result(radii.size());
+  std::vector<std::string> files(radii.size());
+  std::vector<std::size_t> missing;
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    if (std::isinf(radii[k])) continue;
+    std::ostringstream key;
+    key.precision(17);
+    key << local_signature_version << ":r=" << signature_radius_text(radii[k]) << ":R=" << radii[k] * scale;
+    if (!options.cache_dir.empty()) files[k] = cache_file(options.cache_dir, path, key.str() + ".lsig");
+    if (files[k].empty() || !read_cached(files[k], nv, terms, result[k])) missing.push_back(k);
+  }
+  if (missing.empty()) return result;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t k : missing) result[k].assign(nv * terms, 0.);
+  const auto vertex_index = get(boost::vertex_index, mesh);
+  TS::visit_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(
+      mesh,
+      [&](auto v, const TS::Persistence_diagram& diagram) {
+        const std::size_t i = get(vertex_index, v);
+        for (std::size_t k : missing)
+          TS::signature_vector(diagram, result[k].begin() + i * terms,
+                               TS::parameters::signature_dimension(terms)
+                                   .use_log_scaling(false)
+                                   .add_eccentricity_term(true)
+                                   .ball_radius(radii[k] * scale));
+      },
+      TS::parameters::number_of_threads(options.threads));
+  if (!options.quiet)
+    std::cerr << path << ": local vertex signatures (" << missing.size() << " radii) in " << seconds_since(start) << " s\n";
+  for (std::size_t k : missing)
+    if (!files[k].empty()) write_matrix(files[k], result[k], terms);
+  return result;
+}
+
 } // namespace
 
 std::vector<std::string> face_feature_names(const Feature_options& options)
@@ -94,8 +140,11 @@ std::vector<std::string> face_feature_names(const Feature_options& options)
     for (int i = 0; i < hks_times; ++i) names.push_back("hks_" + std::to_string(i));
   if (options.with_signature) {
     const std::string suffix = options.signature_quantiles ? "_q" : "";
-    names.push_back("sig_ecc" + suffix);
-    for (std::size_t i = 0; i < options.signature_dim; ++i) names.push_back("sig_" + std::to_string(i) + suffix);
+    for (double radius : options.signature_radii) {
+      const std::string prefix = std::isinf(radius) ? "sig_" : "sig@" + signature_radius_text(radius) + "_";
+      if (std::isinf(radius)) names.push_back(prefix + "ecc" + suffix);
+      for (std::size_t i = 0; i < options.signature_dim; ++i) names.push_back(prefix + std::to_string(i) + suffix);
+    }
   }
   return names;
 }
@@ -156,9 +205,12 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
     }
   }
 
-  std::vector<double> face_signature;
-  const std::size_t signature_columns = options.with_signature ? 1 + options.signature_dim : 0;
+  // One row per face: the columns of each signature radius in turn.
+  std::vector<std::vector<double> > face_signature(nf);
+  std::size_t signature_columns = 0;
   if (options.with_signature) {
+    // The global signatures come first even when only local ones are kept:
+    // their eccentricities give the mesh's scale, and so the balls' radii.
     const std::size_t terms = 1 + cached_signature_terms;
     std::vector<double> vertex_signatures;
     const std::string file =
@@ -228,18 +280,27 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
     double scale = 0;
     for (std::size_t v = 0; v < nv; ++v) scale += vertex_signatures[v * terms] / double(nv);
     if (!(scale > 0)) throw Usage_error(path + ": every vertex has eccentricity 0");
-    std::vector<std::vector<double> > kept(nv), per_face(nf);
-    for (std::size_t v = 0; v < nv; ++v)
-      for (std::size_t c = 0; c < signature_columns; ++c) kept[v].push_back(vertex_signatures[v * terms + c] / scale);
-    const auto face_map = boost::make_iterator_property_map(per_face.begin(), get(boost::face_index, mesh));
-    TS::face_signatures(mesh, boost::make_iterator_property_map(kept.begin(), get(boost::vertex_index, mesh)), face_map);
-    // Quantiles: the raw values of one part differ more between the shapes of
-    // a category than between the parts of one shape (measured on the
-    // benchmark: kNN accuracy 61.8 -> 66.6 % on average, Human +14, Mech +10).
-    if (options.signature_quantiles) TS::face_area_quantiles(mesh, face_map);
-    face_signature.resize(nf * signature_columns);
-    for (std::size_t f = 0; f < nf; ++f)
-      for (std::size_t c = 0; c < signature_columns; ++c) face_signature[f * signature_columns + c] = per_face[f][c];
+    const std::vector<std::vector<double> > local = local_vertex_signatures(mesh, path, options, scale);
+    const auto vertex_index = get(boost::vertex_index, mesh);
+    const auto face_map_of = [&](std::vector<std::vector<double> >& per_face) {
+      return boost::make_iterator_property_map(per_face.begin(), get(boost::face_index, mesh));
+    };
+    for (std::size_t k = 0; k < options.signature_radii.size(); ++k) {
+      const bool global = std::isinf(options.signature_radii[k]);
+      const std::vector<double>& values = global ? vertex_signatures : local[k];
+      const std::size_t first = global ? 0 : 1, kept_terms = 1 + options.signature_dim - first;
+      std::vector<std::vector<double> > kept(nv), per_face(nf);
+      for (std::size_t v = 0; v < nv; ++v)
+        for (std::size_t c = first; c < first + kept_terms; ++c) kept[v].push_back(values[v * terms + c] / scale);
+      TS::face_signatures(mesh, boost::make_iterator_property_map(kept.begin(), vertex_index), face_map_of(per_face));
+      // Quantiles: the raw values of one part differ more between the shapes of
+      // a category than between the parts of one shape (measured on the
+      // benchmark: kNN accuracy 61.8 -> 66.6 % on average, Human +14, Mech +10).
+      if (options.signature_quantiles) TS::face_area_quantiles(mesh, face_map_of(per_face));
+      for (std::size_t f = 0; f < nf; ++f)
+        face_signature[f].insert(face_signature[f].end(), per_face[f].begin(), per_face[f].end());
+      signature_columns += kept_terms;
+    }
   }
 
   result.columns = classical_columns + hks_columns + signature_columns;
@@ -249,7 +310,7 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
     for (std::size_t c = 0; c < classical_columns; ++c) row[c] = classical[f * classical_columns + c];
     for (std::size_t c = 0; c < hks_columns; ++c) row[classical_columns + c] = face_hks[f * hks_columns + c];
     for (std::size_t c = 0; c < signature_columns; ++c)
-      row[classical_columns + hks_columns + c] = face_signature[f * signature_columns + c];
+      row[classical_columns + hks_columns + c] = face_signature[f][c];
   }
   // The classifiers read single precision: a value beyond its range would be
   // infinite there (XGBoost refuses it without naming it).

@@ -12,6 +12,7 @@
 #include "Labeling_model.h"
 #include "Mesh_io.h"
 #include "Output_file.h"
+#include "Signature_radii.h"
 #include "Xgboost_classifier.h"
 
 #include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
@@ -37,7 +38,7 @@ namespace {
 const char* features_help =
     "usage: toposig features MESH [MESH ...] [--cache DIR] [--vertex-signatures FILE.npy]\n"
     "                        [--without-signature] [--without-hks] [--signature-dim D] [--signature-values V]\n"
-    "                        [-o FILE.npy] [--names] [--threads N] [--quiet]\n"
+    "                        [--signature-radii LIST] [-o FILE.npy] [--names] [--threads N] [--quiet]\n"
     "\n"
     "Computes the per-face features of `train` and `label` (and keeps them in the\n"
     "cache folder, where those commands find them): the classical descriptors\n"
@@ -60,6 +61,12 @@ const char* features_help =
     "  --signature-values V  quantiles (default: each signature column as the\n"
     "                  fraction of the mesh's area where it is smaller, columns\n"
     "                  sig_ecc_q, sig_0_q ...) or raw (sig_ecc, sig_0 ...)\n"
+    "  --signature-radii LIST  the signatures kept, separated by commas (default\n"
+    "                  global): global, that of the whole mesh; a number r > 0, the\n"
+    "                  local signature of each vertex's geodesic ball of radius r\n"
+    "                  times the mesh's mean eccentricity (the vector of the diagram\n"
+    "                  of min(f_x, R)): D pair terms, columns sig@r_0_q ...  All the\n"
+    "                  local radii cost one more pass over the vertices' diagrams\n"
     "  -o FILE.npy     the feature matrix (faces x features, float64; one MESH only)\n"
     "  --names         print the feature names, one per line\n"
     "  --threads N     threads of the signature computation (default 0: all cores)\n"
@@ -67,7 +74,8 @@ const char* features_help =
 
 const char* train_help =
     "usage: toposig train --output MODEL [--without-signature] [--without-hks] [--classifier xgboost|knn [--knn-metric M]]\n"
-    "                     [--signature-dim D] [--signature-values V] [--cache DIR] [--samples-per-shape N]\n"
+    "                     [--signature-dim D] [--signature-values V] [--signature-radii LIST] [--cache DIR]\n"
+    "                     [--samples-per-shape N]\n"
     "                     [--rounds R]\n"
     "                     [--smoothness L | --smoothness-grid L1,L2,...] [--segmentations DIR]\n"
     "                     [--threads N] [--quiet] MESH LABELS [MESH LABELS ...]\n"
@@ -90,6 +98,8 @@ const char* train_help =
     "                  paper) or euclidean\n"
     "  --signature-dim D  signature pair terms (default 10, at most 20)\n"
     "  --signature-values V  quantiles (default) or raw (see toposig features --help)\n"
+    "  --signature-radii LIST  global (default) and/or local signatures of geodesic\n"
+    "                  balls (see toposig features --help)\n"
     "  --cache DIR     folder of cached features (see toposig features)\n"
     "  --samples-per-shape N  training faces drawn per mesh, at random with a fixed\n"
     "                  seed (default 6000; all faces when fewer)\n"
@@ -171,6 +181,11 @@ Feature_options feature_options(const Command_line& cl)
   o.signature_quantiles = values == "quantiles";
   if (cl.has("--signature-values") && !o.with_signature)
     throw Usage_error("--signature-values and --without-signature both given: there is no signature to scale");
+  if (cl.has("--signature-radii")) {
+    if (!o.with_signature)
+      throw Usage_error("--signature-radii and --without-signature both given: there is no signature to localise");
+    o.signature_radii = parse_signature_radii(cl.value("--signature-radii", ""), "--signature-radii");
+  }
   o.threads = static_cast<int>(cl.integer("--threads", 0, 0, 1024));
   o.cache_dir = cl.value("--cache", "");
   o.quiet = cl.has("--quiet");
@@ -284,7 +299,9 @@ TS::Face_adjacency adjacency_of(const Face_features& f)
 
 int run_features(const std::vector<std::string>& args)
 {
-  const Command_line cl(args, {"--cache", "--vertex-signatures", "--signature-dim", "--signature-values", "-o", "--threads"},
+  const Command_line cl(args,
+                        {"--cache", "--vertex-signatures", "--signature-dim", "--signature-values", "--signature-radii",
+                         "-o", "--threads"},
                         {"--without-signature", "--without-hks", "--names", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, features_help)) return 0;
   const Feature_options options = feature_options(cl);
@@ -323,7 +340,8 @@ int run_features(const std::vector<std::string>& args)
 int run_train(const std::vector<std::string>& args)
 {
   const Command_line cl(args,
-                        {"--output", "-o", "--classifier", "--knn-metric", "--signature-dim", "--signature-values", "--cache",
+                        {"--output", "-o", "--classifier", "--knn-metric", "--signature-dim", "--signature-values",
+                         "--signature-radii", "--cache",
                          "--samples-per-shape", "--rounds", "--smoothness", "--smoothness-grid", "--segmentations",
                          "--threads"},
                         {"--without-signature", "--without-hks", "--quiet", "--help", "-h"});

@@ -6,6 +6,7 @@
 #include "Command_line.h"
 #include "Fnv1a.h"
 #include "Output_file.h"
+#include "Signature_radii.h"
 #include "Xgboost_model_check.h"
 
 #include <cmath>
@@ -18,12 +19,14 @@ namespace toposig {
 
 namespace {
 
-// Version 4 adds the signature values (area quantiles or raw); version 3 the
-// payload's checksum (a corrupt XGBoost model can crash or hang XGBoost's
-// loader); version 2 the heat kernel signature flag and the kNN metric.  Files
-// of versions 1 (no HKS, Euclidean kNN), 2 (no checksum) and 3 are still read,
-// all three with raw signature values.
-const char* const magic = "toposig-labeling-model 4";
+// Version 5 adds the signature radii (global, local); version 4 the signature
+// values (area quantiles or raw); version 3 the payload's checksum (a corrupt
+// XGBoost model can crash or hang XGBoost's loader); version 2 the heat kernel
+// signature flag and the kNN metric.  Files of versions 1 (no HKS, Euclidean
+// kNN), 2 (no checksum) and 3 are still read, all three with raw signature
+// values; they and those of version 4 hold the global signature alone.
+const char* const magic = "toposig-labeling-model 5";
+const char* const magic_version_4 = "toposig-labeling-model 4";
 const char* const magic_version_3 = "toposig-labeling-model 3";
 const char* const magic_version_2 = "toposig-labeling-model 2";
 const char* const magic_version_1 = "toposig-labeling-model 1";
@@ -57,6 +60,13 @@ std::string join(const std::vector<std::string>& names)
   return s;
 }
 
+std::vector<std::string> radius_texts(const std::vector<double>& radii)
+{
+  std::vector<std::string> texts;
+  for (double r : radii) texts.push_back(signature_radius_text(r));
+  return texts;
+}
+
 } // namespace
 
 void write_model(const std::string& path, const Labeling_model& m)
@@ -72,6 +82,7 @@ void write_model(const std::string& path, const Labeling_model& m)
     << "signature_dim " << m.features.signature_dim << '\n'
     << "signature_values "
     << (!m.features.with_signature ? "none" : m.features.signature_quantiles ? "quantiles" : "raw") << '\n'
+    << "signature_radii " << join(radius_texts(m.features.signature_radii)) << '\n'
     << "features " << m.feature_names.size() << ' ' << join(m.feature_names) << '\n';
   s.precision(17);
   s << "smoothness " << m.smoothness << '\n'
@@ -90,9 +101,11 @@ Labeling_model read_model(const std::string& path)
   if (!in) throw Usage_error("cannot open model file " + path);
   std::string line;
   if (!std::getline(in, line) ||
-      (line != magic && line != magic_version_3 && line != magic_version_2 && line != magic_version_1))
+      (line != magic && line != magic_version_4 && line != magic_version_3 && line != magic_version_2 &&
+       line != magic_version_1))
     throw Usage_error(path + ": not a toposig labeling model (written by toposig train)");
-  const bool version_1 = line == magic_version_1, version_4 = line == magic;
+  const bool version_1 = line == magic_version_1, version_5 = line == magic;
+  const bool version_4 = version_5 || line == magic_version_4; // version 4 or later
   const bool with_checksum = version_4 || line == magic_version_3;
   Labeling_model m;
   auto field = [&](const std::string& name) {
@@ -125,6 +138,8 @@ Labeling_model read_model(const std::string& path)
                         (m.features.with_signature ? ")" : " or none)"));
     m.features.signature_quantiles = values == "quantiles";
   }
+  if (version_5) // before, the global signature alone
+    m.features.signature_radii = parse_signature_radii(field("signature_radii"), path + ": malformed model file, signature_radii");
   {
     std::istringstream is(field("features"));
     std::size_t count = 0;

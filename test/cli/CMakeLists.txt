@@ -223,7 +223,7 @@ cli_test(train_help success "usage: toposig train" ${TOOL} train --help)
 cli_test(label_help success "usage: toposig label" ${TOOL} label --help)
 cli_test(evaluate_help success "usage: toposig evaluate" ${TOOL} evaluate --help)
 cli_test(features_help success "usage: toposig features" ${TOOL} features --help)
-cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nwithout hks accuracy 0\\.9[0-9]*\\nsegmentations accuracy 0\\.9[0-9]*\\nknn accuracy"
+cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nwithout hks accuracy 0\\.9[0-9]*\\nsegmentations accuracy 0\\.9[0-9]*\\nknn accuracy [0-9.]+\\nlocal accuracy 0\\.9[0-9]*\\nlocal model checks passed\\n$"
          bash ${CMAKE_CURRENT_SOURCE_DIR}/labeling_end_to_end.sh ${TOOL} ${TOPOSIG_TEST_DATA}/elephant.off
          ${CMAKE_CURRENT_BINARY_DIR}/labeling)
 set_tests_properties(cli_labeling_end_to_end PROPERTIES TIMEOUT 300)
@@ -239,6 +239,20 @@ cli_test(feature_names_raw success "(.*\\n)*hks_7\\nsig_ecc\\nsig_0\\n(.*\\n)*si
 # from the raw ones and the face areas (the other columns must not change).
 cli_test(features_signature_quantiles success "^quantiles as defined\\n$"
          bash -c "q=${CMAKE_CURRENT_BINARY_DIR}/quantiles && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --cache $q.cache --quiet -o $q.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --signature-values raw --cache $q.cache --quiet -o $q.raw.npy && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_signature_quantiles.py ${TOPOSIG_TEST_DATA}/elephant.off $q.npy $q.raw.npy 11")
+# Local signatures: the columns by definition (brute force from toposig
+# diagrams), their names, and the refused lists of radii.
+cli_test(features_local_signatures success "^consistent\\n$"
+         bash -c "$<TARGET_FILE:toposig> diagrams ${TOPOSIG_TEST_DATA}/elephant.off --quiet -o ${OUT}/elephant_diagrams.txt && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --signature-values raw --signature-radii 0.25,global,0.5 --quiet -o ${OUT}/elephant_local.npy && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_face_signatures.py ${TOPOSIG_TEST_DATA}/elephant.off ${OUT}/elephant_diagrams.txt ${OUT}/elephant_local.npy 0.25,global,0.5 10")
+cli_test(feature_names_local success "(.*\\n)*hks_7\\nsig@0.25_0_q\\n(.*\\n)*sig@0.25_3_q\\nsig_ecc_q\\nsig_0_q\\n(.*\\n)*sig_3_q\\n$"
+         ${TOOL} features --signature-radii 0.25,global --signature-dim 4 --names)
+cli_test(features_local_radius_twice failure "--signature-radii .*: 0.5 is given twice"
+         ${TOOL} features --signature-radii 0.5,global,.5 --names)
+cli_test(features_local_radius_zero failure "--signature-radii .*: \"0\" is not global nor a finite number above 0"
+         ${TOOL} features --signature-radii 0 --names)
+cli_test(features_local_radius_empty failure "--signature-radii .*: an empty item in \"0.5,\""
+         ${TOOL} features --signature-radii 0.5, --names)
+cli_test(features_local_without_signature failure "--signature-radii and --without-signature both given"
+         ${TOOL} features --signature-radii 0.5 --without-signature --names)
 cli_test(features_bad_signature_values failure "--signature-values must be quantiles or raw, not \"log\""
          ${TOOL} features --signature-values log --names)
 cli_test(train_signature_values_without_signature failure "--signature-values and --without-signature both given"
@@ -335,7 +349,13 @@ cli_test(label_ubjson_not_xgboost failure "XGBoost loading the model: (?![\\s\\S
 cli_test(label_truncated_ubjson failure "corrupt model file \\(its XGBoost payload is not well-formed UBJSON: the bytes end inside a key length at byte 294\\)"
          ${TOOL} label ${LABELING}/truncated_xgboost_v2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet)
 cli_test(label_version_3_model success "^same labels\\n$"
-         bash -c "m=${OUT}/raw.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/raw.lab --quiet && sed -e '1s/ 4$/ 3/' -e '/^signature_values /d' $m > ${OUT}/v3.model && head -1 ${OUT}/v3.model | grep -q 'model 3$' && $<TARGET_FILE:toposig> label ${OUT}/v3.model ${TETRA} --output ${OUT}/v3.lab --quiet && cmp ${OUT}/raw.lab ${OUT}/v3.lab && echo same labels")
+         bash -c "m=${OUT}/raw.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/raw.lab --quiet && sed -e '1s/ 5$/ 3/' -e '/^signature_values /d' -e '/^signature_radii /d' $m > ${OUT}/v3.model && head -1 ${OUT}/v3.model | grep -q 'model 3$' && $<TARGET_FILE:toposig> label ${OUT}/v3.model ${TETRA} --output ${OUT}/v3.lab --quiet && cmp ${OUT}/raw.lab ${OUT}/v3.lab && echo same labels")
+# A model of version 4 (before the signature radii were recorded: the global
+# signature alone) labels as the same model of version 5.
+cli_test(label_version_4_model success "^same labels\\n$"
+         bash -c "m=${OUT}/v5.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/v5.lab --quiet && grep -a -q '^signature_radii global$' $m && sed -e '1s/ 5$/ 4/' -e '/^signature_radii /d' $m > ${OUT}/v4.model && head -1 ${OUT}/v4.model | grep -q 'model 4$' && $<TARGET_FILE:toposig> label ${OUT}/v4.model ${TETRA} --output ${OUT}/v4.lab --quiet && cmp ${OUT}/v5.lab ${OUT}/v4.lab && echo same labels")
+cli_test(label_model_without_signature_radii failure "malformed model file \\(expected the field \"signature_radii\"\\)"
+         bash -c "m=${OUT}/nosr.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i '/^signature_radii /d' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 cli_test(label_model_without_signature_values failure "malformed model file \\(expected the field \"signature_values\"\\)"
          bash -c "m=${OUT}/nosv.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i '/^signature_values /d' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 # Without the signature the model says so ("none"), and labels with it.

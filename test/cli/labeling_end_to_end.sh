@@ -72,3 +72,19 @@ every_error "$WORK/seg1.log" above 0.4
 "$TOOL" train --classifier knn --output "$WORK/knn.model" --cache "$WORK/cache" --quiet "$MESH" "$WORK/truth.lab"
 "$TOOL" label "$WORK/knn.model" "$WORK/copy2.off" --output "$WORK/knn.lab" --cache "$WORK/cache" --quiet
 "$TOOL" evaluate "$WORK/copy2.off" "$WORK/knn.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "knn accuracy " $2; exit !($2 >= 0.6) }'
+# Local signatures (of geodesic balls of a third of the mean eccentricity)
+# instead of the global one: recorded in the model, which label then follows.
+"$TOOL" train --signature-radii 0.3 --output "$WORK/local.model" --cache "$WORK/cache" --quiet --rounds 30 \
+  --samples-per-shape 3000 "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
+grep -a -q '^signature_radii 0.3$' "$WORK/local.model"
+grep -a -q '^features .*,sig@0.3_9_q$' "$WORK/local.model"
+"$TOOL" label "$WORK/local.model" "$WORK/copy2.off" --output "$WORK/local.lab" --cache "$WORK/cache" --quiet
+"$TOOL" evaluate "$WORK/copy2.off" "$WORK/local.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "local accuracy " $2; exit !($2 >= 0.85) }'
+# A model whose radii are not those of its feature names, or not radii.
+perl -0777 -pe 's/^signature_radii 0.3$/signature_radii global/m' "$WORK/local.model" > "$WORK/global_names.model"
+if "$TOOL" label "$WORK/global_names.model" "$WORK/copy2.off" --output "$WORK/never.lab" --cache "$WORK/cache" 2> "$WORK/mismatch.log"; then exit 1; fi
+grep -q "the model was trained on other features" "$WORK/mismatch.log"
+perl -0777 -pe 's/^signature_radii 0.3$/signature_radii 0,0.3/m' "$WORK/local.model" > "$WORK/zero_radius.model"
+if "$TOOL" label "$WORK/zero_radius.model" "$WORK/copy2.off" --output "$WORK/never.lab" 2> "$WORK/zero.log"; then exit 1; fi
+grep -q 'malformed model file, signature_radii (.*): "0" is not global nor a finite number above 0' "$WORK/zero.log"
+echo "local model checks passed"
