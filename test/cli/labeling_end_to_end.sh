@@ -72,7 +72,7 @@ every_error "$WORK/seg1.log" above 0.4
 "$TOOL" train --classifier knn --output "$WORK/knn.model" --cache "$WORK/cache" --quiet "$MESH" "$WORK/truth.lab"
 "$TOOL" label "$WORK/knn.model" "$WORK/copy2.off" --output "$WORK/knn.lab" --cache "$WORK/cache" --quiet
 "$TOOL" evaluate "$WORK/copy2.off" "$WORK/knn.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "knn accuracy " $2; exit !($2 >= 0.6) }'
-# Local signatures (of geodesic balls of a third of the mean eccentricity)
+# Local signatures (of geodesic balls of 0.3 times the mean eccentricity)
 # instead of the global one: recorded in the model, which label then follows.
 "$TOOL" train --signature-radii 0.3 --output "$WORK/local.model" --cache "$WORK/cache" --quiet --rounds 30 \
   --samples-per-shape 3000 "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
