@@ -159,7 +159,8 @@ def main():
     parser.add_argument("--without-hks", action="store_true", help="no heat kernel signature among the features of "
                         "the XGBoost pipelines (use another --runs folder)")
     parser.add_argument("--signature-radii", default="", help="of the signature pipeline (toposig train "
-                        "--signature-radii): global (default) and/or ball radii relative to the mean eccentricity")
+                        "--signature-radii): global (default) and/or ball radii relative to the mean eccentricity "
+                        "(use another --runs folder: --reuse does not check the radii)")
     parser.add_argument("--reuse", action="store_true", help="take the categories already run from their result.txt")
     parser.add_argument("--rerun", default="", help="with --reuse: these pipelines (classical,signature,knn) "
                         "run again, the others taken from result.txt")

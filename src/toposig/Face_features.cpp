@@ -35,7 +35,7 @@ namespace {
 // Bump when a feature's definition changes: old cache files are then ignored.
 const char* const classical_version = "classical-v1";
 const char* const signature_version = "vertex-signatures-v1:dijkstra:ecc:nolog:21";
-const char* const local_signature_version = "local-vertex-signatures-v1:dijkstra:ecc:nolog:21";
+const std::string local_signature_version = std::string("local-") + signature_version;
 const char* const hks_version = "hks-v1:unit-area:k100:t8";
 
 // The cache file of one mesh and one kind of feature: named after the mesh
@@ -86,6 +86,15 @@ bool read_cached(const std::string& path, std::size_t rows, std::size_t columns,
   }
 }
 
+// The vectors of the cached vertex signatures, global and local: raw
+// distances, the eccentricity first, then the pair terms.
+auto cached_signature_parameters()
+{
+  return TS::parameters::signature_dimension(1 + cached_signature_terms)
+      .use_log_scaling(false)
+      .add_eccentricity_term(true);
+}
+
 // The vertex signatures of the geodesic balls of each finite radius of
 // `options` (r times `scale`, the mean eccentricity), laid out as the global
 // ones (the clipped eccentricity, then the pair terms; empty for the global
@@ -117,10 +126,7 @@ std::vector<std::vector<double> > local_vertex_signatures(const Mesh& mesh, cons
         const std::size_t i = get(vertex_index, v);
         for (std::size_t k : missing)
           TS::signature_vector(diagram, result[k].begin() + i * terms,
-                               TS::parameters::signature_dimension(terms)
-                                   .use_log_scaling(false)
-                                   .add_eccentricity_term(true)
-                                   .ball_radius(radii[k] * scale));
+                               cached_signature_parameters().ball_radius(radii[k] * scale));
       },
       TS::parameters::number_of_threads(options.threads));
   if (!options.quiet)
@@ -260,11 +266,7 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
       std::vector<std::vector<double> > per_vertex(nv);
       auto map = boost::make_iterator_property_map(per_vertex.begin(), get(boost::vertex_index, mesh));
       TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(
-          mesh, map,
-          TS::parameters::signature_dimension(terms)
-              .use_log_scaling(false)
-              .add_eccentricity_term(true)
-              .number_of_threads(options.threads));
+          mesh, map, cached_signature_parameters().number_of_threads(options.threads));
       vertex_signatures.assign(nv * terms, 0.);
       for (std::size_t v = 0; v < nv; ++v)
         for (std::size_t c = 0; c < terms; ++c) vertex_signatures[v * terms + c] = per_vertex[v][c];

@@ -6,7 +6,9 @@
 #include "Command_line.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -15,37 +17,43 @@ namespace toposig {
 std::string signature_radius_text(double radius)
 {
   if (std::isinf(radius)) return "global";
-  for (int digits = 1;; ++digits) {
+  // The shortest of the precisions that read back the same: 1000, not 1e+03.
+  // strtod, not stod: a rounding past the largest double reads as infinity
+  // instead of throwing.
+  std::string best;
+  for (int digits = 1; digits <= 17; ++digits) {
     std::ostringstream text;
     text.precision(digits);
     text << radius;
-    if (digits >= 17 || std::stod(text.str()) == radius) return text.str();
+    const std::string t = text.str();
+    if ((std::strtod(t.c_str(), nullptr) == radius || digits == 17) && (best.empty() || t.size() < best.size())) best = t;
   }
+  return best;
 }
 
 std::vector<double> parse_signature_radii(const std::string& text, const std::string& source)
 {
-  const std::string what =
-      source + " (global, or ball radii > 0 relative to the mesh's mean eccentricity, separated by commas)";
+  const std::string what = source + " (global, or ball radii in (0, " + signature_radius_text(max_signature_radius) +
+                           "] relative to the mesh's mean eccentricity, separated by commas)";
   std::vector<double> radii;
-  std::istringstream is(text);
-  for (std::string item; std::getline(is, item, ',');) {
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (item.empty()) throw Usage_error(what + ": an empty item in \"" + text + "\"");
     double r = std::numeric_limits<double>::infinity();
     if (item != "global") {
-      std::size_t used = 0;
-      try {
-        r = std::stod(item, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != item.size() || !(r > 0) || !std::isfinite(r))
-        throw Usage_error(what + ": \"" + item + "\" is not global nor a finite number above 0");
+      // strtod skips leading blanks, which the item may not have.
+      char* end = nullptr;
+      r = std::isspace(static_cast<unsigned char>(item.front())) ? 0. : std::strtod(item.c_str(), &end);
+      if (end != item.c_str() + item.size() || !(r > 0) || !(r <= max_signature_radius))
+        throw Usage_error(what + ": \"" + item + "\" is not global nor a number in that range");
     }
     if (std::find(radii.begin(), radii.end(), r) != radii.end())
       throw Usage_error(what + ": " + signature_radius_text(r) + " is given twice");
     radii.push_back(r);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
-  if (radii.empty() || text.back() == ',') throw Usage_error(what + ": an empty item in \"" + text + "\"");
   if (radii.size() > max_signature_radii)
     throw Usage_error(what + ": at most " + std::to_string(max_signature_radii) + " radii");
   return radii;

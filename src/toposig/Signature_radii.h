@@ -19,12 +19,20 @@ namespace toposig {
 /// Signature radii of one feature set: at most this many.
 constexpr std::size_t max_signature_radii = 8;
 
+/// The largest finite radius taken.  A ball of radius 2 already holds the
+/// whole mesh (every eccentricity is at most twice the smallest), so larger
+/// ones only repeat the global pair terms; the bound keeps r times the mesh's
+/// scale finite.
+constexpr double max_signature_radius = 1000;
+
 /// A signature radius as the feature names and the model files spell it:
-/// `global` for +infinity, else the shortest decimal that reads back the same.
+/// `global` for +infinity, else the shortest decimal that reads back the same
+/// (at most 17 significant digits).
 std::string signature_radius_text(double radius);
 
-/// Reads a list of signature radii, "global" or numbers above 0 separated by
-/// commas, each once; throws `Usage_error` naming `source` otherwise.
+/// Reads a list of signature radii, "global" or numbers in (0,
+/// max_signature_radius] separated by commas, each once; throws `Usage_error`
+/// naming `source` otherwise.
 std::vector<double> parse_signature_radii(const std::string& text, const std::string& source);
 
 } // namespace toposig

@@ -241,16 +241,26 @@ cli_test(features_signature_quantiles success "^quantiles as defined\\n$"
          bash -c "q=${CMAKE_CURRENT_BINARY_DIR}/quantiles && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --cache $q.cache --quiet -o $q.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --signature-values raw --cache $q.cache --quiet -o $q.raw.npy && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_signature_quantiles.py ${TOPOSIG_TEST_DATA}/elephant.off $q.npy $q.raw.npy 11")
 # Local signatures: the columns by definition (brute force from toposig
 # diagrams), their names, and the refused lists of radii.
+# The second features run reads the radius 0.5 from the cache of the first and
+# computes 0.25 alone: the check covers the cache and a partial miss.
 cli_test(features_local_signatures success "^consistent\\n$"
-         bash -c "$<TARGET_FILE:toposig> diagrams ${TOPOSIG_TEST_DATA}/elephant.off --quiet -o ${OUT}/elephant_diagrams.txt && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --signature-values raw --signature-radii 0.25,global,0.5 --quiet -o ${OUT}/elephant_local.npy && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_face_signatures.py ${TOPOSIG_TEST_DATA}/elephant.off ${OUT}/elephant_diagrams.txt ${OUT}/elephant_local.npy 0.25,global,0.5 10")
+         bash -c "c=${OUT}/local_cache && rm -rf $c && $<TARGET_FILE:toposig> diagrams ${TOPOSIG_TEST_DATA}/elephant.off --quiet -o ${OUT}/elephant_diagrams.txt && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --signature-values raw --signature-radii 0.5 --cache $c --quiet && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --signature-values raw --signature-radii 0.25,global,0.5 --cache $c -o ${OUT}/elephant_local.npy 2> ${OUT}/elephant_local.log && grep -q 'local vertex signatures (1 radii)' ${OUT}/elephant_local.log && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_face_signatures.py ${TOPOSIG_TEST_DATA}/elephant.off ${OUT}/elephant_diagrams.txt ${OUT}/elephant_local.npy 0.25,global,0.5 10")
+cli_test(features_local_signature_quantiles success "^quantiles as defined\\n$"
+         bash -c "q=${OUT}/local_quantiles && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --signature-radii 0.5,global --cache $q.cache --quiet -o $q.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/elephant.off --without-hks --signature-radii 0.5,global --signature-values raw --cache $q.cache --quiet -o $q.raw.npy && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_signature_quantiles.py ${TOPOSIG_TEST_DATA}/elephant.off $q.npy $q.raw.npy 21")
 cli_test(feature_names_local success "(.*\\n)*hks_7\\nsig@0.25_0_q\\n(.*\\n)*sig@0.25_3_q\\nsig_ecc_q\\nsig_0_q\\n(.*\\n)*sig_3_q\\n$"
          ${TOOL} features --signature-radii 0.25,global --signature-dim 4 --names)
 cli_test(features_local_radius_twice failure "--signature-radii .*: 0.5 is given twice"
          ${TOOL} features --signature-radii 0.5,global,.5 --names)
-cli_test(features_local_radius_zero failure "--signature-radii .*: \"0\" is not global nor a finite number above 0"
+cli_test(features_local_radius_zero failure "--signature-radii \\(global, or ball radii in \\(0, 1000\\] .*\\): \"0\" is not global nor a number in that range"
          ${TOOL} features --signature-radii 0 --names)
+cli_test(features_local_radius_huge failure "--signature-radii .*: \"1.6e308\" is not global nor a number in that range"
+         ${TOOL} features --signature-radii 1.6e308 --names)
+cli_test(features_local_radius_blank failure "--signature-radii .*: \" 0.5\" is not global nor a number in that range"
+         ${TOOL} features "--signature-radii= 0.5" --names)
 cli_test(features_local_radius_empty failure "--signature-radii .*: an empty item in \"0.5,\""
          ${TOOL} features --signature-radii 0.5, --names)
+cli_test(features_local_radius_empty_first failure "--signature-radii .*: an empty item in \",0.5\""
+         ${TOOL} features --signature-radii ,0.5 --names)
 cli_test(features_local_without_signature failure "--signature-radii and --without-signature both given"
          ${TOOL} features --signature-radii 0.5 --without-signature --names)
 cli_test(features_bad_signature_values failure "--signature-values must be quantiles or raw, not \"log\""

@@ -86,5 +86,5 @@ if "$TOOL" label "$WORK/global_names.model" "$WORK/copy2.off" --output "$WORK/ne
 grep -q "the model was trained on other features" "$WORK/mismatch.log"
 perl -0777 -pe 's/^signature_radii 0.3$/signature_radii 0,0.3/m' "$WORK/local.model" > "$WORK/zero_radius.model"
 if "$TOOL" label "$WORK/zero_radius.model" "$WORK/copy2.off" --output "$WORK/never.lab" 2> "$WORK/zero.log"; then exit 1; fi
-grep -q 'malformed model file, signature_radii (.*): "0" is not global nor a finite number above 0' "$WORK/zero.log"
+grep -q 'malformed model file, signature_radii (.*): "0" is not global nor a number in that range' "$WORK/zero.log"
 echo "local model checks passed"
