@@ -144,14 +144,21 @@ long long Command_line::integer(const std::string& name, long long fallback, lon
   return v;
 }
 
+std::vector<std::string> comma_separated_items(const std::string& text)
+{
+  std::vector<std::string> items;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return items;
+    start = comma + 1;
+  }
+}
+
 std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t limit, const std::string& what)
 {
   std::vector<std::size_t> result;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    std::size_t comma = text.find(',', start);
-    if (comma == std::string::npos) comma = text.size();
-    const std::string item = text.substr(start, comma - start);
+  for (const std::string& item : comma_separated_items(text)) {
     const std::size_t dash = item.find('-', 1);
     long long first, last;
     if (dash != std::string::npos) {
@@ -167,7 +174,6 @@ std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t l
                         std::to_string(limit) + " vertices, indices 0 to " +
                         (limit ? std::to_string(limit - 1) : std::string("none")) + ")");
     for (long long v = first; v <= last; ++v) result.push_back(static_cast<std::size_t>(v));
-    start = comma + 1;
   }
   return result;
 }

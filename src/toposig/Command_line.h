@@ -59,6 +59,10 @@ std::string output_option(const Command_line& cl);
 /// The value of --distance (default "dijkstra"), checked against `allowed`.
 std::string distance_option(const Command_line& cl, const std::vector<std::string>& allowed);
 
+/// The items of a comma-separated list, in order, empty ones included: ""
+/// gives one empty item, "a," two.
+std::vector<std::string> comma_separated_items(const std::string& text);
+
 /// Parses "3,7,10-12" into indices; each must be < `limit`.
 std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t limit, const std::string& what);
 

@@ -195,9 +195,9 @@ Feature_options feature_options(const Command_line& cl)
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& what)
 {
+  if (text.empty()) throw Usage_error(what + " is empty");
   std::vector<double> values;
-  std::istringstream is(text);
-  for (std::string item; std::getline(is, item, ',');) {
+  for (const std::string& item : comma_separated_items(text)) {
     std::size_t used = 0;
     double x = -1;
     try {
@@ -209,8 +209,6 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
       throw Usage_error(what + " must be non-negative numbers separated by commas");
     values.push_back(x);
   }
-  if (values.empty()) throw Usage_error(what + " is empty");
-  if (text.back() == ',') throw Usage_error(what + " must be non-negative numbers separated by commas");
   return values;
 }
 

@@ -17,16 +17,16 @@ namespace toposig {
 std::string signature_radius_text(double radius)
 {
   if (std::isinf(radius)) return "global";
-  // The shortest of the precisions that read back the same: 1000, not 1e+03.
-  // strtod, not stod: a rounding past the largest double reads as infinity
-  // instead of throwing.
+  // The shortest of the precisions that read back the same: 1000, not 1e+03
+  // (17 digits always do).  strtod, not stod: a rounding past the largest
+  // double reads as infinity instead of throwing.
   std::string best;
   for (int digits = 1; digits <= 17; ++digits) {
     std::ostringstream text;
     text.precision(digits);
     text << radius;
     const std::string t = text.str();
-    if ((std::strtod(t.c_str(), nullptr) == radius || digits == 17) && (best.empty() || t.size() < best.size())) best = t;
+    if (std::strtod(t.c_str(), nullptr) == radius && (best.empty() || t.size() < best.size())) best = t;
   }
   return best;
 }
@@ -36,9 +36,7 @@ std::vector<double> parse_signature_radii(const std::string& text, const std::st
   const std::string what = source + " (global, or ball radii in (0, " + signature_radius_text(max_signature_radius) +
                            "] relative to the mesh's mean eccentricity, separated by commas)";
   std::vector<double> radii;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+  for (const std::string& item : comma_separated_items(text)) {
     if (item.empty()) throw Usage_error(what + ": an empty item in \"" + text + "\"");
     double r = std::numeric_limits<double>::infinity();
     if (item != "global") {
@@ -51,8 +49,6 @@ std::vector<double> parse_signature_radii(const std::string& text, const std::st
     if (std::find(radii.begin(), radii.end(), r) != radii.end())
       throw Usage_error(what + ": " + signature_radius_text(r) + " is given twice");
     radii.push_back(r);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
   }
   if (radii.size() > max_signature_radii)
     throw Usage_error(what + ": at most " + std::to_string(max_signature_radii) + " radii");

@@ -25,15 +25,18 @@ def main():
         v, b, d = line.split()
         points.setdefault(int(v), []).append((float(b), float(d)))
     n = len(points)
-    eccentricity = [vector(points[v], math.inf, 1)[0] for v in range(n)]
-    scale = sum(eccentricity) / n
+    faces = numpy.array(faces)
+    # The global vectors, once: their first term, the eccentricity, gives the scale.
+    whole = numpy.array([vector(points[v], math.inf, dim + 1) for v in range(n)])
+    scale = whole[:, 0].mean()
+    whole_columns = whole[faces].mean(1) / scale
     columns = []
     for r in radii:
         if r == "global":
-            per_vertex = numpy.array([vector(points[v], math.inf, dim + 1) for v in range(n)])
+            columns.append(whole_columns)
         else:
             per_vertex = numpy.array([vector(points[v], float(r) * scale, dim + 1)[1:] for v in range(n)])
-        columns.append(per_vertex[numpy.array(faces)].mean(1) / scale)
+            columns.append(per_vertex[faces].mean(1) / scale)
     want = numpy.hstack(columns)
     got = numpy.load(features)[:, -want.shape[1]:]
     if got.shape != want.shape:
@@ -41,8 +44,7 @@ def main():
     worst = numpy.abs(got - want).max()
     if worst > 1e-12:
         sys.exit("largest difference %g from the definition" % worst)
-    whole = numpy.array([vector(points[v], math.inf, dim + 1)[1:] for v in range(n)])[numpy.array(faces)].mean(1) / scale
-    if any(r != "global" and numpy.array_equal(c, whole) for r, c in zip(radii, columns)):
+    if any(r != "global" and numpy.array_equal(c, whole_columns[:, 1:]) for r, c in zip(radii, columns)):
         sys.exit("a radius changes no column: the check proves nothing")
     print("consistent")
 
