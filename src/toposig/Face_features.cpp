@@ -24,6 +24,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 namespace toposig {
 
@@ -95,13 +96,20 @@ auto cached_signature_parameters()
       .add_eccentricity_term(true);
 }
 
+// The points (birth, death) of each vertex's diagram, kept while the global
+// signatures are computed so that the local ones, whose radii wait for the
+// mean eccentricity, need no second pass over the distances.  16 bytes a
+// point: as `toposig diagrams`, which keeps every diagram too.
+typedef std::vector<std::vector<std::pair<double, double> > > Kept_diagrams;
+
 // The vertex signatures of the geodesic balls of each finite radius of
 // `options` (r times `scale`, the mean eccentricity), laid out as the global
 // ones (the clipped eccentricity, then the pair terms; empty for the global
 // radius), from the cache when there: the radii missing from it are computed
-// in one pass over the diagrams.
+// from `kept` when given, else in one pass over the diagrams.
 std::vector<std::vector<double> > local_vertex_signatures(const Mesh& mesh, const std::string& path,
-                                                         const Feature_options& options, double scale)
+                                                         const Feature_options& options, double scale,
+                                                         const Kept_diagrams* kept)
 {
   const std::size_t nv = mesh.number_of_vertices(), terms = 1 + cached_signature_terms;
   const std::vector<double>& radii = options.signature_radii;
@@ -119,16 +127,19 @@ std::vector<std::vector<double> > local_vertex_signatures(const Mesh& mesh, cons
   if (missing.empty()) return result;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t k : missing) result[k].assign(nv * terms, 0.);
-  const auto vertex_index = get(boost::vertex_index, mesh);
-  TS::visit_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(
-      mesh,
-      [&](auto v, const TS::Persistence_diagram& diagram) {
-        const std::size_t i = get(vertex_index, v);
-        for (std::size_t k : missing)
-          TS::signature_vector(diagram, result[k].begin() + i * terms,
-                               cached_signature_parameters().ball_radius(radii[k] * scale));
-      },
-      TS::parameters::number_of_threads(options.threads));
+  const auto fill = [&](std::size_t i, const auto& diagram) {
+    for (std::size_t k : missing)
+      TS::signature_vector(diagram, result[k].begin() + i * terms,
+                           cached_signature_parameters().ball_radius(radii[k] * scale));
+  };
+  if (kept) {
+    for (std::size_t i = 0; i < nv; ++i) fill(i, (*kept)[i]);
+  } else {
+    const auto vertex_index = get(boost::vertex_index, mesh);
+    TS::visit_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(
+        mesh, [&](auto v, const TS::Persistence_diagram& diagram) { fill(get(vertex_index, v), diagram); },
+        TS::parameters::number_of_threads(options.threads));
+  }
   if (!options.quiet)
     std::cerr << path << ": local vertex signatures (" << missing.size() << " radii) in " << seconds_since(start) << " s\n";
   for (std::size_t k : missing)
@@ -219,6 +230,7 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
     // their eccentricities give the mesh's scale, and so the balls' radii.
     const std::size_t terms = 1 + cached_signature_terms;
     std::vector<double> vertex_signatures;
+    Kept_diagrams kept_diagrams;
     const std::string file =
         options.cache_dir.empty() ? "" : cache_file(options.cache_dir, path, std::string(signature_version) + ".vsig");
     if (!vertex_signature_file.empty()) {
@@ -263,13 +275,22 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
       if (!file.empty()) write_matrix(file, vertex_signatures, terms);
     } else if (file.empty() || !read_cached(file, nv, terms, vertex_signatures)) {
       const auto start = std::chrono::steady_clock::now();
-      std::vector<std::vector<double> > per_vertex(nv);
-      auto map = boost::make_iterator_property_map(per_vertex.begin(), get(boost::vertex_index, mesh));
-      TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(
-          mesh, map, cached_signature_parameters().number_of_threads(options.threads));
+      // The diagrams are kept when the list has a local radius (whose cached
+      // columns, keyed by R, cannot be looked up before the mean eccentricity).
+      bool keep = false;
+      for (double radius : options.signature_radii) keep = keep || !std::isinf(radius);
+      if (keep) kept_diagrams.resize(nv);
       vertex_signatures.assign(nv * terms, 0.);
-      for (std::size_t v = 0; v < nv; ++v)
-        for (std::size_t c = 0; c < terms; ++c) vertex_signatures[v * terms + c] = per_vertex[v][c];
+      const auto vertex_index = get(boost::vertex_index, mesh);
+      TS::visit_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(
+          mesh,
+          [&](auto v, const TS::Persistence_diagram& diagram) {
+            const std::size_t i = get(vertex_index, v);
+            TS::signature_vector(diagram, vertex_signatures.begin() + i * terms, cached_signature_parameters());
+            if (keep)
+              for (const TS::Persistence_point& p : diagram) kept_diagrams[i].emplace_back(p.birth, p.death);
+          },
+          TS::parameters::number_of_threads(options.threads));
       if (!options.quiet) std::cerr << path << ": vertex signatures in " << seconds_since(start) << " s\n";
       if (!file.empty()) write_matrix(file, vertex_signatures, terms);
     }
@@ -282,7 +303,7 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
     double scale = 0;
     for (std::size_t v = 0; v < nv; ++v) scale += vertex_signatures[v * terms] / double(nv);
     if (!(scale > 0)) throw Usage_error(path + ": every vertex has eccentricity 0");
-    const std::vector<std::vector<double> > local = local_vertex_signatures(mesh, path, options, scale);
+    const std::vector<std::vector<double> > local = local_vertex_signatures(mesh, path, options, scale, kept_diagrams.empty() ? nullptr : &kept_diagrams);
     const auto vertex_index = get(boost::vertex_index, mesh);
     const auto face_map_of = [&](std::vector<std::vector<double> >& per_face) {
       return boost::make_iterator_property_map(per_face.begin(), get(boost::face_index, mesh));

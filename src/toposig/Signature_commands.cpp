@@ -36,7 +36,7 @@ const std::string base_vertex_help =
 
 const std::string signatures_help = std::string(
     "usage: toposig signatures [MESH] [--dim D] [--vertices I,J,... | --vertices-file F | --sample K [--seed N]]\n"
-    "                          [--no-log] [--ecc] [--ball-radius R]\n"
+    "                          [--no-log] [--ecc] [--ball-radius R | --relative-ball-radius r]\n"
     "                          [--distance dijkstra|exact|heat|boost-dijkstra] [--threads N]\n"
     "                          [-o FILE] [--format csv|npy|ply] [--color-by K] [--quiet]\n"
     "\n"
@@ -57,6 +57,10 @@ const std::string signatures_help = std::string(
     "  --ball-radius R local signatures: those of the geodesic balls of radius R\n"
     "                  (in the mesh's units), the vectors of the diagrams of\n"
     "                  min(f_x, R) (default: none, the whole mesh)\n"
+    "  --relative-ball-radius r  the same with R = r times the mean eccentricity\n"
+    "                  of the base vertices: with all vertices, the balls of\n"
+    "                  toposig features --signature-radii r; every diagram is kept\n"
+    "                  until the mean is known, as toposig diagrams keeps them\n"
     "  --distance B    dijkstra (graph distance, default), exact (polyhedral\n"
     "                  geodesics, slow), heat (heat method, intrinsic Delaunay), or\n"
     "                  boost-dijkstra (the graph distance through Boost.Graph: the\n"
@@ -193,10 +197,14 @@ void write_vertex_ids(const Job& job)
 int run_signatures(const std::vector<std::string>& args)
 {
   Command_line cl(args, {"--dim", "--vertices", "--vertices-file", "--sample", "--seed", "--distance", "--threads",
-                         "-o", "--format", "--color-by", "--ball-radius"},
+                         "-o", "--format", "--color-by", "--ball-radius", "--relative-ball-radius"},
                   {"--no-log", "--ecc", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, signatures_help.c_str())) return 0;
+  if (cl.has("--ball-radius") && cl.has("--relative-ball-radius"))
+    throw Usage_error("--ball-radius and --relative-ball-radius both given: use one");
   const double ball_radius = cl.non_negative_number("--ball-radius", std::numeric_limits<double>::infinity());
+  const bool relative = cl.has("--relative-ball-radius");
+  const double relative_radius = cl.non_negative_number("--relative-ball-radius", 0);
   const long long dim = cl.integer("--dim", static_cast<long long>(TS::default_signature_dimension), 1, 100000);
   const bool use_log = !cl.has("--no-log");
   const bool ecc = cl.has("--ecc");
@@ -229,13 +237,38 @@ int run_signatures(const std::vector<std::string>& args)
   // is in the order of the base vertices whatever the threads do.
   std::vector<std::vector<double> > signatures(job.mesh.number_of_vertices());
   auto signature_map = boost::make_iterator_property_map(signatures.begin(), get(boost::vertex_index, job.mesh));
-  with_progress(job, "toposig signatures", [&](const auto& np) {
-    TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(job.mesh, signature_map,
-                                                      np.signature_dimension(static_cast<std::size_t>(dim))
-                                                          .use_log_scaling(use_log)
-                                                          .add_eccentricity_term(ecc)
-                                                          .ball_radius(ball_radius));
-  });
+  const auto with_vector_parameters = [&](const auto& np, double radius) {
+    return np.signature_dimension(static_cast<std::size_t>(dim))
+        .use_log_scaling(use_log)
+        .add_eccentricity_term(ecc)
+        .ball_radius(radius);
+  };
+  if (!relative) {
+    with_progress(job, "toposig signatures", [&](const auto& np) {
+      TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(
+          job.mesh, signature_map, with_vector_parameters(np, ball_radius));
+    });
+  } else {
+    // The radius waits for the mean eccentricity, so every diagram is kept
+    // (one pass over the distances, not two).
+    std::vector<TS::Persistence_diagram> diagrams(job.mesh.number_of_vertices());
+    auto diagram_map = boost::make_iterator_property_map(diagrams.begin(), get(boost::vertex_index, job.mesh));
+    with_progress(job, "toposig signatures", [&](const auto& np) {
+      TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(job.mesh, diagram_map, np);
+    });
+    // The eccentricity as the vectors define it (the largest essential birth),
+    // summed as toposig features sums it, for the same R to the last bit.
+    double mean_eccentricity = 0;
+    for (Mesh::Vertex_index v : job.base_vertices) {
+      double eccentricity = 0;
+      TS::signature_vector(diagrams[v], &eccentricity,
+                           TS::parameters::signature_dimension(1).use_log_scaling(false).add_eccentricity_term(true));
+      mean_eccentricity += eccentricity / double(job.base_vertices.size());
+    }
+    for (Mesh::Vertex_index v : job.base_vertices)
+      TS::signature_vector(diagrams[v], std::back_inserter(signatures[v]),
+                           with_vector_parameters(TS::parameters::default_values(), relative_radius * mean_eccentricity));
+  }
 
   if (format == "npy") {
     std::vector<const std::vector<double>*> rows;

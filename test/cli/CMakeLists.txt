@@ -91,6 +91,12 @@ cli_test(signatures_ply_reads_back success "\\nvertices: 1197\\nedges: 3585\\nfa
          bash -c "$<TARGET_FILE:toposig> signatures --vertices 0-9 --dim 3 -o ${OUT}/r.ply && $<TARGET_FILE:toposig> info ${OUT}/r.ply")
 cli_test(signatures_ball_radius success "^consistent\\n$"
          bash -c "$<TARGET_FILE:toposig> diagrams --vertices 0-39 -o ${OUT}/b.txt && $<TARGET_FILE:toposig> signatures --vertices 0-39 --no-log --ecc --dim 8 --ball-radius 0.9 -o ${OUT}/b.csv && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ball_signatures.py ${OUT}/b.txt ${OUT}/b.csv 0.9")
+cli_test(signatures_relative_ball_radius success "^consistent\\n$"
+         bash -c "$<TARGET_FILE:toposig> diagrams --vertices 0-39 -o ${OUT}/rb.txt && $<TARGET_FILE:toposig> signatures --vertices 0-39 --no-log --ecc --dim 8 --relative-ball-radius 0.3 -o ${OUT}/rb.csv && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ball_signatures.py ${OUT}/rb.txt ${OUT}/rb.csv 0.3 relative")
+cli_test(signatures_relative_and_absolute_radius failure "--ball-radius and --relative-ball-radius both given: use one"
+         ${TOOL} signatures --vertices 0 --ball-radius 1 --relative-ball-radius 0.3)
+cli_test(signatures_relative_ball_radius_negative failure "--relative-ball-radius must be a non-negative number, not \"-0.3\""
+         ${TOOL} signatures --vertices 0 --relative-ball-radius -0.3)
 cli_test(signatures_ball_radius_nan failure "--ball-radius must be a non-negative number, not \"nan\""
          ${TOOL} signatures --vertices 0 --ball-radius nan)
 cli_test(signatures_npy_stdout failure "--format npy is binary and needs -o FILE" ${TOOL} signatures --vertices 0 --format npy)

@@ -5,7 +5,10 @@
 by brute force from `toposig diagrams`: the vector of the diagram of min(f_x, R) (SPEC section 4 on
 the points whose saddle is below R, their peak clipped to R, the essential point's maximum too).
 
-  check_ball_signatures.py DIAGRAMS.txt SIGNATURES.csv R    prints "consistent" or fails"""
+  check_ball_signatures.py DIAGRAMS.txt SIGNATURES.csv R [relative]    prints "consistent" or fails
+
+With `relative`, the radius is R times the mean eccentricity of the diagrams' vertices (that of
+`--relative-ball-radius R`)."""
 import math
 import sys
 
@@ -40,6 +43,9 @@ def main():
     for line in open(diagrams):
         v, b, d = line.split()
         points.setdefault(int(v), []).append((float(b), float(d)))
+    if sys.argv[4:] == ["relative"]:
+        eccentricities = [max(b for b, d in p if d == math.inf) for p in points.values()]
+        radius *= sum(eccentricities) / len(eccentricities)
     rows = [line.strip().split(",") for line in open(signatures)][1:]
     if not rows or len(rows) != len(points):
         sys.exit("%d signatures for %d diagrams" % (len(rows), len(points)))
