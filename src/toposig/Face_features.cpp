@@ -303,7 +303,8 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
     double scale = 0;
     for (std::size_t v = 0; v < nv; ++v) scale += vertex_signatures[v * terms] / double(nv);
     if (!(scale > 0)) throw Usage_error(path + ": every vertex has eccentricity 0");
-    const std::vector<std::vector<double> > local = local_vertex_signatures(mesh, path, options, scale, kept_diagrams.empty() ? nullptr : &kept_diagrams);
+    const std::vector<std::vector<double> > local =
+        local_vertex_signatures(mesh, path, options, scale, kept_diagrams.empty() ? nullptr : &kept_diagrams);
     const auto vertex_index = get(boost::vertex_index, mesh);
     const auto face_map_of = [&](std::vector<std::vector<double> >& per_face) {
       return boost::make_iterator_property_map(per_face.begin(), get(boost::face_index, mesh));
