@@ -91,6 +91,24 @@ for c in classes:
     chosen += in_class[: args.limit] if args.limit else in_class
 
 VARIANTS = [("with", []), ("without", ["--without-signature"])]
+SIGNATURE_OPTIONS = ("--signature-dim", "--signature-weight")  # refused with --without-signature
+
+
+def without_signature_options(words):
+    """`words` without the signature's options and their values."""
+    kept, skip = [], False
+    for i, word in enumerate(words):
+        if skip:
+            skip = False
+        elif word in SIGNATURE_OPTIONS:
+            skip = True
+        elif not word.startswith(tuple(o + "=" for o in SIGNATURE_OPTIONS)):
+            kept.append(word)
+    return kept
+
+
+def variant_args(words, flags):
+    return without_signature_options(words) if "--without-signature" in flags else words
 
 
 # Held out by class: the weights used on class c are learned on the other classes' pairs.
@@ -105,7 +123,8 @@ def weights_flags(c, variant, flags):
             if class_of(a) != c:
                 training += [mesh(a), mesh(b), vts(a), vts(b)]
         out, seconds = run([args.toposig, "learn-weights", "--output", path, "--cache", cache_dir,
-                            "--regularization", args.regularization] + flags + learn_extra + training)
+                            "--regularization", args.regularization] + flags + variant_args(learn_extra, flags) +
+                           training)
         print("weights for %s, %s the signature: %s" % (c, variant, out.strip().splitlines()[-1]), flush=True)
     return ["--probe-weights", path]
 
@@ -119,7 +138,8 @@ for a, b in chosen:
     for variant, flags in VARIANTS:
         stem = os.path.join(maps_dir, "%s_%s_%s" % (a, b, variant))
         out, seconds = run([args.toposig, "match", mesh(a), mesh(b), "--output", stem + ".refined.txt",
-                            "--initial-output", stem + ".initial.txt", "--cache", cache_dir] + flags + extra +
+                            "--initial-output", stem + ".initial.txt", "--cache", cache_dir] + flags +
+                           variant_args(extra, flags) +
                            weights_flags(class_of(a), variant, flags))
         m = re.search(r"functional map and refinement in (\S+) s", out)
         timings[variant] = {"wall": seconds, "matching": float(m.group(1)) if m else None}

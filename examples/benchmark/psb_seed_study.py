@@ -19,6 +19,9 @@ python3-xgboost, not a dependency of the package).
   examples/benchmark/psb_seed_study.py --toposig build/src/toposig --work build/psb_bench --seeds 5 \\
       --markdown build/psb_bench/seed_study.md
 
+With --without-hks the heat kernel signature's columns are left out of both
+pipelines (the paper's kind of classical features, psb_table1.py --without-hks).
+
 With --local-radii r1,r2,... the second pipeline is the classical features plus
 *local* signatures instead of the global one: for each radius R = r * (the
 mean eccentricity of the mesh), the vector of the diagram of min(f_x, R), the
@@ -119,6 +122,8 @@ def main():
     parser.add_argument("--local-radii", default="",
                         help="r1,r2,...: the second pipeline takes local signatures of these radii "
                              "(fractions of the mean eccentricity) instead of the global one")
+    parser.add_argument("--without-hks", action="store_true",
+                        help="leave the heat kernel signature out of both pipelines (psb_table1.py --without-hks)")
     parser.add_argument("--threads", type=int, default=2, help="of toposig diagrams")
     args = parser.parse_args()
     local_radii = [float(r) for r in args.local_radii.split(",")] if args.local_radii else []
@@ -127,9 +132,10 @@ def main():
     categories = read_categories(args.work)
     names = subprocess.run([args.toposig, "features", "--names"], stdout=subprocess.PIPE, text=True,
                            check=True).stdout.split()
-    classical = [i for i, n in enumerate(names) if not n.startswith("sig_")]
+    classical = [i for i, n in enumerate(names)
+                 if not n.startswith("sig_") and not (args.without_hks and n.startswith("hks_"))]
     second = classical + list(range(len(names), len(names) + 10 * len(local_radii))) if local_radii else \
-        list(range(len(names)))
+        classical + [i for i, n in enumerate(names) if n.startswith("sig_")]
     pipelines = [("classical", classical), ("local" if local_radii else "signature", second)]
 
     # The matrices kept here are named after the feature list, so that a change

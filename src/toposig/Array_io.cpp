@@ -112,8 +112,7 @@ void write_ply(std::ostream& out, const Mesh& mesh, const std::vector<std::vecto
 
 std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, std::size_t& columns)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Usage_error("cannot open NPY file " + path);
+  std::ifstream in = open_input_file(path, "NPY", true);
   char magic[8];
   if (!in.read(magic, 8) || std::memcmp(magic, "\x93NUMPY", 6) != 0)
     throw Usage_error(path + ": not an NPY file");

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <filesystem>
 #include <cstdlib>
 #include <iostream>
 #include <fstream>
@@ -45,6 +46,9 @@ Command_line::Command_line(const std::vector<std::string>& args, const std::set<
         if (i + 1 >= args.size()) throw Usage_error("option " + name + " needs a value");
         value = args[++i];
       }
+      // An empty path would be read as "standard output" or "none" by the
+      // options that default to them: refused everywhere rather than guessed.
+      if (value.empty()) throw Usage_error("option " + name + " has an empty value");
       if (m_values.count(name)) throw Usage_error("option " + name + " given twice");
       m_values[name] = value;
     } else {
@@ -178,11 +182,20 @@ std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t l
   return result;
 }
 
+std::ifstream open_input_file(const std::string& path, const std::string& kind, bool binary)
+{
+  std::error_code no_throw;
+  if (std::filesystem::is_directory(path, no_throw))
+    throw Usage_error("cannot open " + kind + " file " + path + ": it is a directory");
+  std::ifstream in(path, binary ? std::ios::in | std::ios::binary : std::ios::in);
+  if (!in) throw Usage_error("cannot open " + kind + " file " + path + ": no such file or no permission");
+  return in;
+}
+
 void for_each_line_word(const std::string& path, const std::string& kind,
                         const std::function<void(const std::string& word, const std::string& where)>& use)
 {
-  std::ifstream in(path);
-  if (!in) throw Usage_error("cannot open " + kind + " file " + path + ": no such file or no permission");
+  std::ifstream in = open_input_file(path, kind);
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
     const std::size_t hash = line.find('#');

@@ -12,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 #include <functional>
+#include <fstream>
 #include <istream>
 #include <string>
 #include <vector>
@@ -65,6 +66,11 @@ std::vector<std::string> comma_separated_items(const std::string& text);
 
 /// Parses "3,7,10-12" into indices; each must be < `limit`.
 std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t limit, const std::string& what);
+
+/// `path` opened for reading (binary when `binary`), or a Usage_error that says
+/// why not: "cannot open KIND file PATH: it is a directory" (which an ifstream
+/// opens, then fails to read), or ": no such file or no permission".
+std::ifstream open_input_file(const std::string& path, const std::string& kind, bool binary = false);
 
 /// Calls `use(word, where)` with the one word of each line of a text file that
 /// has one (`#` starts a comment, blank lines are skipped); `where` is

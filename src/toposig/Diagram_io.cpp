@@ -23,6 +23,8 @@ bool parse_number(const std::string& token, double& x)
     x = std::numeric_limits<double>::infinity();
     return true;
   }
+  // strtod reads hexadecimal floats too; diagrams are written in decimal.
+  if (token.find_first_of("xX") != std::string::npos) return false;
   errno = 0;
   char* end = nullptr;
   x = std::strtod(token.c_str(), &end);
@@ -34,8 +36,7 @@ bool parse_number(const std::string& token, double& x)
 
 CGAL::Topological_signatures_3::Persistence_diagram read_diagram(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in) throw Usage_error("cannot open diagram file " + path);
+  std::ifstream in = open_input_file(path, "diagram");
   CGAL::Topological_signatures_3::Persistence_diagram diagram;
   std::string line, base_vertex;
   std::size_t line_number = 0, columns = 0;
@@ -64,6 +65,9 @@ CGAL::Topological_signatures_3::Persistence_diagram read_diagram(const std::stri
       throw Usage_error(where + "not a number: \"" + fields[columns - 2] + " " + fields[columns - 1] + "\"");
     if (std::isnan(p.birth) || std::isnan(p.death)) throw Usage_error(where + "NaN coordinate");
     if (!std::isfinite(p.birth)) throw Usage_error(where + "the birth must be finite");
+    // Beyond this, differences of coordinates (the matching costs) overflow.
+    if (std::abs(p.birth) > 1e150 || (std::isfinite(p.death) && std::abs(p.death) > 1e150))
+      throw Usage_error(where + "a value beyond 1e150 in magnitude (the differences the bottleneck distance takes would overflow)");
     if (p.death < p.birth) throw Usage_error(where + "death < birth: the point lies below the diagonal");
     diagram.push_back(p);
   }

@@ -9,6 +9,8 @@
 #include "Mesh_io.h"
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Topological_signatures_3/internal/Dijkstra_distance_solver.h>
+#include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +25,8 @@
 namespace toposig {
 
 namespace {
+
+namespace TS = CGAL::Topological_signatures_3;
 
 const char* info_help =
     "usage: toposig info [MESH]\n"
@@ -85,12 +89,14 @@ int run_info(const std::vector<std::string>& args)
   std::vector<std::size_t> parent(nv);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   std::size_t zero_length_edges = 0;
-  double total_length = 0;
+  double total_length = 0, shortest_edge = std::numeric_limits<double>::infinity(), longest_edge = 0;
   for (auto e : mesh.edges()) {
     const auto h = mesh.halfedge(e);
     const std::size_t a = mesh.source(h), b = mesh.target(h);
-    const double length = std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
+    const double length = TS::internal::euclidean_length(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)));
     total_length += length;
+    if (length > 0) shortest_edge = (std::min)(shortest_edge, length);
+    longest_edge = (std::max)(longest_edge, length);
     if (mesh.point(mesh.source(h)) == mesh.point(mesh.target(h))) ++zero_length_edges;
     parent[find_root(parent, a)] = find_root(parent, b);
   }
@@ -175,7 +181,9 @@ int run_info(const std::vector<std::string>& args)
   out << '\n';
   out << "boundary loops: " << boundary_loops << '\n';
   out << "Euler characteristic: " << chi << '\n';
-  if (components.size() == 1 && boundary_loops == 0) {
+  if (components.empty()) {
+    out << "genus: not defined (empty mesh)\n";
+  } else if (components.size() == 1 && boundary_loops == 0) {
     out << "genus: " << genus_of(components[0]) << '\n';
   } else {
     out << "genus: not defined for the mesh as a whole ("
@@ -227,6 +235,8 @@ int run_info(const std::vector<std::string>& args)
   const std::pair<bool, std::string> remarks[] = {
       {non_triangles > 0, "polygonal faces: dijkstra and boost-dijkstra ok, exact and heat refuse (they need triangles)"},
       {degenerate_faces > 0, "degenerate faces: dijkstra and boost-dijkstra ok, exact and heat refuse"},
+      {shortest_edge < TS::internal::shortest_surface_edge || longest_edge > TS::internal::longest_surface_edge,
+       "edge lengths outside [1e-60, 1e60]: dijkstra and boost-dijkstra ok, exact and heat refuse (rescale the mesh)"},
       {components.size() > 1, std::to_string(components.size()) +
                                   " components: each diagram describes the component of its base vertex (distances "
                                   "are +inf elsewhere)"},

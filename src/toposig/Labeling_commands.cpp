@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <numeric>
 #include <sstream>
 
@@ -317,21 +318,23 @@ int run_features(const std::vector<std::string>& args)
   for (const std::string& path : cl.positional()) {
     const Mesh mesh = read_mesh(path);
     require_vertices_and_edges(mesh, path);
+    // Opened before the computation, so that a path that cannot be written fails at once.
+    std::unique_ptr<Output_file> out;
+    if (cl.has("-o")) out.reset(new Output_file(cl.value("-o", "")));
     const auto start = std::chrono::steady_clock::now();
     const Face_features f = compute_face_features(mesh, path, options, cl.value("--vertex-signatures", ""));
     if (!options.quiet)
       std::cerr << path << ": " << mesh.number_of_faces() << " faces, " << f.columns << " features in "
                 << seconds_since(start) << " s\n";
-    if (cl.has("-o")) {
+    if (out) {
       std::vector<std::vector<double> > rows(mesh.number_of_faces());
       std::vector<const std::vector<double>*> pointers;
       for (std::size_t r = 0; r < rows.size(); ++r) {
         rows[r].assign(f.values.begin() + r * f.columns, f.values.begin() + (r + 1) * f.columns);
         pointers.push_back(&rows[r]);
       }
-      Output_file out(cl.value("-o", ""));
-      write_npy(out.stream(), pointers, f.columns);
-      out.commit();
+      write_npy(out->stream(), pointers, f.columns);
+      out->commit();
     }
   }
   return 0;
@@ -357,6 +360,9 @@ int run_train(const std::vector<std::string>& args)
   model.features = feature_options(cl);
   if (model.classifier == "knn") {
     if (cl.has("--without-signature")) throw Usage_error("the knn classifier works on the signature: no --without-signature");
+    for (const char* option : {"--rounds", "--without-hks"})
+      if (cl.has(option))
+        throw Usage_error(std::string(option) + " is for --classifier xgboost (knn uses the signature alone, no boosting)");
     model.features.with_hks = false;
     model.features.with_classical = false;
     if (cl.has("--smoothness") || cl.has("--smoothness-grid") || cl.has("--segmentations"))

@@ -97,8 +97,7 @@ void write_model(const std::string& path, const Labeling_model& m)
 
 Labeling_model read_model(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Usage_error("cannot open model file " + path);
+  std::ifstream in = open_input_file(path, "model", true);
   std::string line;
   if (!std::getline(in, line) ||
       (line != magic && line != magic_version_4 && line != magic_version_3 && line != magic_version_2 &&

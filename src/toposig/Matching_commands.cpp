@@ -128,8 +128,7 @@ const char* learn_help =
 
 std::string file_contents(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Usage_error("cannot open " + path);
+  std::ifstream in = open_input_file(path, "input", true);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
@@ -304,6 +303,9 @@ TS::Matching_parameters matching_parameters(const Command_line& cl)
 {
   TS::Matching_parameters p;
   p.use_signature = !cl.has("--without-signature");
+  if (!p.use_signature)
+    for (const char* option : {"--signature-weight", "--signature-dim"})
+      if (cl.has(option)) throw Usage_error(std::string(option) + " is for the signature: not with --without-signature");
   p.basis_size = static_cast<int>(cl.integer("--basis-size", p.basis_size, 3, 1000));
   p.fmap_size = static_cast<int>(cl.integer("--fmap-size", p.fmap_size, 2, p.basis_size));
   p.commutativity_weight = cl.non_negative_number("--alpha", p.commutativity_weight);
@@ -334,8 +336,7 @@ void write_probe_weights(const std::string& path, const TS::Matching_parameters&
 
 std::vector<double> read_probe_weights(const std::string& path, const TS::Matching_parameters& p)
 {
-  std::ifstream in(path);
-  if (!in) throw Usage_error("cannot open the weights file " + path);
+  std::ifstream in = open_input_file(path, "weights");
   std::string line;
   if (std::getline(in, line) && !line.empty() && line.back() == '\r') line.pop_back(); // a file from Windows
   if (!in || line.rfind(weights_header, 0) != 0)

@@ -20,12 +20,24 @@
 #include <fstream>
 #include <sstream>
 #include <iostream>
+#include <limits>
 #include <vector>
 #include <unistd.h>
 
 namespace toposig {
 
 namespace {
+
+// The scales read: beyond them, squared lengths and areas leave the range of
+// doubles (the library's own bound on coordinates, 1e150, is for distances alone).
+constexpr double largest_mesh_coordinate = 1e100, smallest_mesh_extent = 1e-100;
+
+std::string number_text(double x)
+{
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
 
 std::string extension_of(const std::string& path)
 {
@@ -259,6 +271,9 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
     }
     faces.push_back(face);
   }
+  if (next_line())
+    fail("more data after the " + std::to_string(nf) + (nf == 1 ? " face" : " faces") +
+         " the header announces (wrong counts in the header?)");
   return true;
 }
 
@@ -298,6 +313,22 @@ Mesh read_mesh(const std::string& path)
   for (std::size_t v = 0; v < points.size(); ++v)
     if (!std::isfinite(points[v].x()) || !std::isfinite(points[v].y()) || !std::isfinite(points[v].z()))
       throw Usage_error("cannot read " + path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+  // Scales at which squared lengths and areas overflow or underflow make every
+  // backend's distances meaningless: said here, naming the file.
+  double low[3] = {0, 0, 0}, high[3] = {0, 0, 0}, extent = 0;
+  for (std::size_t v = 0; v < points.size(); ++v)
+    for (int c = 0; c < 3; ++c) {
+      const double x = points[v][c];
+      if (std::abs(x) > largest_mesh_coordinate)
+        throw Usage_error("cannot read " + path + ": vertex " + std::to_string(v) + " has coordinate " +
+                          number_text(x) + ", beyond 1e100 in magnitude: rescale the mesh");
+      low[c] = v == 0 ? x : (std::min)(low[c], x);
+      high[c] = v == 0 ? x : (std::max)(high[c], x);
+    }
+  for (int c = 0; c < 3; ++c) extent = (std::max)(extent, high[c] - low[c]);
+  if (extent > 0 && extent < smallest_mesh_extent)
+    throw Usage_error("cannot read " + path + ": the mesh spans " + number_text(extent) +
+                      ", below 1e-100: its squared lengths and areas underflow; rescale it");
   std::vector<std::size_t> sorted;
   for (std::size_t f = 0; f < faces.size(); ++f) {
     sorted.assign(faces[f].begin(), faces[f].end());
@@ -308,7 +339,11 @@ Mesh read_mesh(const std::string& path)
       throw Usage_error("cannot read " + path + ": face " + std::to_string(f) + " has fewer than 3 vertices");
     for (std::size_t v : faces[f])
       if (v >= points.size())
-        throw Usage_error("cannot read " + path + ": face " + std::to_string(f) + " uses vertex " + std::to_string(v) +
+        throw Usage_error("cannot read " + path + ": face " + std::to_string(f) + " uses vertex " +
+                          // a negative index in the file wraps around in the reader's unsigned type
+                          (v > (std::numeric_limits<std::size_t>::max)() / 2
+                               ? std::to_string(static_cast<long long>(v)) + " (negative)"
+                               : std::to_string(v)) +
                           ", but there are " + std::to_string(points.size()) + " vertices");
   }
   // Only a repair that keeps every vertex where it is in the file is acceptable:

@@ -13,6 +13,7 @@
 #include <CGAL/Topological_signatures_3.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -108,8 +109,14 @@ void write_svg(std::ostream& out, const TS::Persistence_diagram& diagram, bool u
     }
   }
   if (!(high > 0)) high = 1;
+  // Values the axes cannot span (subnormal, or so large that the rounded-up
+  // axis end overflows) would make the tick loops below endless.
+  if (!(high >= DBL_MIN && high <= DBL_MAX / 16))
+    throw Usage_error("cannot plot a diagram whose largest value is " + std::to_string(high) +
+                      ": outside the range the axes can span");
   const double step = tick_step(high, 6);
-  high = std::ceil(high / step - 1e-9) * step;
+  const int ticks = static_cast<int>(std::ceil(high / step - 1e-9));
+  high = ticks * step;
 
   // Layout: the title, the "+inf" line, then the square plot area; the colour
   // legend on its right.
@@ -127,20 +134,26 @@ void write_svg(std::ostream& out, const TS::Persistence_diagram& diagram, bool u
 
   // Grid, ticks and numbers.
   out << "<g stroke=\"#e4e4e4\" stroke-width=\"1\">\n";
-  for (double v = step; v <= high * (1 + 1e-9); v += step)
+  for (int k = 1; k <= ticks; ++k) {
+    const double v = k * step;
     out << "<line x1=\"" << px(sx(v)) << "\" y1=\"" << px(sy(0)) << "\" x2=\"" << px(sx(v)) << "\" y2=\""
         << px(sy(high)) << "\"/>\n<line x1=\"" << px(sx(0)) << "\" y1=\"" << px(sy(v)) << "\" x2=\""
         << px(sx(high)) << "\" y2=\"" << px(sy(v)) << "\"/>\n";
+  }
   out << "</g>\n<g stroke=\"black\" stroke-width=\"1\">\n";
-  for (double v = 0; v <= high * (1 + 1e-9); v += step)
+  for (int k = 0; k <= ticks; ++k) {
+    const double v = k * step;
     out << "<line x1=\"" << px(sx(v)) << "\" y1=\"" << px(sy(0)) << "\" x2=\"" << px(sx(v)) << "\" y2=\""
         << px(sy(0) + 5) << "\"/>\n<line x1=\"" << px(sx(0) - 5) << "\" y1=\"" << px(sy(v)) << "\" x2=\""
         << px(sx(0)) << "\" y2=\"" << px(sy(v)) << "\"/>\n";
+  }
   out << "</g>\n";
-  for (double v = 0; v <= high * (1 + 1e-9); v += step)
+  for (int k = 0; k <= ticks; ++k) {
+    const double v = k * step;
     out << "<text x=\"" << px(sx(v)) << "\" y=\"" << px(sy(0) + 20) << "\" text-anchor=\"middle\">"
         << tick_label(v, step) << "</text>\n<text x=\"" << px(sx(0) - 9) << "\" y=\"" << px(sy(v) + 4)
         << "\" text-anchor=\"end\">" << tick_label(v, step) << "</text>\n";
+  }
   out << "<rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\"" << px(size) << "\" height=\"" << px(size)
       << "\" fill=\"none\" stroke=\"black\"/>\n"
       << "<line x1=\"" << px(sx(0)) << "\" y1=\"" << px(sy(0)) << "\" x2=\"" << px(sx(high)) << "\" y2=\""

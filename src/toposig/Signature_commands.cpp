@@ -16,6 +16,7 @@
 #include <CGAL/Topological_signatures_3.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 
@@ -274,7 +275,12 @@ int run_signatures(const std::vector<std::string>& args)
     std::vector<const std::vector<double>*> rows;
     for (Mesh::Vertex_index v : job.base_vertices) rows.push_back(&signatures[v]);
     write_npy(output.stream(), rows, static_cast<std::size_t>(dim));
-    if (job.chosen_vertices) write_vertex_ids(job);
+    if (job.chosen_vertices) {
+      write_vertex_ids(job);
+    } else { // rows are then all the vertices: a list left by an earlier run would mislead
+      std::error_code ignored;
+      std::filesystem::remove(job.output + ".vertices.txt", ignored);
+    }
     output.commit();
     return 0;
   }
@@ -310,7 +316,6 @@ int run_diagrams(const std::vector<std::string>& args)
   if (print_help_if_asked(cl, diagrams_help.c_str())) return 0;
   Job job = prepare(cl);
   const std::string npy_prefix = cl.value("--npy", "");
-  if (cl.has("--npy") && npy_prefix.empty()) throw Usage_error("--npy needs a file name prefix");
   const bool text = !cl.has("--npy") || cl.has("-o");
   Output_file output(text ? job.output : std::string()); // before the computation, as for the signatures
   std::vector<TS::Persistence_diagram> diagrams(job.mesh.number_of_vertices());

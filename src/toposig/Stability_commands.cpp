@@ -53,7 +53,8 @@ const char* stability_help =
     "  stability of persistence: d_b(raw diagrams) / |f_x - g_x|_inf <= 1, where\n"
     "               |f_x - g_x|_inf bounds the metric distortion of the correspondence\n"
     "               seen from x (Theorem 3.1 allows a factor 20).\n"
-    "Prints the largest ratios; exits with status 1 if one exceeds 1.\n"
+    "Prints the largest ratios; exits with status 3 if one exceeds 1 (1 and 2 are\n"
+    "errors: invalid input, wrong command line).\n"
     "\n"
     "  MESH            OFF, OBJ, PLY or STL (default: the mesh carried with the package)\n"
     "  --noise S       the copy moves each vertex by a random vector of length at most\n"
@@ -92,8 +93,7 @@ Mesh noisy_copy(const Mesh& m, double size, unsigned long long seed)
 
 std::vector<std::size_t> read_map(const std::string& path, std::size_t count, std::size_t limit)
 {
-  std::ifstream in(path);
-  if (!in) throw Usage_error("cannot open map file " + path);
+  std::ifstream in = open_input_file(path, "map");
   std::vector<std::size_t> map;
   std::string token;
   while (in >> token) {
@@ -264,7 +264,7 @@ int run_stability(const std::vector<std::string>& args)
   const double slack = 1 + 1e-12;
   if (worst_32 > slack || worst_f > slack) {
     std::cout << "VIOLATED: a ratio exceeds 1\n";
-    return 1;
+    return 3; // not 1 or 2, the statuses of the errors, so that a script tells them apart
   }
   std::cout << "both ratios <= 1: the signatures are as stable as the theorems say\n";
   return 0;

@@ -47,7 +47,7 @@ cli_test(stability_bad_noise failure "--noise must be a non-negative number" ${T
 cli_test(stability_map_without_second failure "--map needs --second" ${TOOL} stability --map x.txt)
 cli_test(diagrams_npy success "^npy ok\\n$"
          bash -c "rm -f ${CMAKE_CURRENT_BINARY_DIR}/dn_*.npy && $<TARGET_FILE:toposig> diagrams --vertices 3,8 --npy ${CMAKE_CURRENT_BINARY_DIR}/dn_ && $<TARGET_FILE:toposig> diagrams --vertices 3,8 -o ${CMAKE_CURRENT_BINARY_DIR}/dn.txt && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_diagram_npy.py ${CMAKE_CURRENT_BINARY_DIR}/dn.txt ${CMAKE_CURRENT_BINARY_DIR}/dn_ 3 8")
-cli_test(diagrams_npy_empty_prefix failure "--npy needs a file name prefix" ${TOOL} diagrams --vertices 0 --npy=)
+cli_test(diagrams_npy_empty_prefix failure "option --npy has an empty value" ${TOOL} diagrams --vertices 0 --npy=)
 cli_test(unknown_command failure "unknown command" ${TOOL} frobnicate)
 cli_test(unknown_option failure "unknown option --frob" ${TOOL} signatures --frob)
 cli_test(missing_value failure "needs a value" ${TOOL} signatures --dim)
@@ -121,6 +121,43 @@ foreach(bad ${bad_files})
   cli_test(bad_file_${bad_name} failure "toposig signatures: .*(cannot read|non-finite|empty|zero area)"
            ${TOOL} signatures ${bad} --distance exact)
 endforeach()
+# The messages of the corpus files that name a scale or a count.
+cli_test(huge_coordinate_message failure "huge_coordinate.off: vertex 1 has coordinate 1e\\+120, beyond 1e100 in magnitude: rescale"
+         ${TOOL} info ${BAD}/huge_coordinate.off)
+cli_test(tiny_extent_message failure "tiny_extent.off: the mesh spans 1e-200, below 1e-100"
+         ${TOOL} info ${BAD}/tiny_extent.off)
+cli_test(extra_faces_message failure "extra_faces.off, line 7: more data after the 1 face the header announces"
+         ${TOOL} info ${BAD}/extra_faces.off)
+cli_test(ply_negative_index_message failure "face 0 uses vertex -1 \\(negative\\), but there are 3 vertices"
+         ${TOOL} info ${BAD}/ply_negative_index.ply)
+# A mesh of edges 1e80 long: Dijkstra's distances scale with it (sqrt(2) 1e80);
+# the exact and heat backends, which raise lengths to the fourth power, refuse it
+# (they answered 0 and DBL_MAX), and info says so beforehand.
+set(LARGE ${TOPOSIG_TEST_DATA}/large_tetrahedron.off)
+cli_test(large_scale_dijkstra success "^1 1.4142135623730951e\\+80 inf\\n$" ${TOOL} diagrams ${LARGE} --vertices 1)
+cli_test(large_scale_exact failure "the exact geodesic backend needs edge lengths between 1e-60 and 1e60"
+         ${TOOL} diagrams ${LARGE} --vertices 1 --distance exact)
+cli_test(large_scale_heat failure "the heat method backend needs edge lengths between 1e-60 and 1e60"
+         ${TOOL} diagrams ${LARGE} --vertices 1 --distance heat)
+cli_test(large_scale_info success "edge lengths outside \\[1e-60, 1e60\\]: dijkstra and boost-dijkstra ok, exact and heat refuse"
+         ${TOOL} info ${LARGE})
+cli_test(info_empty_mesh success "boundary loops: 0\\nEuler characteristic: 0\\ngenus: not defined \\(empty mesh\\)\\n"
+         ${TOOL} info ${TOPOSIG_TEST_DATA}/empty_mesh.off)
+cli_test(empty_option_value failure "option -o has an empty value"
+         bash -c "$<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/tetrahedron.off -o ''")
+cli_test(features_output_folder_checked_first failure "cannot write ${OUT}/no_such_folder/f.npy: cannot create a file in its folder\\n$"
+         ${TOOL} features ${TOPOSIG_TEST_DATA}/tetrahedron.off -o ${OUT}/no_such_folder/f.npy)
+cli_test(signatures_npy_removes_stale_vertex_list success "^gone\\n$"
+         bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/tetrahedron.off --vertices 0 --format npy -o ${OUT}/stale.npy --quiet && test -f ${OUT}/stale.npy.vertices.txt && $<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/tetrahedron.off --format npy -o ${OUT}/stale.npy --quiet && (test -e ${OUT}/stale.npy.vertices.txt || echo gone)")
+cli_test(bottleneck_value_too_large failure "huge_value.txt, line 1: a value beyond 1e150 in magnitude"
+         ${TOOL} bottleneck ${DIAGRAMS}/a.txt ${DIAGRAMS}/huge_value.txt)
+cli_test(bottleneck_directory failure "cannot open diagram file ${TOPOSIG_TEST_DATA}/diagrams: it is a directory"
+         ${TOOL} bottleneck ${DIAGRAMS}/a.txt ${TOPOSIG_TEST_DATA}/diagrams)
+cli_test(label_model_directory failure "cannot open model file ${TOPOSIG_TEST_DATA}: it is a directory"
+         ${TOOL} label ${TOPOSIG_TEST_DATA} ${TOPOSIG_TEST_DATA}/tetrahedron.off --output x.lab)
+cli_test(bottleneck_hexadecimal failure "hexadecimal.txt, line 1: not a number: \"0x10 0x20\""
+         ${TOOL} bottleneck ${DIAGRAMS}/a.txt ${DIAGRAMS}/hexadecimal.txt)
+
 # Binary OFF, in Geomview's layout (a colour count after each face) and in the one CGAL's reader expects.
 cli_test(binary_off success "vertices: 4\\nedges: 6\\nfaces: 4 \\(all triangles\\)" ${TOOL} info ${TOPOSIG_TEST_DATA}/binary_tetrahedron.off)
 cli_test(binary_off_cgal_layout success "vertices: 4\\nedges: 6\\nfaces: 4 \\(all triangles\\)"
@@ -297,6 +334,15 @@ cli_test(train_bad_knn_metric failure "--knn-metric must be chebyshev or euclide
          ${TOOL} train --output x.model --classifier knn --knn-metric manhattan ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_knn_metric_without_knn failure "--knn-metric is for --classifier knn"
          ${TOOL} train --output x.model --knn-metric euclidean ${TETRA} ${LABELING}/tetrahedron.labels)
+foreach(option --rounds --without-hks)
+  if(option STREQUAL "--rounds")
+    set(value 5)
+  else()
+    set(value "")
+  endif()
+  cli_test(train_knn${option} failure "${option} is for --classifier xgboost"
+           ${TOOL} train --output x.model --classifier knn ${option} ${value} ${TETRA} ${LABELING}/tetrahedron.labels)
+endforeach()
 cli_test(train_quads failure "the face features need a triangle mesh"
          bash -c "yes 0 | head -n 25 > ${CMAKE_CURRENT_BINARY_DIR}/quads.lab && $<TARGET_FILE:toposig> train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TOPOSIG_TEST_DATA}/torus_quad.off ${CMAKE_CURRENT_BINARY_DIR}/quads.lab")
 cli_test(label_not_a_model failure "not a toposig labeling model"
@@ -390,6 +436,9 @@ cli_test(evaluate_map_help success "usage: toposig evaluate-map" ${TOOL} evaluat
 cli_test(match_moved_copy success "map [^ ]*elephant_moved.map: mean 0 symmetry-aware 0. within 0.05: 1 .*\\nmap [^ ]*truth.txt: mean 0 "
          bash -c "${MAKE_MOVED} && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED}.off --output ${MOVED}.map --basis-size 60 --fmap-size 30 --icp 5 --quiet && $<TARGET_FILE:toposig> evaluate-map ${TOPOSIG_TEST_DATA}/elephant.off ${MOVED}.off ${MOVED}.map ${MOVED}.truth.txt --truth ${MOVED}.src.vts ${MOVED}.tgt.vts")
 cli_test(match_one_mesh failure "a SOURCE and a TARGET mesh are needed" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off --output x.txt)
+cli_test(match_signature_dim_without_signature failure "--signature-dim is for the signature: not with --without-signature"
+         ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off --output x.txt --without-signature
+         --signature-dim 5)
 cli_test(match_no_output failure "--output MAP is needed" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off)
 cli_test(match_overflowing_weight failure "the map is not finite"
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o ${OUT}/never.map --basis-size 10 --fmap-size 5 --zoomout-start 5 --signature-weight 1e200 --quiet)

@@ -634,6 +634,67 @@ BOOST_AUTO_TEST_CASE(non_finite_coordinates_are_refused)
   }
 }
 
+Mesh scaled(Mesh m, double scale)
+{
+  for (Vertex v : m.vertices()) {
+    const Point& p = m.point(v);
+    m.point(v) = Point(scale * p.x(), scale * p.y(), scale * p.z());
+  }
+  return m;
+}
+
+// Distances scale with the mesh.  Dijkstra follows at every scale where the
+// coordinates are accepted, its edges shorter than 1e-154 too (their squares
+// underflow); the exact and heat backends, which raise lengths to the fourth
+// power, refuse edges beyond [1e-60, 1e60] rather than answer 0 or DBL_MAX.
+BOOST_AUTO_TEST_CASE(extreme_scales)
+{
+  // (Not the tetrahedron: by its symmetry the heat method's gradient is 0/0 on
+  // the face opposite vertex 0, or rounding noise.)
+  const Mesh unit = read(data("sphere.off"));
+  const std::vector<double> reference[3] = {distances(unit, Vertex(0), 0), distances(unit, Vertex(0), 1),
+                                            distances(unit, Vertex(0), 2)};
+  for (double scale : {1e-200, 1e-170, 1e-50, 1e50, 1e80, 1e140}) {
+    const Mesh m = scaled(unit, scale);
+    for (int backend : {0, 1, 2}) {
+      const bool refused = backend != 0 && (scale < 1e-60 || scale > 1e60);
+      try {
+        const std::vector<double> d = distances(m, Vertex(0), backend);
+        BOOST_TEST(!refused, "backend " << backend << " took edges of length " << scale);
+        for (std::size_t i = 0; i < d.size(); ++i)
+          BOOST_TEST(d[i] / scale == reference[backend][i], boost::test_tools::tolerance(backend == 2 ? 1e-6 : 1e-9));
+      } catch (const std::invalid_argument& e) {
+        BOOST_TEST(refused, "backend " << backend << " at scale " << scale << ": " << e.what());
+        BOOST_TEST(std::string(e.what()).find("edge lengths between 1e-60 and 1e60") != std::string::npos);
+      }
+    }
+  }
+  Mesh m = unit;
+  m.point(Vertex(3)) = Point(0, 2e150, 0); // its squared lengths would overflow
+  for (int backend : {0, 1, 2}) {
+    try {
+      distances(m, Vertex(0), backend);
+      BOOST_FAIL("a coordinate of 2e150 was accepted");
+    } catch (const std::invalid_argument& e) {
+      BOOST_TEST(std::string(e.what()).find("vertex 3 has a coordinate too large") != std::string::npos);
+    }
+  }
+}
+
+// On the tetrahedron scaled by 1e10 (exactly: its coordinates are integers),
+// vertices 1, 2, 3 get the same heat from vertex 0 and CGAL's heat method
+// answers the largest double there: refused, not returned as a distance.
+BOOST_AUTO_TEST_CASE(heat_method_without_a_solution_throws)
+{
+  const Mesh m = scaled(read(data("tetrahedron.off")), 1e10);
+  try {
+    distances(m, Vertex(0), 2);
+    BOOST_FAIL("the heat method's NaN solution came back as distances");
+  } catch (const std::runtime_error& e) {
+    BOOST_TEST(std::string(e.what()).find("the heat method gave no distance") != std::string::npos);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(bad_edge_weights_and_bad_base_vertices)
 {
   Mesh m = read(data("tetrahedron.off"));

@@ -11,6 +11,7 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -25,12 +26,19 @@ namespace internal {
 template <typename Point>
 double euclidean_length(const Point& p, const Point& q)
 {
-  double s = 0;
+  double d[3], s = 0;
   for (int c = 0; c < 3; ++c) {
-    const double d = CGAL::to_double(p[c]) - CGAL::to_double(q[c]);
-    s += d * d;
+    d[c] = CGAL::to_double(p[c]) - CGAL::to_double(q[c]);
+    s += d[c] * d[c];
   }
-  return std::sqrt(s);
+  if (s >= (std::numeric_limits<double>::min)() || (d[0] == 0 && d[1] == 0 && d[2] == 0))
+    return std::sqrt(s);
+  // The squares underflowed (an edge shorter than about 1e-154): the length
+  // from the differences divided by the largest, whose squares do not.
+  const double largest = (std::max)({std::abs(d[0]), std::abs(d[1]), std::abs(d[2])});
+  s = 0;
+  for (int c = 0; c < 3; ++c) s += (d[c] / largest) * (d[c] / largest);
+  return largest * std::sqrt(s);
 }
 
 /// The Euclidean edge lengths of a graph, computed once into a dynamic edge property.

@@ -86,8 +86,13 @@ public:
     for (std::size_t i = 0; i < distances.size(); ++i) {
       if (component[i] != component[source])
         distances[i] = inf;
-      else if (!std::isfinite(distances[i]))
-        throw std::runtime_error("the heat method gave a non-finite distance at vertex " + std::to_string(i));
+      else if (!std::isfinite(distances[i]) || distances[i] == (std::numeric_limits<double>::max)())
+        // CGAL returns the largest double where its solution is NaN: the 0/0
+        // gradient of a face whose three corners have exactly the same heat, as
+        // the symmetric corners of a regular mesh can have.
+        throw std::runtime_error("the heat method gave no distance at vertex " + std::to_string(i) +
+                                 " (its solution is not a number there; a face with the same heat at its three "
+                                 "corners, as on a symmetric mesh, makes it so): use the Dijkstra or exact backend");
       else if (distances[i] < 0)
         distances[i] = 0; // the method's small undershoot near the source
     }

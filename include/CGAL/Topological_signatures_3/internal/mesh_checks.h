@@ -19,8 +19,13 @@ namespace CGAL {
 namespace Topological_signatures_3 {
 namespace internal {
 
+/// The largest coordinate magnitude accepted: squared differences of such
+/// coordinates, and their sums along paths, stay far from overflow.
+constexpr double largest_coordinate = 1e150;
+
 /// Throws `std::invalid_argument` naming the first vertex whose point has a NaN
-/// or infinite coordinate: such a point makes every distance meaningless.
+/// or infinite coordinate, which makes every distance meaningless, or one beyond
+/// `largest_coordinate` in magnitude, whose squared lengths would overflow.
 template <typename Graph, typename VertexPointMap, typename VertexIndexMap>
 void check_finite_points(const Graph& g, VertexPointMap vpm, VertexIndexMap vim)
 {
@@ -28,14 +33,21 @@ void check_finite_points(const Graph& g, VertexPointMap vpm, VertexIndexMap vim)
     const auto& p = get(vpm, v);
     for (int c = 0; c < 3; ++c) {
       const double x = CGAL::to_double(p[c]);
-      if (!std::isfinite(x)) {
+      if (!std::isfinite(x) || std::abs(x) > largest_coordinate) {
         std::ostringstream message;
-        message << "vertex " << get(vim, v) << " has a non-finite coordinate (" << x << ")";
+        message << "vertex " << get(vim, v) << " has a " << (std::isfinite(x) ? "coordinate too large" : "non-finite coordinate")
+                << " (" << x << ")";
+        if (std::isfinite(x)) message << ": beyond 1e150 in magnitude, squared lengths overflow; rescale the mesh";
         throw std::invalid_argument(message.str());
       }
     }
   }
 }
+
+/// Edge lengths accepted by the exact and heat backends, whose computations
+/// raise lengths to the fourth power (squared areas, products of squared
+/// lengths): within these bounds no such product overflows or underflows.
+constexpr double shortest_surface_edge = 1e-60, longest_surface_edge = 1e60;
 
 /// Throws `std::invalid_argument` unless the mesh is made of non-degenerate
 /// triangles: the exact and heat backends need them (`what` names the backend).
@@ -60,6 +72,23 @@ void check_nondegenerate_triangle_mesh(const TriangleMesh& tm, VertexPointMap vp
       message << what << " needs non-degenerate triangles, and face " << f_index
               << " has zero area (use the Dijkstra backend, or repair the mesh)";
       throw std::invalid_argument(message.str());
+    }
+    for (auto e : {h, next(h, tm), prev(h, tm)}) {
+      const auto& p = get(vpm, source(e, tm));
+      const auto& q = get(vpm, target(e, tm));
+      double squared = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double d = CGAL::to_double(p[k]) - CGAL::to_double(q[k]);
+        squared += d * d;
+      }
+      const double length = std::sqrt(squared);
+      if (!(length >= shortest_surface_edge && length <= longest_surface_edge)) {
+        std::ostringstream message;
+        message << what << " needs edge lengths between 1e-60 and 1e60 (it raises them to the fourth power), and "
+                << "an edge of face " << f_index << " has length " << length
+                << " (rescale the mesh, or use the Dijkstra backend)";
+        throw std::invalid_argument(message.str());
+      }
     }
     ++f_index;
   }
