@@ -209,6 +209,8 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
     }
     if (used != item.size() || !(x >= 0) || !std::isfinite(x))
       throw Usage_error(what + " must be non-negative numbers separated by commas");
+    if (std::find(values.begin(), values.end(), x) != values.end())
+      throw Usage_error(what + " lists " + item + " twice");
     values.push_back(x);
   }
   return values;

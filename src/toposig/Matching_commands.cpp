@@ -456,6 +456,10 @@ int run_evaluate_map(const std::vector<std::string>& args)
   const std::string distance = cl.value("--distance", "unfolded") == "unfolded"
                                    ? std::string("unfolded")
                                    : distance_option(cl, {"unfolded", "dijkstra", "exact", "heat"});
+  // Opened before the evaluation, so that a path that cannot be written fails
+  // before any result is printed.
+  std::unique_ptr<Output_file> curve_file;
+  if (cl.has("--curve")) curve_file.reset(new Output_file(cl.value("--curve", "")));
   std::vector<TS::Map_errors> errors;
   if (distance == "exact")
     errors = TS::evaluate_maps(target, maps, source_points, target_points, symmetric,
@@ -483,8 +487,8 @@ int run_evaluate_map(const std::vector<std::string>& args)
     curves.push_back(TS::cumulative_error_curve(errors[m].symmetry_aware, radii));
   }
   std::cout.flush();
-  if (cl.has("--curve")) {
-    Output_file file(cl.value("--curve", ""));
+  if (curve_file) {
+    Output_file& file = *curve_file;
     file.stream() << "r";
     for (std::size_t m = 0; m < maps.size(); ++m) file.stream() << ",strict" << m << ",sym" << m;
     file.stream() << '\n';

@@ -446,6 +446,10 @@ cli_test(match_zoomout_options_without_zoomout failure "--zoomout-start and --zo
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --no-zoomout --zoomout-start 5)
 cli_test(match_refine_with_alpha failure "--alpha is for the estimation of the map, which --refine-map skips"
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --refine-map m.map --alpha 2)
+cli_test(evaluate_map_curve_checked_first failure "^toposig evaluate-map: cannot write ${OUT}/no_such_folder/c.csv: cannot create a file in its folder\\n$"
+         bash -c "printf '0\\n1\\n2\\n3\\n' > ${OUT}/identity.map && printf '1\\n2\\n' > ${OUT}/two.vts && $<TARGET_FILE:toposig> evaluate-map ${TETRA} ${TETRA} ${OUT}/identity.map --truth ${OUT}/two.vts ${OUT}/two.vts --curve ${OUT}/no_such_folder/c.csv")
+cli_test(train_smoothness_grid_twice failure "--smoothness-grid lists 0.0 twice"
+         ${TOOL} train --output x.model --smoothness-grid 0,0.0 ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(evaluate_map_truth_twice failure "--truth given twice"
          ${TOOL} evaluate-map ${TETRA} ${TETRA} m.map --truth a.vts b.vts --truth c.vts d.vts)
 cli_test(match_quads failure "not a triangle" ${TOOL} match ${TOPOSIG_TEST_DATA}/torus_quad.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
