@@ -126,6 +126,29 @@ std::string distance_option(const Command_line& cl, const std::vector<std::strin
   throw Usage_error("--distance must be " + list + ", not \"" + distance + "\"");
 }
 
+std::string printable(const std::string& text)
+{
+  static const char hex[] = "0123456789abcdef";
+  std::string shown;
+  shown.reserve(text.size());
+  for (const char c : text) {
+    const unsigned char byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && byte != '\n') || byte == 0x7f) {
+      shown += "\\x";
+      shown += hex[byte >> 4];
+      shown += hex[byte & 15];
+    } else {
+      shown += c;
+    }
+  }
+  return shown;
+}
+
+std::string counted(unsigned long long n, const std::string& singular, const std::string& plural)
+{
+  return std::to_string(n) + " " + (n == 1 ? singular : plural);
+}
+
 long long parse_integer(const std::string& text, const std::string& what)
 {
   if (text.empty()) throw Usage_error(what + " is empty, a whole number was expected");

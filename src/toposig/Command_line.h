@@ -19,10 +19,15 @@
 
 namespace toposig {
 
+/// `text` with its control bytes but the newline written `\xNN`: what a message
+/// quotes from a file can hold a NUL (which would end the message) or a
+/// terminal escape.
+std::string printable(const std::string& text);
+
 /// An error in the user's command line or input: printed as is, exit code 2.
 struct Usage_error : std::runtime_error
 {
-  using std::runtime_error::runtime_error;
+  explicit Usage_error(const std::string& message) : std::runtime_error(printable(message)) {}
 };
 
 class Command_line
@@ -99,6 +104,9 @@ void refuse_more_elements_than_bytes(const std::string& path, unsigned long long
 
 /// Parses a whole number, with a message naming `what` when it is not one.
 long long parse_integer(const std::string& text, const std::string& what);
+
+/// "1 label", "2 labels": a count and its noun, for messages.
+std::string counted(unsigned long long n, const std::string& singular, const std::string& plural);
 
 } // namespace toposig
 

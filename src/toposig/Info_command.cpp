@@ -8,8 +8,9 @@
 #include "Commands.h"
 #include "Mesh_io.h"
 
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
-#include <CGAL/Topological_signatures_3/internal/Dijkstra_distance_solver.h>
+#include <CGAL/Topological_signatures_3/internal/euclidean_length.h>
 #include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
 
 #include <algorithm>
@@ -59,11 +60,6 @@ std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
     i = parent[i];
   }
   return i;
-}
-
-std::string plural(std::size_t n, const std::string& one, const std::string& many)
-{
-  return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
 /// "(2 - chi - b)/2", or the reason it is not a genus.
@@ -187,17 +183,17 @@ int run_info(const std::vector<std::string>& args)
     out << "genus: " << genus_of(components[0]) << '\n';
   } else {
     out << "genus: not defined for the mesh as a whole ("
-        << (components.size() > 1 ? plural(components.size(), "component", "components")
+        << (components.size() > 1 ? counted(components.size(), "component", "components")
                                   : std::string("boundary present"))
         << "); per component, (2 - chi - b)/2 with b boundary loops:\n";
     for (std::size_t k = 0; k < (std::min)(components.size(), listed_components); ++k) {
       const Component& c = components[k];
-      out << "  component " << k << ": " << plural(c.vertices, "vertex", "vertices") << ", "
-          << plural(c.edges, "edge", "edges") << ", " << plural(c.faces, "face", "faces")
+      out << "  component " << k << ": " << counted(c.vertices, "vertex", "vertices") << ", "
+          << counted(c.edges, "edge", "edges") << ", " << counted(c.faces, "face", "faces")
           << ", b = " << c.boundary_loops << ", chi = " << c.euler() << ", genus " << genus_of(c) << '\n';
     }
     if (components.size() > listed_components)
-      out << "  ... and " << plural(components.size() - listed_components, "smaller component", "smaller components")
+      out << "  ... and " << counted(components.size() - listed_components, "smaller component", "smaller components")
           << '\n';
   }
   out << "isolated vertices: " << isolated << '\n';
@@ -205,16 +201,8 @@ int run_info(const std::vector<std::string>& args)
   out << "degenerate faces: " << degenerate_faces << " (zero-area triangles)\n";
   out << "zero-length edges: " << zero_length_edges << '\n';
   if (nv > 0) {
-    double low[3], high[3];
-    for (int c = 0; c < 3; ++c) {
-      low[c] = std::numeric_limits<double>::infinity();
-      high[c] = -low[c];
-    }
-    for (auto v : mesh.vertices())
-      for (int c = 0; c < 3; ++c) {
-        low[c] = (std::min)(low[c], mesh.point(v)[c]);
-        high[c] = (std::max)(high[c], mesh.point(v)[c]);
-      }
+    const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+    const double low[3] = {box.xmin(), box.ymin(), box.zmin()}, high[3] = {box.xmax(), box.ymax(), box.zmax()};
     out << "bounding box: [" << low[0] << ", " << high[0] << "] x [" << low[1] << ", " << high[1] << "] x ["
         << low[2] << ", " << high[2] << "]\n";
   }

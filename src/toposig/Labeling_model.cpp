@@ -222,8 +222,8 @@ std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t e
 {
   const std::vector<long long> values = read_numbers_per_line(path, "label", "label", 0, 1 << 20);
   if (values.size() != expected)
-    throw Usage_error(path + ": " + std::to_string(values.size()) + " labels for a mesh of " + std::to_string(expected) +
-                      " faces (one label per face, in the file's face order)");
+    throw Usage_error(path + ": " + counted(values.size(), "label", "labels") + " for a mesh of " +
+                      counted(expected, "face", "faces") + " (one label per face, in the file's face order)");
   return std::vector<std::size_t>(values.begin(), values.end());
 }
 

@@ -21,6 +21,7 @@
 #include <sstream>
 #include <iostream>
 #include <limits>
+#include <set>
 #include <vector>
 #include <unistd.h>
 
@@ -55,28 +56,54 @@ bool file_exists(const std::string& path)
   return in.good();
 }
 
-/// Refuses a header that announces more elements than the file can hold, before
-/// a reader reserves memory for them (a 40-byte OFF file announcing 10^8
-/// vertices would cost gigabytes).  Each element takes at least one byte in any
-/// encoding, so the bound never refuses a real file.
-void check_announced_counts(const std::string& path, const std::string& ext, std::ifstream& in)
+/// Tells ASCII from binary STL before CGAL's reader, which guesses from a
+/// "solid" at the start, then trusts the triangle count of a binary file (a
+/// count too small, or 0 as some writers leave it, drops triangles without a
+/// word; one too large reserves gigabytes).  Binary: the 84 bytes of the header
+/// and 50 a triangle, exactly (many binary files have a header that starts with
+/// "solid" too); ASCII: text that starts with "solid".
+void check_stl_file(const std::string& path, std::ifstream& in)
 {
   in.seekg(0, std::ios::end);
   const unsigned long long size = static_cast<unsigned long long>(in.tellg());
   in.seekg(0, std::ios::beg);
-  unsigned long long announced = 0;
-  // OFF: read_ascii_off() checks its own counts; PLY: check_ply_file(), which parses the header anyway.
-  if (ext == "stl") {
-    char header[84];
-    if (in.read(header, 84) && std::string(header, 5) != "solid") {
-      std::uint32_t triangles = 0;
-      for (int b = 0; b < 4; ++b) triangles |= static_cast<std::uint32_t>(static_cast<unsigned char>(header[80 + b])) << (8 * b);
-      announced = triangles;
+  char header[84] = {};
+  in.read(header, 84);
+  std::uint32_t triangles = 0;
+  for (int b = 0; b < 4; ++b) triangles |= static_cast<std::uint32_t>(static_cast<unsigned char>(header[80 + b])) << (8 * b);
+  const unsigned long long expected = 84 + 50ULL * triangles;
+  in.clear();
+  in.seekg(0, std::ios::beg);
+  if (size >= 84 && size == expected) return; // binary, whatever its header says
+  // Text: no control byte but white space (UTF-8 names are allowed).
+  bool text = true;
+  char chunk[65536];
+  while (text) {
+    in.read(chunk, sizeof(chunk));
+    const std::streamsize n = in.gcount();
+    if (n == 0) break;
+    for (std::streamsize i = 0; i < n && text; ++i) {
+      const unsigned char c = static_cast<unsigned char>(chunk[i]);
+      text = !((c < 0x20 && c != '\n' && c != '\r' && c != '\t' && c != '\f' && c != '\v') || c == 0x7f);
     }
   }
   in.clear();
   in.seekg(0, std::ios::beg);
-  refuse_more_elements_than_bytes(path, announced, size);
+  if (!text)
+    throw Usage_error("cannot read " + path + " (binary STL): its header announces " +
+                      counted(triangles, "triangle", "triangles") + ", " + std::to_string(expected) +
+                      " bytes, and the file has " + std::to_string(size) +
+                      (size < expected ? " (truncated)" : " (a wrong count in the header, or data after the triangles)"));
+  std::string first;
+  in >> first;
+  in.clear();
+  in.seekg(0, std::ios::beg);
+  if (first.compare(0, 3, "\xEF\xBB\xBF") == 0)
+    throw Usage_error("cannot read " + path + " (ASCII STL): the file starts with a UTF-8 byte order mark, which "
+                      "CGAL's reader does not skip: remove it");
+  if (first != "solid")
+    throw Usage_error("cannot read " + path + ": neither an ASCII STL (text that starts with \"solid\") nor a binary "
+                      "STL (84 bytes of header, then 50 a triangle)");
 }
 
 /// Reads the body of a binary OFF file, from `start`, just after the "OFF BINARY"
@@ -148,7 +175,7 @@ void read_binary_off(const std::string& path, const std::string& prefix, std::st
       for (std::size_t j = 0; j < k; ++j) {
         const std::int32_t v = static_cast<std::int32_t>(word("the vertices of " + name));
         if (v < 0 || static_cast<std::size_t>(v) >= nv)
-          fail(name + " uses vertex " + std::to_string(v) + ", but there are " + std::to_string(nv) + " vertices");
+          fail(name + " uses vertex " + std::to_string(v) + ", but the mesh has " + counted(nv, "vertex", "vertices"));
         face[j] = static_cast<std::size_t>(v);
       }
       if (color_count) {
@@ -179,6 +206,57 @@ void read_binary_off(const std::string& path, const std::string& prefix, std::st
   }
 }
 
+/// The lines of a text mesh file, as words, with `#` comments removed, and
+/// messages that name the file and the line.
+struct Text_lines
+{
+  std::string path;
+  std::ifstream in;
+  std::size_t number = 0; // of the line read last
+  std::vector<std::string> tokens;
+
+  explicit Text_lines(const std::string& p) : path(p), in(p) {}
+
+  /// The words of the next line that has any; false at the end of the file.
+  /// A line that ends with a backslash goes on on the next one (OBJ).
+  bool next(bool continued_lines = false)
+  {
+    tokens.clear();
+    std::string line;
+    while (std::getline(in, line)) {
+      ++number;
+      if (number == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3); // a UTF-8 byte order mark
+      const std::size_t cr = line.find('\r');
+      if (cr != std::string::npos && line.find_first_not_of(" \t\r", cr) != std::string::npos)
+        fail("a carriage return inside the line: are the line ends CR alone (classic Mac OS)? Convert them to LF");
+      const std::size_t hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+      const std::size_t last = line.find_last_not_of(" \t\r");
+      const bool goes_on = continued_lines && last != std::string::npos && line[last] == '\\';
+      if (goes_on) line.erase(last);
+      std::istringstream words(line);
+      for (std::string w; words >> w;) tokens.push_back(w);
+      if (!goes_on && !tokens.empty()) return true;
+    }
+    return !tokens.empty();
+  }
+
+  [[noreturn]] void fail(const std::string& what) const
+  {
+    throw Usage_error("cannot read " + path + ", line " + std::to_string(number) + ": " + what);
+  }
+};
+
+/// A coordinate of a text file: a whole token that is a finite number.
+double finite_number(const Text_lines& lines, const std::string& token, const std::string& what)
+{
+  char* end = nullptr;
+  const double x = std::strtod(token.c_str(), &end);
+  if (token.empty() || end != token.c_str() + token.size()) lines.fail(what + ": \"" + token + "\" is not a number");
+  if (!std::isfinite(x)) lines.fail(what + " has a non-finite coordinate (" + token + ")");
+  return x;
+}
+
 /// Reads an ASCII OFF file (OFF, COFF, NOFF, STOFF and their combinations, with
 /// `#` comments) into a polygon soup, checking every number, so that a hostile
 /// file gets a message naming its line rather than reaching CGAL's scanner
@@ -187,30 +265,16 @@ void read_binary_off(const std::string& path, const std::string& prefix, std::st
 bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& points,
                     std::vector<std::vector<std::size_t> >& faces)
 {
-  std::ifstream in(path);
-  std::string line;
-  std::size_t line_number = 0;
-  std::vector<std::string> tokens;
-  auto next_line = [&]() { // the tokens of the next line that has any
-    while (std::getline(in, line)) {
-      ++line_number;
-      const std::size_t hash = line.find('#');
-      if (hash != std::string::npos) line.erase(hash);
-      std::istringstream words(line);
-      tokens.clear();
-      for (std::string w; words >> w;) tokens.push_back(w);
-      if (!tokens.empty()) return true;
-    }
-    return false;
-  };
-  auto fail = [&](const std::string& what) {
-    throw Usage_error("cannot read " + path + ", line " + std::to_string(line_number) + ": " + what);
-  };
+  Text_lines lines(path);
+  std::ifstream& in = lines.in;
+  const std::vector<std::string>& tokens = lines.tokens;
+  auto next_line = [&]() { return lines.next(); };
+  auto fail = [&](const std::string& what) { lines.fail(what); };
   auto whole_number = [&](const std::string& t, const char* what) {
     char* end = nullptr;
     errno = 0;
     const unsigned long long v = std::strtoull(t.c_str(), &end, 10);
-    if (t.empty() || t[0] == '-' || t[0] == '+' || *end != '\0' || errno == ERANGE)
+    if (t.empty() || t[0] == '-' || t[0] == '+' || end != t.c_str() + t.size() || errno == ERANGE)
       fail(std::string(what) + " must be a whole number, not \"" + t + "\"");
     return static_cast<std::size_t>(v);
   };
@@ -246,12 +310,7 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
     if (!next_line()) fail("the file ends after " + std::to_string(v) + " of its " + std::to_string(nv) + " vertices");
     if (tokens.size() < 3) fail("vertex " + std::to_string(v) + " has fewer than 3 coordinates");
     double c[3];
-    for (int k = 0; k < 3; ++k) {
-      char* end = nullptr;
-      c[k] = std::strtod(tokens[k].c_str(), &end);
-      if (*end != '\0') fail("vertex " + std::to_string(v) + ": \"" + tokens[k] + "\" is not a number");
-      if (!std::isfinite(c[k])) fail("vertex " + std::to_string(v) + " has a non-finite coordinate (" + tokens[k] + ")");
-    }
+    for (int k = 0; k < 3; ++k) c[k] = finite_number(lines, tokens[k], "vertex " + std::to_string(v));
     points.emplace_back(c[0], c[1], c[2]);
   }
   faces.clear();
@@ -265,8 +324,8 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
     for (std::size_t j = 1; j <= k; ++j) {
       const std::size_t v = whole_number(tokens[j], "a vertex index");
       if (v >= nv)
-        fail("face " + std::to_string(f) + " uses vertex " + tokens[j] + ", but there are " + std::to_string(nv) +
-             " vertices");
+        fail("face " + std::to_string(f) + " uses vertex " + tokens[j] + ", but the mesh has " +
+             counted(nv, "vertex", "vertices"));
       face.push_back(v);
     }
     faces.push_back(face);
@@ -275,6 +334,73 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
     fail("more data after the " + std::to_string(nf) + (nf == 1 ? " face" : " faces") +
          " the header announces (wrong counts in the header?)");
   return true;
+}
+
+/// Reads a Wavefront OBJ file into a polygon soup: `v x y z [w]` vertices (a
+/// colour after them is allowed), `f` faces of 1-based indices, negative ones
+/// counted back from the last vertex read, each perhaps followed by `/texture`
+/// and `/normal` indices (ignored); texture coordinates, normals, groups,
+/// materials, lines, points and free-form statements are skipped. Written for
+/// its messages: CGAL's reader takes index 0 as a relative index, stops a face
+/// at an index beyond an int (then "fewer than 3 vertices") or at a tab, and
+/// reads "1.5" as 1.
+void read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
+              std::vector<std::vector<std::size_t> >& faces)
+{
+  static const std::set<std::string> skipped = {
+      "vt", "vn", "vp", "l", "p", "o", "g", "s", "mg", "usemtl", "mtllib", "usemap", "maplib", "bevel", "lod",
+      "ctech", "stech", "c_interp", "d_interp", "shadow_obj", "trace_obj", "cstype", "deg", "bmat", "step",
+      "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "bsp", "bzp", "cdc", "cdp", "res",
+      "csh"}; // csh runs a command: never here
+  Text_lines lines(path);
+  points.clear();
+  faces.clear();
+  std::size_t largest = 0, largest_line = 0; // the largest positive index, checked at the end
+  while (lines.next(true)) {
+    const std::vector<std::string>& t = lines.tokens;
+    if (t[0] == "v") {
+      const std::string name = "vertex " + std::to_string(points.size());
+      if (t.size() < 4) lines.fail(name + " has fewer than 3 coordinates");
+      if (t.size() > 8) lines.fail(name + " has more than 7 numbers (x y z, then w or a colour)");
+      double c[3];
+      for (int k = 0; k < 3; ++k) c[k] = finite_number(lines, t[k + 1], name);
+      for (std::size_t k = 4; k < t.size(); ++k) finite_number(lines, t[k], name);
+      points.emplace_back(c[0], c[1], c[2]);
+    } else if (t[0] == "f" || t[0] == "fo") { // fo: the old name of f
+      const std::string name = "face " + std::to_string(faces.size());
+      if (t.size() < 4) lines.fail(name + " has fewer than 3 vertices");
+      std::vector<std::size_t> face;
+      for (std::size_t k = 1; k < t.size(); ++k) {
+        const std::string index = t[k].substr(0, t[k].find('/'));
+        char* end = nullptr;
+        errno = 0;
+        const long long i = std::strtoll(index.c_str(), &end, 10);
+        if (index.empty() || end != index.c_str() + index.size())
+          lines.fail(name + ": \"" + t[k] + "\" is not a vertex index (a whole number, then perhaps /texture/normal)");
+        const long long limit = std::numeric_limits<std::uint32_t>::max();
+        if (errno == ERANGE || i > limit || i < -limit || -i > static_cast<long long>(points.size()))
+          lines.fail(name + " uses vertex " + index + ", but the file has " +
+                     counted(points.size(), "vertex", "vertices") + (i < 0 ? " before it" : ""));
+        if (i == 0) lines.fail(name + " uses vertex 0: OBJ indices start at 1 (and -1 is the last vertex read)");
+        if (i > 0) {
+          face.push_back(static_cast<std::size_t>(i - 1));
+          if (static_cast<std::size_t>(i) > largest) largest = static_cast<std::size_t>(i), largest_line = lines.number;
+        } else {
+          face.push_back(points.size() - static_cast<std::size_t>(-i));
+        }
+      }
+      faces.push_back(std::move(face));
+    } else if (t[0] == "call") {
+      lines.fail("\"call\" (the statements of another file) is not supported: merge the files");
+    } else if (skipped.count(t[0]) == 0) {
+      lines.fail("unknown statement \"" + t[0] + "\" (an OBJ file has v, f, vt, vn, g, o, s, usemtl, ... lines)");
+    }
+  }
+  if (largest > points.size()) {
+    lines.number = largest_line;
+    lines.fail("a face uses vertex " + std::to_string(largest) + ", but the file has " +
+               counted(points.size(), "vertex", "vertices"));
+  }
 }
 
 } // namespace
@@ -290,7 +416,7 @@ Mesh read_mesh(const std::string& path)
     throw Usage_error("cannot read " + path + ": unknown mesh format \"" + ext +
                       "\" (OFF, OBJ, PLY and STL are read, chosen by the file extension)");
   if (probe.peek() == std::ifstream::traits_type::eof()) throw Usage_error("cannot read " + path + ": the file is empty");
-  check_announced_counts(path, ext, probe);
+  if (ext == "stl") check_stl_file(path, probe);
   probe.close();
   if (ext == "ply") check_ply_file(path);
 
@@ -298,7 +424,8 @@ Mesh read_mesh(const std::string& path)
   std::vector<std::vector<std::size_t> > faces;
   bool ok = false;
   try {
-    ok = (ext == "off" && read_ascii_off(path, points, faces)) ||
+    if (ext == "obj") read_obj(path, points, faces);
+    ok = ext == "obj" || (ext == "off" && read_ascii_off(path, points, faces)) ||
          CGAL::IO::read_polygon_soup(path, points, faces, CGAL::parameters::verbose(false));
   } catch (const Usage_error&) {
     throw; // our own readers' messages name the file already
@@ -344,7 +471,7 @@ Mesh read_mesh(const std::string& path)
                           (v > (std::numeric_limits<std::size_t>::max)() / 2
                                ? std::to_string(static_cast<long long>(v)) + " (negative)"
                                : std::to_string(v)) +
-                          ", but there are " + std::to_string(points.size()) + " vertices");
+                          ", but the mesh has " + counted(points.size(), "vertex", "vertices"));
   }
   // Only a repair that keeps every vertex where it is in the file is acceptable:
   // the output names vertices by their index in the file.

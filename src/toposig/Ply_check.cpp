@@ -5,6 +5,7 @@
 #include "Command_line.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
@@ -102,6 +103,8 @@ private:
       const std::string where = "line " + std::to_string(number) + " of the header";
       if (number == 1) {
         std::string signature;
+        if (line.compare(0, 3, "\xEF\xBB\xBF") == 0)
+          fail("the file starts with a UTF-8 byte order mark before \"ply\", which CGAL's reader does not skip: remove it");
         if (!(words >> signature) || signature != "ply") fail("the first line is not \"ply\"");
         continue;
       }
@@ -114,7 +117,10 @@ private:
       }
       std::string keyword;
       if (!(words >> keyword)) fail(where + " is empty");
-      if (keyword == "end_header") return;
+      if (keyword == "end_header") {
+        header_lines_ = number;
+        return;
+      }
       if (keyword == "element") {
         Ply_element e;
         std::string count;
@@ -193,28 +199,46 @@ private:
   // (its floats: sign, digits, '.', 'e', as CGAL::IO::iformat reads them): then
   // its reads and these tokens stay in step, and none of its reads fails in the
   // middle of a list.
+  // Each element on a line of its own, as ASCII PLY has them: CGAL's reader
+  // reads words, not lines, so a value missing or too many on one line would
+  // shift every value after it, to a message far from the line at fault.
   void check_ascii_data(std::istream& in) const
   {
-    std::string token;
+    std::string line, token;
+    std::size_t line_number = header_lines_;
+    std::istringstream words;
+    auto next_line = [&]() { // the next line with a word
+      while (std::getline(in, line)) {
+        ++line_number;
+        if (line.find_first_not_of(" \t\r") != std::string::npos) {
+          words.clear();
+          words.str(line);
+          return true;
+        }
+      }
+      return false;
+    };
     // The value of the next token; `size`: a list size, which cannot be negative.
     auto next = [&](const Ply_element& e, unsigned long long item, const Ply_property& p, const Ply_type& type,
                     bool size) {
       // Built only on failure: this runs for every value of the file.
       auto refuse = [&](const std::string& what) {
         const std::string shown = token.size() > 40 ? token.substr(0, 40) + "..." : token;
-        const std::string where = "the property \"" + p.name + "\" of " + e.name + " " + std::to_string(item);
-        fail(what.empty() ? "the file ends in " + where + " (truncated)" : where + " is \"" + shown + "\", " + what);
+        fail("line " + std::to_string(line_number) + ": the property \"" + p.name + "\" of " + e.name + " " +
+             std::to_string(item) + " is \"" + shown + "\", " + what);
       };
-      if (!(in >> token)) {
-        token.clear();
-        refuse("");
-      }
+      if (!(words >> token))
+        fail("line " + std::to_string(line_number) + ": " + e.name + " " + std::to_string(item) +
+             " ends before its property \"" + p.name + "\" (one element per line in ASCII PLY)");
       const std::size_t start = token[0] == '+' || token[0] == '-' ? 1 : 0;
       char* end = nullptr;
       if (type.is_float()) {
-        if (token.size() == start || token.find_first_not_of("0123456789.eE+-", start) != std::string::npos ||
-            (std::strtod(token.c_str(), &end), *end != '\0'))
+        if (token.size() == start || token.find_first_not_of("0123456789.eE+-", start) != std::string::npos)
           refuse("not a decimal number");
+        // CGAL's reader fails on a value beyond the type (which it reads as such).
+        const double v = type.bytes == 4 ? std::strtof(token.c_str(), &end) : std::strtod(token.c_str(), &end);
+        if (end != token.c_str() + token.size()) refuse("not a decimal number");
+        if (!std::isfinite(v)) refuse("out of the range of " + type.written);
         return 0ULL;
       }
       if (token.size() == start || token.find_first_not_of("0123456789", start) != std::string::npos)
@@ -233,7 +257,8 @@ private:
       return v;
     };
     for (const Ply_element& e : elements_)
-      for (unsigned long long r = 0; r < e.count; ++r)
+      for (unsigned long long r = 0; r < e.count && !e.properties.empty(); ++r) {
+        if (!next_line()) fail("the file ends before " + e.name + " " + std::to_string(r) + " (truncated)");
         for (const Ply_property& p : e.properties) {
           if (!p.list) {
             next(e, r, p, p.type, false);
@@ -243,6 +268,14 @@ private:
           if (size > data_bytes_ / 2) refuse_huge_list(size);
           for (unsigned long long i = 0; i < size; ++i) next(e, r, p, p.type, false);
         }
+        if (words >> token)
+          fail("line " + std::to_string(line_number) + ": " + e.name + " " + std::to_string(r) +
+               " has more values than its " + counted(e.properties.size(), "property", "properties") +
+               " (one element per line in ASCII PLY)");
+      }
+    if (next_line())
+      fail("line " + std::to_string(line_number) + ": data after the elements the header announces (wrong counts in "
+           "the header?)");
   }
 
   void check_binary_data(std::istream& in, bool little_endian) const
@@ -276,6 +309,7 @@ private:
   std::string path_, format_;
   std::vector<Ply_element> elements_;
   unsigned long long data_bytes_ = 0;
+  std::size_t header_lines_ = 0;
 };
 
 } // namespace

@@ -325,17 +325,27 @@ int run_diagrams(const std::vector<std::string>& args)
   });
 
   // One NPY per base vertex on request: float64, shape (points, 2), inf as the
-  // death of the essential point.
-  if (cl.has("--npy"))
-    for (Mesh::Vertex_index v : job.base_vertices) {
-      std::vector<std::vector<double> > points;
-      for (const TS::Persistence_point& p : diagrams[v]) points.push_back({p.birth, p.death});
-      std::vector<const std::vector<double>*> rows;
-      for (const auto& point : points) rows.push_back(&point);
-      Output_file file(npy_prefix + std::to_string(static_cast<std::size_t>(v)) + ".npy");
-      write_npy(file.stream(), rows, 2);
-      file.commit();
+  // death of the essential point. A file that cannot be written removes those
+  // written before it, so that a failed run leaves no partial set.
+  if (cl.has("--npy")) {
+    std::vector<std::string> written;
+    try {
+      for (Mesh::Vertex_index v : job.base_vertices) {
+        std::vector<std::vector<double> > points;
+        for (const TS::Persistence_point& p : diagrams[v]) points.push_back({p.birth, p.death});
+        std::vector<const std::vector<double>*> rows;
+        for (const auto& point : points) rows.push_back(&point);
+        const std::string path = npy_prefix + std::to_string(static_cast<std::size_t>(v)) + ".npy";
+        Output_file file(path);
+        write_npy(file.stream(), rows, 2);
+        file.commit();
+        written.push_back(path);
+      }
+    } catch (...) {
+      for (const std::string& path : written) std::remove(path.c_str());
+      throw;
     }
+  }
   if (!text) return 0;
   std::ostream& out = output.stream();
   for (Mesh::Vertex_index v : job.base_vertices)

@@ -104,8 +104,8 @@ std::vector<std::size_t> read_map(const std::string& path, std::size_t count, st
     map.push_back(static_cast<std::size_t>(v));
   }
   if (map.size() != count)
-    throw Usage_error(path + " has " + std::to_string(map.size()) + " entries, the first mesh " +
-                      std::to_string(count) + " vertices");
+    throw Usage_error(path + " has " + counted(map.size(), "entry", "entries") + ", the first mesh " +
+                      counted(count, "vertex", "vertices"));
   return map;
 }
 

@@ -48,6 +48,10 @@ cli_test(stability_map_without_second failure "--map needs --second" ${TOOL} sta
 cli_test(diagrams_npy success "^npy ok\\n$"
          bash -c "rm -f ${CMAKE_CURRENT_BINARY_DIR}/dn_*.npy && $<TARGET_FILE:toposig> diagrams --vertices 3,8 --npy ${CMAKE_CURRENT_BINARY_DIR}/dn_ && $<TARGET_FILE:toposig> diagrams --vertices 3,8 -o ${CMAKE_CURRENT_BINARY_DIR}/dn.txt && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_diagram_npy.py ${CMAKE_CURRENT_BINARY_DIR}/dn.txt ${CMAKE_CURRENT_BINARY_DIR}/dn_ 3 8")
 cli_test(diagrams_npy_empty_prefix failure "option --npy has an empty value" ${TOOL} diagrams --vertices 0 --npy=)
+# A file of the set that cannot be written (here a directory in its place)
+# removes those written before it.
+cli_test(diagrams_npy_failure_leaves_no_partial_set success "dnp/q_8.npy: it is a directory\\nno partial set\\n$"
+         bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/dnp && rm -rf $d && mkdir -p $d/q_8.npy && ($<TARGET_FILE:toposig> diagrams --vertices 3,8 --npy $d/q_ --quiet 2>&1 && echo wrote || (test -e $d/q_3.npy && echo partial || echo no partial set))")
 cli_test(unknown_command failure "unknown command" ${TOOL} frobnicate)
 cli_test(unknown_option failure "unknown option --frob" ${TOOL} signatures --frob)
 cli_test(missing_value failure "needs a value" ${TOOL} signatures --dim)
@@ -128,8 +132,58 @@ cli_test(tiny_extent_message failure "tiny_extent.off: the mesh spans 1e-200, be
          ${TOOL} info ${BAD}/tiny_extent.off)
 cli_test(extra_faces_message failure "extra_faces.off, line 7: more data after the 1 face the header announces"
          ${TOOL} info ${BAD}/extra_faces.off)
-cli_test(ply_negative_index_message failure "face 0 uses vertex -1 \\(negative\\), but there are 3 vertices"
+cli_test(ply_negative_index_message failure "face 0 uses vertex -1 \\(negative\\), but the mesh has 3 vertices"
          ${TOOL} info ${BAD}/ply_negative_index.ply)
+# ASCII PLY: a value too many on an element's line is named there (CGAL's reader,
+# which reads words, would shift every value after it).
+cli_test(ply_extra_face_value_message failure "ply_extra_face_value.ply \\(PLY\\): line 14: face 0 has more values than its 1 property \\(one element per line"
+         ${TOOL} info ${BAD}/ply_extra_face_value.ply)
+cli_test(ply_extra_vertex_value_message failure "ply_extra_vertex_value.ply \\(PLY\\): line 10: vertex 0 has more values than its 3 properties"
+         ${TOOL} info ${BAD}/ply_extra_vertex_value.ply)
+cli_test(ply_data_after_elements_message failure "ply_data_after_elements.ply \\(PLY\\): line 18: data after the elements the header announces \\(wrong counts"
+         ${TOOL} info ${BAD}/ply_data_after_elements.ply)
+# Binary STL: the size must be that of the triangles the header announces.
+cli_test(stl_zero_count_message failure "stl_zero_count.stl \\(binary STL\\): its header announces 0 triangles, 84 bytes, and the file has 284 \\(a wrong count"
+         ${TOOL} info ${BAD}/stl_zero_count.stl)
+cli_test(stl_truncated_message failure "stl_truncated.stl \\(binary STL\\): its header announces 4 triangles, 284 bytes, and the file has 254 \\(truncated\\)"
+         ${TOOL} info ${BAD}/stl_truncated.stl)
+cli_test(stl_solid_header_wrong_count_message failure "stl_solid_header_wrong_count.stl \\(binary STL\\): its header announces 3 triangles, 234 bytes, and the file has 284"
+         ${TOOL} info ${BAD}/stl_solid_header_wrong_count.stl)
+cli_test(stl_neither_message failure "stl_neither_ascii_nor_binary.stl: neither an ASCII STL \\(text that starts with \"solid\"\\) nor a binary STL"
+         ${TOOL} info ${BAD}/stl_neither_ascii_nor_binary.stl)
+# An ASCII STL after a blank line (CGAL's reader skips leading white space).
+cli_test(stl_ascii success "faces: 4 \\(all triangles\\)\\nconnected components: 1\\nboundary loops: 0\\n"
+         ${TOOL} info ${TOPOSIG_TEST_DATA}/tetrahedron_ascii.stl)
+cli_test(ply_missing_value_message failure "ply_missing_value.ply \\(PLY\\): line 10: vertex 0 ends before its property \"z\""
+         ${TOOL} info ${BAD}/ply_missing_value.ply)
+cli_test(ply_float_overflow_message failure "ply_float_overflow.ply \\(PLY\\): line 11: the property \"x\" of vertex 1 is \"1e39\", out of the range of float"
+         ${TOOL} info ${BAD}/ply_float_overflow.ply)
+# OBJ, read by toposig's own reader: the tetrahedron written with a byte order
+# mark, texture and normal indices, a tab, negative indices, a continued line,
+# groups, a line element and "fo" gives the diagrams of the same OFF mesh; bad
+# indices are named.
+cli_test(obj_reads_as_off success "^identical\\n$"
+         bash -c "$<TARGET_FILE:toposig> diagrams ${TOPOSIG_TEST_DATA}/tetrahedron.obj > ${OUT}/obj_d.txt && $<TARGET_FILE:toposig> diagrams ${TOPOSIG_TEST_DATA}/tetrahedron_outward.off > ${OUT}/off_d.txt && cmp ${OUT}/obj_d.txt ${OUT}/off_d.txt && echo identical")
+cli_test(obj_zero_index_message failure "obj_zero_index.obj, line 5: face 0 uses vertex 0: OBJ indices start at 1"
+         ${TOOL} info ${BAD}/obj_zero_index.obj)
+cli_test(obj_huge_index_message failure "obj_huge_index.obj, line 6: face 1 uses vertex 99999999999, but the file has 4 vertices\\n"
+         ${TOOL} info ${BAD}/obj_huge_index.obj)
+cli_test(obj_fractional_index_message failure "obj_fractional_index.obj, line 6: face 1: \"1.5\" is not a vertex index"
+         ${TOOL} info ${BAD}/obj_fractional_index.obj)
+cli_test(obj_index_out_of_range_message failure "obj_index_out_of_range.obj, line 8: a face uses vertex 5, but the file has 4 vertices"
+         ${TOOL} info ${BAD}/obj_index_out_of_range.obj)
+cli_test(obj_negative_index_message failure "obj_negative_index.obj, line 4: face 0 uses vertex -4, but the file has 3 vertices before it"
+         ${TOOL} info ${BAD}/obj_negative_index.obj)
+cli_test(obj_short_vertex_message failure "obj_short_vertex.obj, line 3: vertex 2 has fewer than 3 coordinates"
+         ${TOOL} info ${BAD}/obj_short_vertex.obj)
+cli_test(obj_carriage_returns_message failure "obj_carriage_returns.obj, line 1: a carriage return inside the line: are the line ends CR alone"
+         ${TOOL} info ${BAD}/obj_carriage_returns.obj)
+cli_test(obj_nul_in_number_message failure "obj_nul_in_number.obj, line 2: vertex 1: \"1\\\\x00junk\" is not a number"
+         ${TOOL} info ${BAD}/obj_nul_in_number.obj)
+cli_test(obj_call_message failure "obj_call.obj, line 1: \"call\" \\(the statements of another file\\) is not supported"
+         ${TOOL} info ${BAD}/obj_call.obj)
+cli_test(obj_unknown_statement_message failure "obj_unknown_statement.obj, line 5: unknown statement \"foo\""
+         ${TOOL} info ${BAD}/obj_unknown_statement.obj)
 # A mesh of edges 1e80 long: Dijkstra's distances scale with it (sqrt(2) 1e80);
 # the exact and heat backends, which raise lengths to the fourth power, refuse it
 # (they answered 0 and DBL_MAX), and info says so beforehand.
@@ -174,9 +228,9 @@ cli_test(ply_uchar_coordinate_message failure "\\(PLY\\): the vertex property \"
 cli_test(ply_negative_count_message failure "\\(PLY\\): the count of the element \"vertex\" is not a whole number \\(\"-1\"\\)"
          ${TOOL} info ${BAD}/ply_negative_count.ply)
 cli_test(ply_no_z_message failure "\\(PLY\\): the vertex element has no property \"z\"" ${TOOL} info ${BAD}/ply_no_z.ply)
-cli_test(ply_truncated_face_message failure "\\(PLY\\): the file ends in the property \"vertex_indices\" of face 3 \\(truncated\\)"
+cli_test(ply_truncated_face_message failure "\\(PLY\\): the file ends before face 3 \\(truncated\\)"
          ${TOOL} info ${BAD}/ply_truncated_face.ply)
-cli_test(ply_fractional_index_message failure "\\(PLY\\): the property \"vertex_indices\" of face 3 is \"2.5\", not a whole number"
+cli_test(ply_fractional_index_message failure "\\(PLY\\): line [0-9]+: the property \"vertex_indices\" of face 3 is \"2.5\", not a whole number"
          ${TOOL} info ${BAD}/ply_fractional_index.ply)
 cli_test(ply_nan_message failure "vertex 3 has a non-finite coordinate" ${TOOL} info ${BAD}/binary_ply_nan.ply)
 cli_test(directory_as_mesh failure "it is a directory, not a mesh file" ${TOOL} info ${TOPOSIG_TEST_DATA})
@@ -321,6 +375,11 @@ cli_test(features_inward_mesh failure "tetrahedron.off: no ray of the shape diam
 cli_test(evaluate_nothing_to_compare failure "give --truth LABELS or --seg" ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(labels_too_few failure "too_few.labels: 2 labels for a mesh of 4 faces"
          ${TOOL} evaluate ${TETRA} ${LABELING}/too_few.labels --truth ${LABELING}/tetrahedron.labels)
+# Control bytes quoted from a file are escaped: a NUL would end the message.
+cli_test(labels_control_bytes_escaped failure "nul.labels line 2: \"1\\\\x002\" is not a label \\(a whole number"
+         bash -c "printf '0\\n1\\x002\\n0\\n0\\n' > ${OUT}/nul.labels && $<TARGET_FILE:toposig> evaluate ${TETRA} ${OUT}/nul.labels --truth ${LABELING}/tetrahedron.labels")
+cli_test(labels_one_label_message failure "one.labels: 1 label for a mesh of 4 faces \\("
+         bash -c "echo 0 > ${OUT}/one.labels && $<TARGET_FILE:toposig> evaluate ${TETRA} ${OUT}/one.labels --truth ${LABELING}/tetrahedron.labels")
 cli_test(labels_not_a_number failure "not_a_number.labels line 3: \"x\" is not a label \\(a whole number from 0 to"
          ${TOOL} evaluate ${TETRA} ${LABELING}/not_a_number.labels --truth ${LABELING}/tetrahedron.labels)
 cli_test(labels_negative failure "line 2: \"-1\" is not a label"

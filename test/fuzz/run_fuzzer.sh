@@ -3,7 +3,7 @@
 # Seeds a fresh corpus (WORK_DIR/corpus_FUZZER) with the test files that
 # FUZZER reads, hostile and good ones, then runs libFuzzer for SECONDS.  The
 # first byte of an input picks the reader: for fuzz_mesh_reader the format (0
-# OFF, 2 PLY, 3 STL), for fuzz_text_readers the kind of file (0 model, 1 face
+# OFF, 1 OBJ, 2 PLY, 3 STL), for fuzz_text_readers the kind of file (0 model, 1 face
 # labels, 2 vertex indices, 3 diagram, 4 NPY).  The seed is fixed (1) so that
 # the test suite gives the same verdict on every run: a random one once failed
 # an unrelated commit on an input it found.  To explore, give SEED 0 (libFuzzer
@@ -26,8 +26,9 @@ add() { # add BYTE FILE...
 }
 case "$name" in
   fuzz_mesh_reader)
-    for f in "$data"/bad/* "$data"/tetrahedron.off "$data"/torus_quad.off "$data"/one_vertex.off; do
+    for f in "$data"/bad/* "$data"/tetrahedron.off "$data"/tetrahedron.obj "$data"/torus_quad.off "$data"/one_vertex.off; do
       case "$f" in
+        *.obj) add 001 "$f" ;;
         *.ply) add 002 "$f" ;;
         *.stl) add 003 "$f" ;;
         *) add 000 "$f" ;;

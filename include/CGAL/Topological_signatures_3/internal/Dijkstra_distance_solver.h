@@ -4,15 +4,14 @@
 #ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_DIJKSTRA_DISTANCE_SOLVER_H
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_DIJKSTRA_DISTANCE_SOLVER_H
 
+#include <CGAL/Topological_signatures_3/internal/euclidean_length.h>
+
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
-#include <CGAL/number_utils.h>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/property_map/property_map.hpp>
 
-#include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -20,26 +19,6 @@
 namespace CGAL {
 namespace Topological_signatures_3 {
 namespace internal {
-
-/// The length of a segment, in double whatever the kernel: one formula for every
-/// backend, so that they all see the same edge lengths to the last bit.
-template <typename Point>
-double euclidean_length(const Point& p, const Point& q)
-{
-  double d[3], s = 0;
-  for (int c = 0; c < 3; ++c) {
-    d[c] = CGAL::to_double(p[c]) - CGAL::to_double(q[c]);
-    s += d[c] * d[c];
-  }
-  if (s >= (std::numeric_limits<double>::min)() || (d[0] == 0 && d[1] == 0 && d[2] == 0))
-    return std::sqrt(s);
-  // The squares underflowed (an edge shorter than about 1e-154): the length
-  // from the differences divided by the largest, whose squares do not.
-  const double largest = (std::max)({std::abs(d[0]), std::abs(d[1]), std::abs(d[2])});
-  s = 0;
-  for (int c = 0; c < 3; ++c) s += (d[c] / largest) * (d[c] / largest);
-  return largest * std::sqrt(s);
-}
 
 /// The Euclidean edge lengths of a graph, computed once into a dynamic edge property.
 template <typename Graph, typename VertexPointMap>

@@ -4,6 +4,8 @@
 #ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_MESH_CHECKS_H
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_MESH_CHECKS_H
 
+#include <CGAL/Topological_signatures_3/internal/euclidean_length.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Kernel_traits.h>
@@ -74,14 +76,7 @@ void check_nondegenerate_triangle_mesh(const TriangleMesh& tm, VertexPointMap vp
       throw std::invalid_argument(message.str());
     }
     for (auto e : {h, next(h, tm), prev(h, tm)}) {
-      const auto& p = get(vpm, source(e, tm));
-      const auto& q = get(vpm, target(e, tm));
-      double squared = 0;
-      for (int k = 0; k < 3; ++k) {
-        const double d = CGAL::to_double(p[k]) - CGAL::to_double(q[k]);
-        squared += d * d;
-      }
-      const double length = std::sqrt(squared);
+      const double length = euclidean_length(get(vpm, source(e, tm)), get(vpm, target(e, tm)));
       if (!(length >= shortest_surface_edge && length <= longest_surface_edge)) {
         std::ostringstream message;
         message << what << " needs edge lengths between 1e-60 and 1e60 (it raises them to the fourth power), and "
