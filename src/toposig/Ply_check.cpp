@@ -304,6 +304,13 @@ private:
           if (size > data.size() || size * p.type.bytes > data.size() - at) refuse_huge_list(size);
           at += static_cast<std::size_t>(size * p.type.bytes);
         }
+    // Bytes left are elements the header does not count (a face count too small
+    // would drop faces without a word), but for a line end after the data: no
+    // element takes 2 bytes.
+    const std::size_t left = data.size() - at;
+    const bool line_end = (left == 1 && data[at] == '\n') || (left == 2 && data[at] == '\r' && data[at + 1] == '\n');
+    if (left > 0 && !line_end)
+      fail(counted(left, "byte", "bytes") + " after the elements the header announces (a count too small in the header?)");
   }
 
   std::string path_, format_;

@@ -142,6 +142,8 @@ cli_test(ply_extra_vertex_value_message failure "ply_extra_vertex_value.ply \\(P
          ${TOOL} info ${BAD}/ply_extra_vertex_value.ply)
 cli_test(ply_data_after_elements_message failure "ply_data_after_elements.ply \\(PLY\\): line 18: data after the elements the header announces \\(wrong counts"
          ${TOOL} info ${BAD}/ply_data_after_elements.ply)
+cli_test(binary_ply_face_count_too_small_message failure "binary_ply_face_count_too_small.ply \\(PLY\\): 13 bytes after the elements the header announces \\(a count too small"
+         ${TOOL} info ${BAD}/binary_ply_face_count_too_small.ply)
 # Binary STL: the size must be that of the triangles the header announces.
 cli_test(stl_zero_count_message failure "stl_zero_count.stl \\(binary STL\\): its header announces 0 triangles, 84 bytes, and the file has 284 \\(a wrong count"
          ${TOOL} info ${BAD}/stl_zero_count.stl)
