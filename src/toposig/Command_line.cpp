@@ -144,6 +144,8 @@ std::string printable(const std::string& text)
   return shown;
 }
 
+bool starts_with_byte_order_mark(const std::string& text) { return text.compare(0, 3, "\xEF\xBB\xBF") == 0; }
+
 std::string counted(unsigned long long n, const std::string& singular, const std::string& plural)
 {
   return std::to_string(n) + " " + (n == 1 ? singular : plural);

@@ -105,6 +105,10 @@ void refuse_more_elements_than_bytes(const std::string& path, unsigned long long
 /// Parses a whole number, with a message naming `what` when it is not one.
 long long parse_integer(const std::string& text, const std::string& what);
 
+/// Whether `text` starts with the UTF-8 byte order mark (3 bytes), which some
+/// Windows tools write before the first line of a text file.
+bool starts_with_byte_order_mark(const std::string& text);
+
 /// "1 label", "2 labels": a count and its noun, for messages.
 std::string counted(unsigned long long n, const std::string& singular, const std::string& plural);
 

@@ -202,9 +202,8 @@ int run_info(const std::vector<std::string>& args)
   out << "zero-length edges: " << zero_length_edges << '\n';
   if (nv > 0) {
     const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
-    const double low[3] = {box.xmin(), box.ymin(), box.zmin()}, high[3] = {box.xmax(), box.ymax(), box.zmax()};
-    out << "bounding box: [" << low[0] << ", " << high[0] << "] x [" << low[1] << ", " << high[1] << "] x ["
-        << low[2] << ", " << high[2] << "]\n";
+    out << "bounding box: [" << box.xmin() << ", " << box.xmax() << "] x [" << box.ymin() << ", " << box.ymax()
+        << "] x [" << box.zmin() << ", " << box.zmax() << "]\n";
   }
   if (mesh.number_of_edges() > 0) out << "mean edge length: " << total_length / double(mesh.number_of_edges()) << '\n';
 

@@ -98,7 +98,7 @@ void check_stl_file(const std::string& path, std::ifstream& in)
   in >> first;
   in.clear();
   in.seekg(0, std::ios::beg);
-  if (first.compare(0, 3, "\xEF\xBB\xBF") == 0)
+  if (starts_with_byte_order_mark(first))
     throw Usage_error("cannot read " + path + " (ASCII STL): the file starts with a UTF-8 byte order mark, which "
                       "CGAL's reader does not skip: remove it");
   if (first != "solid")
@@ -225,7 +225,7 @@ struct Text_lines
     std::string line;
     while (std::getline(in, line)) {
       ++number;
-      if (number == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3); // a UTF-8 byte order mark
+      if (number == 1 && starts_with_byte_order_mark(line)) line.erase(0, 3);
       const std::size_t cr = line.find('\r');
       if (cr != std::string::npos && line.find_first_not_of(" \t\r", cr) != std::string::npos)
         fail("a carriage return inside the line: are the line ends CR alone (classic Mac OS)? Convert them to LF");
@@ -331,8 +331,7 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
     faces.push_back(face);
   }
   if (next_line())
-    fail("more data after the " + std::to_string(nf) + (nf == 1 ? " face" : " faces") +
-         " the header announces (wrong counts in the header?)");
+    fail("more data after the " + counted(nf, "face", "faces") + " the header announces (wrong counts in the header?)");
   return true;
 }
 
@@ -343,8 +342,8 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
 /// materials, lines, points and free-form statements are skipped. Written for
 /// its messages: CGAL's reader takes index 0 as a relative index, stops a face
 /// at an index beyond an int (then "fewer than 3 vertices") or at a tab, and
-/// reads "1.5" as 1.
-void read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
+/// reads "1.5" as 1.  Returns true (as read_ascii_off()).
+bool read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
               std::vector<std::vector<std::size_t> >& faces)
 {
   static const std::set<std::string> skipped = {
@@ -401,6 +400,7 @@ void read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
     lines.fail("a face uses vertex " + std::to_string(largest) + ", but the file has " +
                counted(points.size(), "vertex", "vertices"));
   }
+  return true;
 }
 
 } // namespace
@@ -424,8 +424,7 @@ Mesh read_mesh(const std::string& path)
   std::vector<std::vector<std::size_t> > faces;
   bool ok = false;
   try {
-    if (ext == "obj") read_obj(path, points, faces);
-    ok = ext == "obj" || (ext == "off" && read_ascii_off(path, points, faces)) ||
+    ok = (ext == "obj" && read_obj(path, points, faces)) || (ext == "off" && read_ascii_off(path, points, faces)) ||
          CGAL::IO::read_polygon_soup(path, points, faces, CGAL::parameters::verbose(false));
   } catch (const Usage_error&) {
     throw; // our own readers' messages name the file already

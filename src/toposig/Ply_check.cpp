@@ -103,7 +103,7 @@ private:
       const std::string where = "line " + std::to_string(number) + " of the header";
       if (number == 1) {
         std::string signature;
-        if (line.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        if (starts_with_byte_order_mark(line))
           fail("the file starts with a UTF-8 byte order mark before \"ply\", which CGAL's reader does not skip: remove it");
         if (!(words >> signature) || signature != "ply") fail("the first line is not \"ply\"");
         continue;
