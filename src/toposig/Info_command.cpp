@@ -10,6 +10,7 @@
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <CGAL/Topological_signatures_3/internal/euclidean_length.h>
 #include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
 
@@ -150,11 +151,14 @@ int run_info(const std::vector<std::string>& args)
     for (auto g = h; !seen[std::size_t(g)]; g = mesh.next(g)) seen[std::size_t(g)] = true;
   }
 
-  std::size_t isolated = 0, non_manifold = 0;
-  for (auto v : mesh.vertices()) {
-    if (mesh.is_isolated(v)) ++isolated;
-    else if (CGAL::Polygon_mesh_processing::is_non_manifold_vertex(v, mesh)) ++non_manifold;
-  }
+  // One pass over the halfedges: is_non_manifold_vertex() visits every
+  // halfedge of the mesh for each vertex, minutes on a mesh of 200,000.
+  std::vector<bool> pinched(nv, false);
+  CGAL::Polygon_mesh_processing::non_manifold_vertices(
+      mesh, boost::make_function_output_iterator([&](Mesh::Halfedge_index h) { pinched[std::size_t(mesh.target(h))] = true; }));
+  std::size_t isolated = 0;
+  for (auto v : mesh.vertices()) isolated += mesh.is_isolated(v);
+  const std::size_t non_manifold = std::size_t(std::count(pinched.begin(), pinched.end(), true));
 
   const long long chi = static_cast<long long>(nv) - static_cast<long long>(mesh.number_of_edges()) +
                         static_cast<long long>(mesh.number_of_faces());

@@ -21,6 +21,7 @@
 #include <sstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <set>
 #include <vector>
 #include <unistd.h>
@@ -403,6 +404,58 @@ bool read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
   return true;
 }
 
+// Where faces that are not a manifold surface fail to be one, for the message:
+// the first edge with more than two faces, else the first vertex whose faces
+// form separate fans (sheets meeting at a point), else the surface cannot be
+// oriented.  The faces are valid: 3 or more distinct vertices of the mesh.
+std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& faces, std::size_t vertex_count)
+{
+  typedef std::pair<std::size_t, std::size_t> Edge;
+  std::map<Edge, std::vector<std::size_t> > edge_faces;
+  std::vector<std::vector<std::size_t> > vertex_faces(vertex_count);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (std::size_t k = 0; k < faces[f].size(); ++k) {
+      const std::size_t a = faces[f][k], b = faces[f][(k + 1) % faces[f].size()];
+      edge_faces[Edge((std::min)(a, b), (std::max)(a, b))].push_back(f);
+      vertex_faces[a].push_back(f);
+    }
+  const auto face_list = [](const std::vector<std::size_t>& list) {
+    std::string text;
+    for (std::size_t i = 0; i < list.size() && i < 4; ++i)
+      text += (i == 0 ? "" : i + 1 == list.size() ? " and " : ", ") + std::to_string(list[i]);
+    return text + (list.size() > 4 ? ", ..." : "");
+  };
+  for (const auto& [edge, list] : edge_faces)
+    if (list.size() > 2)
+      return "edge (" + std::to_string(edge.first) + ", " + std::to_string(edge.second) + ") is shared by " +
+             std::to_string(list.size()) + " faces (faces " + face_list(list) + ")";
+  // Around a vertex, two faces are in one fan when they share an edge there.
+  std::vector<std::size_t> fan;
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    const std::vector<std::size_t>& around = vertex_faces[v];
+    if (around.size() < 2) continue;
+    fan.assign(around.size(), around.size());
+    std::vector<std::size_t> stack{0};
+    fan[0] = 0;
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      const std::vector<std::size_t>& face = faces[around[i]];
+      const std::size_t n = face.size(), k = std::find(face.begin(), face.end(), v) - face.begin();
+      for (std::size_t w : {face[(k + 1) % n], face[(k + n - 1) % n]})
+        for (std::size_t g : edge_faces.at(Edge((std::min)(v, w), (std::max)(v, w)))) {
+          const std::size_t j = std::lower_bound(around.begin(), around.end(), g) - around.begin(); // sorted by face
+          if (fan[j] == around.size()) fan[j] = 0, stack.push_back(j);
+        }
+    }
+    const std::size_t apart = std::find(fan.begin(), fan.end(), around.size()) - fan.begin();
+    if (apart < around.size())
+      return "vertex " + std::to_string(v) + " is where separate sheets meet (faces " + std::to_string(around[0]) +
+             " and " + std::to_string(around[apart]) + " share it but no edge around it)";
+  }
+  return "the faces cannot be oriented consistently (a Moebius band or a Klein bottle)";
+}
+
 } // namespace
 
 Mesh read_mesh(const std::string& path)
@@ -480,9 +533,9 @@ Mesh read_mesh(const std::string& path)
     const bool no_duplication = CGAL::Polygon_mesh_processing::orient_polygon_soup(oriented_points, oriented_faces);
     if (!no_duplication || oriented_points.size() != points.size() ||
         !CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(oriented_faces))
-      throw Usage_error("cannot read " + path + ": the faces do not form a manifold surface (an edge shared by more "
-                        "than two faces, or a vertex where separate sheets meet); toposig does not repair it, as a "
-                        "repair would renumber the vertices");
+      throw Usage_error("cannot read " + path + ": the faces do not form a manifold surface: " +
+                        non_manifold_place(faces, points.size()) +
+                        "; toposig does not repair it, as a repair would renumber the vertices");
     std::cerr << "toposig: note: " << path << ": faces reoriented consistently (vertices unchanged)\n";
     faces.swap(oriented_faces);
   }
