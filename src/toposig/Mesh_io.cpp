@@ -264,7 +264,7 @@ double finite_number(const Text_lines& lines, const std::string& token, const st
 /// (which converts a negative face size to an unsigned integer); a binary OFF
 /// goes to read_binary_off().  Returns true.
 bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& points,
-                    std::vector<std::vector<std::size_t> >& faces)
+                    std::vector<std::vector<std::size_t> >& faces, std::vector<std::size_t>& face_lines)
 {
   Text_lines lines(path);
   std::ifstream& in = lines.in;
@@ -330,6 +330,7 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
       face.push_back(v);
     }
     faces.push_back(face);
+    face_lines.push_back(lines.number);
   }
   if (next_line())
     fail("more data after the " + counted(nf, "face", "faces") + " the header announces (wrong counts in the header?)");
@@ -345,7 +346,7 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
 /// at an index beyond an int (then "fewer than 3 vertices") or at a tab, and
 /// reads "1.5" as 1.  Returns true (as read_ascii_off()).
 bool read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
-              std::vector<std::vector<std::size_t> >& faces)
+              std::vector<std::vector<std::size_t> >& faces, std::vector<std::size_t>& face_lines)
 {
   static const std::set<std::string> skipped = {
       "vt", "vn", "vp", "l", "p", "o", "g", "s", "mg", "usemtl", "mtllib", "usemap", "maplib", "bevel", "lod",
@@ -390,6 +391,7 @@ bool read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
         }
       }
       faces.push_back(std::move(face));
+      face_lines.push_back(lines.number);
     } else if (t[0] == "call") {
       lines.fail("\"call\" (the statements of another file) is not supported: merge the files");
     } else if (skipped.count(t[0]) == 0) {
@@ -408,7 +410,9 @@ bool read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
 // the first edge with more than two faces, else the first vertex whose faces
 // form separate fans (sheets meeting at a point), else the surface cannot be
 // oriented.  The faces are valid: 3 or more distinct vertices of the mesh.
-std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& faces, std::size_t vertex_count)
+// `lines`: the line of each face in the file, or empty.
+std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& faces, std::size_t vertex_count,
+                               const std::vector<std::size_t>& lines)
 {
   typedef std::pair<std::size_t, std::size_t> Edge;
   std::map<Edge, std::vector<std::size_t> > edge_faces;
@@ -419,16 +423,21 @@ std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& fac
       edge_faces[Edge((std::min)(a, b), (std::max)(a, b))].push_back(f);
       vertex_faces[a].push_back(f);
     }
-  const auto face_list = [](const std::vector<std::size_t>& list) {
-    std::string text;
-    for (std::size_t i = 0; i < list.size() && i < 4; ++i)
-      text += (i == 0 ? "" : i + 1 == list.size() ? " and " : ", ") + std::to_string(list[i]);
-    return text + (list.size() > 4 ? ", ..." : "");
+  // "faces 0, 4 and 7, on lines 10, 14 and 17": at most 4 of them.
+  const auto face_list = [&](const std::vector<std::size_t>& list) {
+    std::string numbers, at;
+    for (std::size_t i = 0; i < list.size() && i < 4; ++i) {
+      const std::string separator = i == 0 ? "" : i + 1 == list.size() ? " and " : ", ";
+      numbers += separator + std::to_string(list[i]);
+      if (!lines.empty()) at += separator + std::to_string(lines[list[i]]);
+    }
+    const std::string more = list.size() > 4 ? ", ..." : "";
+    return "faces " + numbers + more + (lines.empty() ? "" : ", on lines " + at + more);
   };
   for (const auto& [edge, list] : edge_faces)
     if (list.size() > 2)
       return "edge (" + std::to_string(edge.first) + ", " + std::to_string(edge.second) + ") is shared by " +
-             std::to_string(list.size()) + " faces (faces " + face_list(list) + ")";
+             std::to_string(list.size()) + " faces: " + face_list(list);
   // Around a vertex, two faces are in one fan when they share an edge there.
   std::vector<std::size_t> fan;
   for (std::size_t v = 0; v < vertex_count; ++v) {
@@ -450,8 +459,8 @@ std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& fac
     }
     const std::size_t apart = std::find(fan.begin(), fan.end(), around.size()) - fan.begin();
     if (apart < around.size())
-      return "vertex " + std::to_string(v) + " is where separate sheets meet (faces " + std::to_string(around[0]) +
-             " and " + std::to_string(around[apart]) + " share it but no edge around it)";
+      return "vertex " + std::to_string(v) + " is where separate sheets meet: no edge around it joins " +
+             face_list({around[0], around[apart]});
   }
   return "the faces cannot be oriented consistently (a Moebius band or a Klein bottle)";
 }
@@ -475,9 +484,11 @@ Mesh read_mesh(const std::string& path)
 
   std::vector<Kernel::Point_3> points;
   std::vector<std::vector<std::size_t> > faces;
+  std::vector<std::size_t> face_lines; // the line of each face, from the text readers; empty from the others
   bool ok = false;
   try {
-    ok = (ext == "obj" && read_obj(path, points, faces)) || (ext == "off" && read_ascii_off(path, points, faces)) ||
+    ok = (ext == "obj" && read_obj(path, points, faces, face_lines)) ||
+         (ext == "off" && read_ascii_off(path, points, faces, face_lines)) ||
          CGAL::IO::read_polygon_soup(path, points, faces, CGAL::parameters::verbose(false));
   } catch (const Usage_error&) {
     throw; // our own readers' messages name the file already
@@ -508,17 +519,20 @@ Mesh read_mesh(const std::string& path)
   if (extent > 0 && extent < smallest_mesh_extent)
     throw Usage_error("cannot read " + path + ": the mesh spans " + number_text(extent) +
                       ", below 1e-100: its squared lengths and areas underflow; rescale it");
+  const auto face_name = [&](std::size_t f) {
+    return "face " + std::to_string(f) + (face_lines.empty() ? "" : " (line " + std::to_string(face_lines[f]) + ")");
+  };
   std::vector<std::size_t> sorted;
   for (std::size_t f = 0; f < faces.size(); ++f) {
     sorted.assign(faces[f].begin(), faces[f].end());
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      throw Usage_error("cannot read " + path + ": face " + std::to_string(f) + " uses a vertex twice");
+      throw Usage_error("cannot read " + path + ": " + face_name(f) + " uses a vertex twice");
     if (faces[f].size() < 3)
-      throw Usage_error("cannot read " + path + ": face " + std::to_string(f) + " has fewer than 3 vertices");
+      throw Usage_error("cannot read " + path + ": " + face_name(f) + " has fewer than 3 vertices");
     for (std::size_t v : faces[f])
       if (v >= points.size())
-        throw Usage_error("cannot read " + path + ": face " + std::to_string(f) + " uses vertex " +
+        throw Usage_error("cannot read " + path + ": " + face_name(f) + " uses vertex " +
                           // a negative index in the file wraps around in the reader's unsigned type
                           (v > (std::numeric_limits<std::size_t>::max)() / 2
                                ? std::to_string(static_cast<long long>(v)) + " (negative)"
@@ -534,7 +548,7 @@ Mesh read_mesh(const std::string& path)
     if (!no_duplication || oriented_points.size() != points.size() ||
         !CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(oriented_faces))
       throw Usage_error("cannot read " + path + ": the faces do not form a manifold surface: " +
-                        non_manifold_place(faces, points.size()) +
+                        non_manifold_place(faces, points.size(), face_lines) +
                         "; toposig does not repair it, as a repair would renumber the vertices");
     std::cerr << "toposig: note: " << path << ": faces reoriented consistently (vertices unchanged)\n";
     faces.swap(oriented_faces);

@@ -247,12 +247,15 @@ cli_test(output_through_link success "^link kept\\nvertex,s0[^\\n]*\\n0,[^\\n]*\
 cli_test(output_to_standard_output_name success "^previous\\nvertex,s0"
          bash -c "cd ${OUT} && echo previous > appended.txt && $<TARGET_FILE:toposig> signatures --vertices 0 -o /dev/stdout >> appended.txt && cat appended.txt")
 cli_test(one_vertex_mesh failure "has no edges \\(a point set\\)" ${TOOL} signatures ${TOPOSIG_TEST_DATA}/one_vertex.off)
-cli_test(non_manifold_message failure "do not form a manifold surface: edge \\(0, 1\\) is shared by 3 faces \\(faces 0, 1 and 2\\)"
+cli_test(non_manifold_message failure "do not form a manifold surface: edge \\(0, 1\\) is shared by 3 faces: faces 0, 1 and 2, on lines 8, 9 and 10;"
          ${TOOL} signatures ${BAD}/non_manifold_edge.off)
-cli_test(non_manifold_vertex_message failure "vertex 0 is where separate sheets meet \\(faces 0 and 1 share it"
+cli_test(non_manifold_vertex_message failure "vertex 0 is where separate sheets meet: no edge around it joins faces 0 and 1, on lines 8 and 9;"
          ${TOOL} signatures ${BAD}/non_manifold_vertex.off)
 cli_test(non_orientable_message failure "the faces cannot be oriented consistently"
          ${TOOL} signatures ${BAD}/non_orientable.off)
+cli_test(vertex_twice_message failure "face 1 \\(line 8\\) uses a vertex twice" ${TOOL} signatures ${BAD}/vertex_twice.off)
+cli_test(obj_non_manifold_message failure "edge \\(0, 1\\) is shared by 3 faces: faces 0, 1 and 2, on lines 7, 8 and 10;"
+         ${TOOL} signatures ${BAD}/obj_non_manifold_edge.obj)
 cli_test(short_face_message failure "face 0 has fewer than 3 vertices" ${TOOL} signatures ${BAD}/two_vertex_face.off)
 
 # plot-diagram: an SVG with one circle per finite point of the diagram.
