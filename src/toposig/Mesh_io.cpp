@@ -23,6 +23,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <unordered_map>
 #include <vector>
 #include <unistd.h>
 
@@ -465,6 +466,65 @@ std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& fac
   return "the faces cannot be oriented consistently (a Moebius band or a Klein bottle)";
 }
 
+// The Surface_mesh of faces that form an oriented manifold surface
+// (is_polygon_soup_a_polygon_mesh()), in time linear in the faces: Euler::add_face
+// finds an edge by walking around its vertex, so a vertex shared by k faces
+// cost k^2 (52 s for a fan of 200,000 triangles).  Vertices, faces and edges get
+// the indices and edge directions add_face gives them, in the same order.
+Mesh build_mesh(const std::vector<Kernel::Point_3>& points, const std::vector<std::vector<std::size_t> >& faces)
+{
+  typedef Mesh::Halfedge_index Halfedge;
+  Mesh mesh;
+  std::size_t corner_count = 0;
+  for (const auto& face : faces) corner_count += face.size();
+  if (points.size() >= (std::size_t(1) << 31) || corner_count >= (std::size_t(1) << 31))
+    throw Usage_error("the mesh has more elements than a Surface_mesh holds (2^31 vertices or halfedges)");
+  mesh.reserve(static_cast<Mesh::size_type>(points.size()), static_cast<Mesh::size_type>(corner_count / 2 + 1),
+               static_cast<Mesh::size_type>(faces.size()));
+  for (const auto& p : points) mesh.add_vertex(p);
+  // The halfedge from a to b, once the edge exists (the edge of a and b made
+  // by the face that met it first, as add_face makes it).
+  std::unordered_map<std::uint64_t, Halfedge> edge_of;
+  edge_of.reserve(corner_count);
+  const auto key = [](std::size_t a, std::size_t b) { return (std::uint64_t(a) << 32) | std::uint64_t(b); };
+  std::vector<Halfedge> around;
+  for (const auto& face : faces) {
+    const std::size_t n = face.size();
+    around.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t a = face[i], b = face[(i + 1) % n];
+      const auto found = edge_of.find(key(b, a));
+      if (found != edge_of.end()) {
+        around[i] = mesh.opposite(found->second);
+      } else {
+        around[i] = mesh.add_edge(Mesh::Vertex_index(static_cast<Mesh::size_type>(a)),
+                                  Mesh::Vertex_index(static_cast<Mesh::size_type>(b)));
+        mesh.set_face(mesh.opposite(around[i]), Mesh::null_face());
+        edge_of.emplace(key(a, b), around[i]);
+      }
+    }
+    const Mesh::Face_index f = mesh.add_face();
+    mesh.set_halfedge(f, around[n - 1]);
+    for (std::size_t i = 0; i < n; ++i) {
+      mesh.set_face(around[i], f);
+      mesh.set_next(around[i], around[(i + 1) % n]);
+      mesh.set_halfedge(mesh.target(around[i]), around[i]);
+    }
+  }
+  // Border halfedges: in a manifold surface each border vertex has one border
+  // halfedge leaving it, which follows the border halfedge arriving there; a
+  // border vertex keeps the arriving one as its halfedge (as add_face does).
+  std::vector<Halfedge> border_leaving(points.size(), Mesh::null_halfedge());
+  for (Halfedge h : mesh.halfedges())
+    if (mesh.is_border(h)) border_leaving[std::size_t(mesh.source(h))] = h;
+  for (Halfedge h : mesh.halfedges())
+    if (mesh.is_border(h)) {
+      mesh.set_next(h, border_leaving[std::size_t(mesh.target(h))]);
+      mesh.set_halfedge(mesh.target(h), h);
+    }
+  return mesh;
+}
+
 } // namespace
 
 Mesh read_mesh(const std::string& path)
@@ -553,17 +613,7 @@ Mesh read_mesh(const std::string& path)
     std::cerr << "toposig: note: " << path << ": faces reoriented consistently (vertices unchanged)\n";
     faces.swap(oriented_faces);
   }
-  Mesh mesh;
-  mesh.reserve(static_cast<Mesh::size_type>(points.size()), 0, static_cast<Mesh::size_type>(faces.size()));
-  for (const auto& p : points) mesh.add_vertex(p);
-  std::vector<Mesh::Vertex_index> corners;
-  for (const auto& face : faces) {
-    corners.clear();
-    for (std::size_t v : face) corners.push_back(Mesh::Vertex_index(static_cast<Mesh::size_type>(v)));
-    if (mesh.add_face(corners) == Mesh::null_face())
-      throw Usage_error("cannot read " + path + ": the faces do not form a manifold surface");
-  }
-  return mesh;
+  return build_mesh(points, faces);
 }
 
 std::string default_mesh_path()

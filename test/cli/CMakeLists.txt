@@ -253,6 +253,12 @@ cli_test(non_manifold_vertex_message failure "vertex 0 is where separate sheets 
          ${TOOL} signatures ${BAD}/non_manifold_vertex.off)
 cli_test(non_orientable_message failure "the faces cannot be oriented consistently"
          ${TOOL} signatures ${BAD}/non_orientable.off)
+# Vertices of valence 100,000 (a bicone's apexes; a fan's centre on the boundary):
+# the mesh is built with its halfedges linked as CGAL's add_face links them.
+cli_test(high_valence_bicone success "^mesh: .*\\nvertices: 100002\\nedges: 300000\\nfaces: 200000 \\(all triangles\\)\\nconnected components: 1\\nboundary loops: 0\\nEuler characteristic: 2\\ngenus: 0\\n"
+         bash -c "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_fan.py bicone 100000 ${OUT}/bicone.off && $<TARGET_FILE:toposig> info ${OUT}/bicone.off")
+cli_test(high_valence_fan success "\\nvertices: 100001\\nedges: 199999\\nfaces: 99999 \\(all triangles\\)\\nconnected components: 1\\nboundary loops: 1\\n(.*\\n)*  component 0: 100001 vertices, 199999 edges, 99999 faces, b = 1, chi = 1, genus 0\\n"
+         bash -c "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_fan.py fan 100000 ${OUT}/fan.off && $<TARGET_FILE:toposig> info ${OUT}/fan.off")
 cli_test(vertex_twice_message failure "face 1 \\(line 8\\) uses a vertex twice" ${TOOL} signatures ${BAD}/vertex_twice.off)
 cli_test(obj_non_manifold_message failure "edge \\(0, 1\\) is shared by 3 faces: faces 0, 1 and 2, on lines 7, 8 and 10;"
          ${TOOL} signatures ${BAD}/obj_non_manifold_edge.obj)

@@ -12,6 +12,7 @@
 #include "fuzz_input_file.h"
 
 #include <CGAL/Topological_signatures_3.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -26,6 +27,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (path.empty()) return 0;
   try {
     const toposig::Mesh mesh = toposig::read_mesh(path);
+    // toposig links the halfedges itself (linear in the faces): they must make a
+    // valid polygon mesh, which CGAL's check says of meshes without isolated vertices.
+    bool isolated = false;
+    for (auto v : mesh.vertices()) isolated = isolated || mesh.is_isolated(v);
+    if (!isolated && !CGAL::is_valid_polygon_mesh(mesh)) __builtin_trap();
     if (mesh.number_of_vertices() > 0 && mesh.number_of_vertices() < 5000) {
       try {
         const auto diagram = CGAL::Topological_signatures_3::vertex_persistence_diagram(mesh, *mesh.vertices().begin());
