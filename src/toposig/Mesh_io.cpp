@@ -471,14 +471,15 @@ std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& fac
 // finds an edge by walking around its vertex, so a vertex shared by k faces
 // cost k^2 (52 s for a fan of 200,000 triangles).  Vertices, faces and edges get
 // the indices and edge directions add_face gives them, in the same order.
-Mesh build_mesh(const std::vector<Kernel::Point_3>& points, const std::vector<std::vector<std::size_t> >& faces)
+Mesh build_mesh(const std::string& path, const std::vector<Kernel::Point_3>& points,
+                const std::vector<std::vector<std::size_t> >& faces)
 {
   typedef Mesh::Halfedge_index Halfedge;
   Mesh mesh;
   std::size_t corner_count = 0;
   for (const auto& face : faces) corner_count += face.size();
   if (points.size() >= (std::size_t(1) << 31) || corner_count >= (std::size_t(1) << 31))
-    throw Usage_error("the mesh has more elements than a Surface_mesh holds (2^31 vertices or halfedges)");
+    throw Usage_error("cannot read " + path + ": more vertices or face corners than a Surface_mesh holds (2^31)");
   mesh.reserve(static_cast<Mesh::size_type>(points.size()), static_cast<Mesh::size_type>(corner_count / 2 + 1),
                static_cast<Mesh::size_type>(faces.size()));
   for (const auto& p : points) mesh.add_vertex(p);
@@ -613,7 +614,7 @@ Mesh read_mesh(const std::string& path)
     std::cerr << "toposig: note: " << path << ": faces reoriented consistently (vertices unchanged)\n";
     faces.swap(oriented_faces);
   }
-  return build_mesh(points, faces);
+  return build_mesh(path, points, faces);
 }
 
 std::string default_mesh_path()
