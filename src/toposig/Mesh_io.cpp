@@ -439,14 +439,16 @@ std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& fac
     if (list.size() > 2)
       return "edge (" + std::to_string(edge.first) + ", " + std::to_string(edge.second) + ") is shared by " +
              std::to_string(list.size()) + " faces: " + face_list(list);
-  // Around a vertex, two faces are in one fan when they share an edge there.
-  std::vector<std::size_t> fan;
+  // Around a vertex, two faces are in one fan when they share an edge there:
+  // the faces reached from the first through such edges are its fan.
+  std::vector<bool> reached;
+  std::vector<std::size_t> stack;
   for (std::size_t v = 0; v < vertex_count; ++v) {
     const std::vector<std::size_t>& around = vertex_faces[v];
     if (around.size() < 2) continue;
-    fan.assign(around.size(), around.size());
-    std::vector<std::size_t> stack{0};
-    fan[0] = 0;
+    reached.assign(around.size(), false);
+    reached[0] = true;
+    stack.assign(1, 0);
     while (!stack.empty()) {
       const std::size_t i = stack.back();
       stack.pop_back();
@@ -455,10 +457,10 @@ std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& fac
       for (std::size_t w : {face[(k + 1) % n], face[(k + n - 1) % n]})
         for (std::size_t g : edge_faces.at(Edge((std::min)(v, w), (std::max)(v, w)))) {
           const std::size_t j = std::lower_bound(around.begin(), around.end(), g) - around.begin(); // sorted by face
-          if (fan[j] == around.size()) fan[j] = 0, stack.push_back(j);
+          if (!reached[j]) reached[j] = true, stack.push_back(j);
         }
     }
-    const std::size_t apart = std::find(fan.begin(), fan.end(), around.size()) - fan.begin();
+    const std::size_t apart = std::find(reached.begin(), reached.end(), false) - reached.begin();
     if (apart < around.size())
       return "vertex " + std::to_string(v) + " is where separate sheets meet: no edge around it joins " +
              face_list({around[0], around[apart]});
