@@ -3,6 +3,7 @@ add_executable(toposig
   toposig/Command_line.cpp
   toposig/Output_file.cpp
   toposig/Mesh_io.cpp
+  toposig/Mesh_builder.cpp
   toposig/Ply_check.cpp
   toposig/Diagram_io.cpp
   toposig/Array_io.cpp

@@ -17,7 +17,10 @@ function(toposig_add_test_executable name)
 endfunction()
 
 toposig_add_test_executable(test_persistence persistence/test_persistence.cpp persistence/test_bottleneck.cpp)
-toposig_add_test_executable(test_mesh_signatures meshes/test_mesh_signatures.cpp)
+# test_mesh_signatures also holds the command line's mesh builder against CGAL's.
+toposig_add_test_executable(test_mesh_signatures meshes/test_mesh_signatures.cpp meshes/test_mesh_builder.cpp
+                            ${PROJECT_SOURCE_DIR}/src/toposig/Mesh_builder.cpp)
+target_include_directories(test_mesh_signatures PRIVATE ${PROJECT_SOURCE_DIR}/src/toposig)
 toposig_add_test_executable(test_segmentation segmentation/test_segmentation.cpp)
 toposig_add_test_executable(test_matching matching/test_matching.cpp)
 

@@ -2,12 +2,12 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Mesh_io.h"
+#include "Mesh_builder.h"
 #include "Command_line.h"
 #include "Ply_check.h"
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <algorithm>
 #include <cctype>
@@ -22,8 +22,8 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
-#include <unordered_map>
 #include <vector>
 #include <unistd.h>
 
@@ -468,66 +468,6 @@ std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& fac
   return "the faces cannot be oriented consistently (a Moebius band or a Klein bottle)";
 }
 
-// The Surface_mesh of faces that form an oriented manifold surface
-// (is_polygon_soup_a_polygon_mesh()), in time linear in the faces: Euler::add_face
-// finds an edge by walking around its vertex, so a vertex shared by k faces
-// cost k^2 (52 s for a fan of 200,000 triangles).  Vertices, faces and edges get
-// the indices and edge directions add_face gives them, in the same order.
-Mesh build_mesh(const std::string& path, const std::vector<Kernel::Point_3>& points,
-                const std::vector<std::vector<std::size_t> >& faces)
-{
-  typedef Mesh::Halfedge_index Halfedge;
-  Mesh mesh;
-  std::size_t corner_count = 0;
-  for (const auto& face : faces) corner_count += face.size();
-  if (points.size() >= (std::size_t(1) << 31) || corner_count >= (std::size_t(1) << 31))
-    throw Usage_error("cannot read " + path + ": more vertices or face corners than a Surface_mesh holds (2^31)");
-  mesh.reserve(static_cast<Mesh::size_type>(points.size()), static_cast<Mesh::size_type>(corner_count / 2 + 1),
-               static_cast<Mesh::size_type>(faces.size()));
-  for (const auto& p : points) mesh.add_vertex(p);
-  // The halfedge from a to b, once the edge exists (the edge of a and b made
-  // by the face that met it first, as add_face makes it).
-  std::unordered_map<std::uint64_t, Halfedge> edge_of;
-  edge_of.reserve(corner_count);
-  const auto key = [](std::size_t a, std::size_t b) { return (std::uint64_t(a) << 32) | std::uint64_t(b); };
-  std::vector<Halfedge> around;
-  for (const auto& face : faces) {
-    const std::size_t n = face.size();
-    around.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t a = face[i], b = face[(i + 1) % n];
-      const auto found = edge_of.find(key(b, a));
-      if (found != edge_of.end()) {
-        around[i] = mesh.opposite(found->second);
-      } else {
-        around[i] = mesh.add_edge(Mesh::Vertex_index(static_cast<Mesh::size_type>(a)),
-                                  Mesh::Vertex_index(static_cast<Mesh::size_type>(b)));
-        mesh.set_face(mesh.opposite(around[i]), Mesh::null_face());
-        edge_of.emplace(key(a, b), around[i]);
-      }
-    }
-    const Mesh::Face_index f = mesh.add_face();
-    mesh.set_halfedge(f, around[n - 1]);
-    for (std::size_t i = 0; i < n; ++i) {
-      mesh.set_face(around[i], f);
-      mesh.set_next(around[i], around[(i + 1) % n]);
-      mesh.set_halfedge(mesh.target(around[i]), around[i]);
-    }
-  }
-  // Border halfedges: in a manifold surface each border vertex has one border
-  // halfedge leaving it, which follows the border halfedge arriving there; a
-  // border vertex keeps the arriving one as its halfedge (as add_face does).
-  std::vector<Halfedge> border_leaving(points.size(), Mesh::null_halfedge());
-  for (Halfedge h : mesh.halfedges())
-    if (mesh.is_border(h)) border_leaving[std::size_t(mesh.source(h))] = h;
-  for (Halfedge h : mesh.halfedges())
-    if (mesh.is_border(h)) {
-      mesh.set_next(h, border_leaving[std::size_t(mesh.target(h))]);
-      mesh.set_halfedge(mesh.target(h), h);
-    }
-  return mesh;
-}
-
 } // namespace
 
 Mesh read_mesh(const std::string& path)
@@ -602,21 +542,26 @@ Mesh read_mesh(const std::string& path)
                                : std::to_string(v)) +
                           ", but the mesh has " + counted(points.size(), "vertex", "vertices"));
   }
-  // Only a repair that keeps every vertex where it is in the file is acceptable:
-  // the output names vertices by their index in the file.
-  if (!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(faces)) {
+  std::size_t corner_count = 0;
+  for (const auto& face : faces) corner_count += face.size();
+  if (points.size() >= (std::size_t(1) << 31) || corner_count >= (std::size_t(1) << 31))
+    throw Usage_error("cannot read " + path + ": more vertices or face corners than a Surface_mesh holds (2^31)");
+  std::optional<Mesh> mesh = oriented_manifold_mesh(points, faces);
+  if (!mesh) {
+    // Only a repair that keeps every vertex where it is in the file is
+    // acceptable: the output names vertices by their index in the file.
     std::vector<Kernel::Point_3> oriented_points = points;
     std::vector<std::vector<std::size_t> > oriented_faces = faces;
     const bool no_duplication = CGAL::Polygon_mesh_processing::orient_polygon_soup(oriented_points, oriented_faces);
-    if (!no_duplication || oriented_points.size() != points.size() ||
-        !CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(oriented_faces))
+    if (no_duplication && oriented_points.size() == points.size())
+      mesh = oriented_manifold_mesh(points, oriented_faces);
+    if (!mesh)
       throw Usage_error("cannot read " + path + ": the faces do not form a manifold surface: " +
                         non_manifold_place(faces, points.size(), face_lines) +
                         "; toposig does not repair it, as a repair would renumber the vertices");
     std::cerr << "toposig: note: " << path << ": faces reoriented consistently (vertices unchanged)\n";
-    faces.swap(oriented_faces);
   }
-  return build_mesh(path, points, faces);
+  return std::move(*mesh);
 }
 
 std::string default_mesh_path()

@@ -2,7 +2,7 @@
 # folder of its own with -DTOPOSIG_BUILD_FUZZER=ON.
 set(TOPOSIG_CLI_DIR ${PROJECT_SOURCE_DIR}/src/toposig)
 add_executable(fuzz_mesh_reader fuzz_mesh_reader.cpp
-  ${TOPOSIG_CLI_DIR}/Mesh_io.cpp ${TOPOSIG_CLI_DIR}/Ply_check.cpp ${TOPOSIG_CLI_DIR}/Command_line.cpp)
+  ${TOPOSIG_CLI_DIR}/Mesh_io.cpp ${TOPOSIG_CLI_DIR}/Mesh_builder.cpp ${TOPOSIG_CLI_DIR}/Ply_check.cpp ${TOPOSIG_CLI_DIR}/Command_line.cpp)
 target_compile_definitions(fuzz_mesh_reader PRIVATE
   TOPOSIG_DEFAULT_MESH="${PROJECT_SOURCE_DIR}/examples/data/hand.off")
 add_executable(fuzz_text_readers fuzz_text_readers.cpp
