@@ -1,12 +1,14 @@
 foreach(example signatures_on_mesh persistence_on_graph pose_stability_tosca match_with_learned_weights)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Topological_signatures_3)
+  target_compile_definitions(${example} PRIVATE TOPOSIG_EXAMPLE_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off")
 endforeach()
 # Timings of the bottleneck distance against a simple baseline: built, never run as a test.
 add_executable(bottleneck_benchmark benchmark/bottleneck_benchmark.cpp)
 target_link_libraries(bottleneck_benchmark PRIVATE CGAL::Topological_signatures_3)
 if(TOPOSIG_BUILD_TESTS)
-  add_test(NAME example_signatures_on_mesh COMMAND signatures_on_mesh ${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off)
+  # Without an argument, from the build folder: the default mesh is found from anywhere.
+  add_test(NAME example_signatures_on_mesh COMMAND signatures_on_mesh)
   add_test(NAME example_persistence_on_graph COMMAND persistence_on_graph)
   set_tests_properties(example_persistence_on_graph PROPERTIES PASS_REGULAR_EXPRESSION "\\(1, 4\\).*signature: 1.5 0 0")
   add_test(NAME example_match_with_learned_weights COMMAND match_with_learned_weights ${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off)

@@ -7,7 +7,7 @@
 // it, each rigidly moved, re-indexed and jittered (so the true maps are known
 // and the copies are near, not exact, isometries).
 //
-// usage: match_with_learned_weights [MESH]   (default: data/hand.off)
+// usage: match_with_learned_weights [MESH]   (default: examples/data/hand.off)
 
 #include <CGAL/Topological_signatures_3/Shape_matching/map_evaluation.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/match_shapes.h>
@@ -28,6 +28,12 @@
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace TS = CGAL::Topological_signatures_3;
+
+// The mesh carried with the package: the build gives its absolute path, so that
+// the program runs from any folder; otherwise it is looked for from examples/.
+#ifndef TOPOSIG_EXAMPLE_MESH
+#define TOPOSIG_EXAMPLE_MESH "data/hand.off"
+#endif
 
 // A rotated, translated copy of `mesh` with its vertices shuffled and moved by
 // up to `jitter` times the mean edge length; `image[i]` is the copy of vertex i.
@@ -62,7 +68,7 @@ Mesh moved_copy(const Mesh& mesh, unsigned seed, double angle, double jitter, st
 
 int main(int argc, char** argv)
 {
-  const std::string path = argc > 1 ? argv[1] : "data/hand.off";
+  const std::string path = argc > 1 ? argv[1] : TOPOSIG_EXAMPLE_MESH;
   Mesh mesh;
   if (!CGAL::IO::read_polygon_mesh(path, mesh) || mesh.is_empty() || !CGAL::is_triangle_mesh(mesh)) {
     std::cerr << "cannot read a triangle mesh from " << path << "\n";

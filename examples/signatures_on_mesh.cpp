@@ -19,9 +19,15 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace TS = CGAL::Topological_signatures_3;
 
+// The mesh carried with the package: the build gives its absolute path, so that
+// the program runs from any folder; otherwise it is looked for from examples/.
+#ifndef TOPOSIG_EXAMPLE_MESH
+#define TOPOSIG_EXAMPLE_MESH "data/hand.off"
+#endif
+
 int main(int argc, char** argv)
 {
-  const std::string path = argc > 1 ? argv[1] : "data/hand.off";
+  const std::string path = argc > 1 ? argv[1] : TOPOSIG_EXAMPLE_MESH;
   Mesh mesh;
   if (!CGAL::IO::read_polygon_mesh(path, mesh) || mesh.is_empty()) {
     std::cerr << "cannot read a mesh from " << path << "\n";

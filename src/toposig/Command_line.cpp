@@ -70,7 +70,7 @@ double Command_line::non_negative_number(const std::string& name, double fallbac
   char* end = nullptr;
   const double x = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(x) || x < 0)
-    throw Usage_error(name + " must be a non-negative number, not \"" + text + "\"");
+    throw Usage_error(name + " must be a finite number >= 0, not \"" + text + "\"");
   return x;
 }
 
@@ -144,6 +144,15 @@ std::string printable(const std::string& text)
   return shown;
 }
 
+std::string quoted(const std::string& word)
+{
+  const std::size_t longest = 40;
+  if (word.size() <= longest) return "\"" + word + "\"";
+  std::size_t cut = longest;
+  while (cut > 0 && (static_cast<unsigned char>(word[cut]) & 0xc0) == 0x80) --cut; // inside a UTF-8 character
+  return "\"" + word.substr(0, cut) + "...\"";
+}
+
 bool starts_with_byte_order_mark(const std::string& text) { return text.compare(0, 3, "\xEF\xBB\xBF") == 0; }
 
 std::string counted(unsigned long long n, const std::string& singular, const std::string& plural)
@@ -188,6 +197,8 @@ std::vector<std::size_t> parse_index_list(const std::string& text, std::size_t l
 {
   std::vector<std::size_t> result;
   for (const std::string& item : comma_separated_items(text)) {
+    if (item.empty() && !text.empty())
+      throw Usage_error(what + ": \"" + text + "\" has an empty item (a comma too many?)");
     const std::size_t dash = item.find('-', 1);
     long long first, last;
     if (dash != std::string::npos) {

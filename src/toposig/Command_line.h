@@ -24,6 +24,11 @@ namespace toposig {
 /// terminal escape.
 std::string printable(const std::string& text);
 
+/// A word of an input file, quoted for a message: "word", or its first 40 bytes
+/// (not cutting a UTF-8 character) then "...": a binary file read as text can
+/// hold one word of thousands of bytes.
+std::string quoted(const std::string& word);
+
 /// An error in the user's command line or input: printed as is, exit code 2.
 struct Usage_error : std::runtime_error
 {

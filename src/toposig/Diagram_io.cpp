@@ -32,6 +32,16 @@ bool parse_number(const std::string& token, double& x)
   return end != token.c_str() && *end == '\0' && !(errno == ERANGE && std::isinf(x));
 }
 
+/// A decimal number too large for a double (1e400), which parse_number() refuses.
+bool overflows(const std::string& token)
+{
+  if (token.find_first_of("xX") != std::string::npos) return false;
+  errno = 0;
+  char* end = nullptr;
+  const double x = std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == '\0' && errno == ERANGE && std::isinf(x);
+}
+
 } // namespace
 
 CGAL::Topological_signatures_3::Persistence_diagram read_diagram(const std::string& path)
@@ -62,7 +72,10 @@ CGAL::Topological_signatures_3::Persistence_diagram read_diagram(const std::stri
     }
     CGAL::Topological_signatures_3::Persistence_point p;
     if (!parse_number(fields[columns - 2], p.birth) || !parse_number(fields[columns - 1], p.death))
-      throw Usage_error(where + "not a number: \"" + fields[columns - 2] + " " + fields[columns - 1] + "\"");
+      throw Usage_error(where + (overflows(fields[columns - 2]) || overflows(fields[columns - 1])
+                                     ? "a value beyond the range of a double: \""
+                                     : "not a number: \"") +
+                        fields[columns - 2] + " " + fields[columns - 1] + "\"");
     if (std::isnan(p.birth) || std::isnan(p.death)) throw Usage_error(where + "NaN coordinate");
     if (!std::isfinite(p.birth)) throw Usage_error(where + "the birth must be finite");
     // Beyond this, differences of coordinates (the matching costs) overflow.

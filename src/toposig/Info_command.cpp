@@ -231,7 +231,8 @@ int run_info(const std::vector<std::string>& args)
       {components.size() > 1, std::to_string(components.size()) +
                                   " components: each diagram describes the component of its base vertex (distances "
                                   "are +inf elsewhere)"},
-      {isolated > 0, "isolated vertices: as base vertices they see no other vertex"},
+      {isolated > 0, "isolated vertices: as base vertices they see no other vertex; heat refuses the mesh (it needs "
+                     "every vertex on a face)"},
       {boundary_loops > 0, "boundary: allowed by every backend; distances go around the boundary, not across it"},
       {zero_length_edges > 0, "zero-length edges: their ends are at the same distance from every base vertex (ties)"},
       {non_manifold > 0, "non-manifold vertices: dijkstra uses the edges as they are; the genus above assumes a manifold"},
@@ -242,7 +243,9 @@ int run_info(const std::vector<std::string>& args)
       out << "  " << r.second << '\n';
       any = true;
     }
-  if (!any) out << "  a closed connected triangle mesh: every backend (dijkstra, exact, heat, boost-dijkstra) runs\n";
+  if (!any)
+    out << "  a closed connected triangle mesh: every backend (dijkstra, exact, heat, boost-dijkstra) accepts it\n"
+           "  (heat can still fail where its solution is flat, as on small symmetric meshes)\n";
   return 0;
 }
 

@@ -209,7 +209,8 @@ void read_binary_off(const std::string& path, const std::string& prefix, std::st
 }
 
 /// The lines of a text mesh file, as words, with `#` comments removed, and
-/// messages that name the file and the line.
+/// messages that name the file and the line.  A control byte other than white
+/// space is refused as binary data (a binary file given a text extension).
 struct Text_lines
 {
   std::string path;
@@ -228,6 +229,15 @@ struct Text_lines
     while (std::getline(in, line)) {
       ++number;
       if (number == 1 && starts_with_byte_order_mark(line)) line.erase(0, 3);
+      for (std::size_t c = 0; c < line.size(); ++c) {
+        const unsigned char byte = static_cast<unsigned char>(line[c]);
+        const bool space = byte == '\t' || byte == '\r' || byte == '\v' || byte == '\f';
+        if ((byte < 0x20 && !space) || byte == 0x7f) {
+          static const char hex[] = "0123456789abcdef";
+          fail(std::string("binary data where text was expected (byte 0x") + hex[byte >> 4] + hex[byte & 15] +
+               " at column " + std::to_string(c + 1) + ")");
+        }
+      }
       const std::size_t cr = line.find('\r');
       if (cr != std::string::npos && line.find_first_not_of(" \t\r", cr) != std::string::npos)
         fail("a carriage return inside the line: are the line ends CR alone (classic Mac OS)? Convert them to LF");
@@ -254,7 +264,7 @@ double finite_number(const Text_lines& lines, const std::string& token, const st
 {
   char* end = nullptr;
   const double x = std::strtod(token.c_str(), &end);
-  if (token.empty() || end != token.c_str() + token.size()) lines.fail(what + ": \"" + token + "\" is not a number");
+  if (token.empty() || end != token.c_str() + token.size()) lines.fail(what + ": " + quoted(token) + " is not a number");
   if (!std::isfinite(x)) lines.fail(what + " has a non-finite coordinate (" + token + ")");
   return x;
 }
@@ -277,17 +287,17 @@ bool read_ascii_off(const std::string& path, std::vector<Kernel::Point_3>& point
     errno = 0;
     const unsigned long long v = std::strtoull(t.c_str(), &end, 10);
     if (t.empty() || t[0] == '-' || t[0] == '+' || end != t.c_str() + t.size() || errno == ERANGE)
-      fail(std::string(what) + " must be a whole number, not \"" + t + "\"");
+      fail(std::string(what) + " must be a whole number, not " + quoted(t));
     return static_cast<std::size_t>(v);
   };
 
   if (!next_line()) throw Usage_error("cannot read " + path + ": no OFF header");
   const std::string keyword = tokens[0];
   if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
-    fail("the file does not start with an OFF header (found \"" + keyword + "\")");
+    fail("the file does not start with an OFF header (found " + quoted(keyword) + ")");
   const std::string prefix = keyword.substr(0, keyword.size() - 3);
   if (prefix.find_first_not_of("STCN") != std::string::npos)
-    fail("the OFF variant \"" + keyword + "\" is not supported (OFF, COFF, NOFF, STOFF and combinations)");
+    fail("the OFF variant " + quoted(keyword) + " is not supported (OFF, COFF, NOFF, STOFF and combinations)");
   if (tokens.size() > 1 && tokens[1] == "BINARY") {
     read_binary_off(path, prefix, in.tellg(), points, faces);
     return true;
@@ -378,7 +388,7 @@ bool read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
         errno = 0;
         const long long i = std::strtoll(index.c_str(), &end, 10);
         if (index.empty() || end != index.c_str() + index.size())
-          lines.fail(name + ": \"" + t[k] + "\" is not a vertex index (a whole number, then perhaps /texture/normal)");
+          lines.fail(name + ": " + quoted(t[k]) + " is not a vertex index (a whole number, then perhaps /texture/normal)");
         const long long limit = std::numeric_limits<std::uint32_t>::max();
         if (errno == ERANGE || i > limit || i < -limit || -i > static_cast<long long>(points.size()))
           lines.fail(name + " uses vertex " + index + ", but the file has " +
@@ -396,7 +406,7 @@ bool read_obj(const std::string& path, std::vector<Kernel::Point_3>& points,
     } else if (t[0] == "call") {
       lines.fail("\"call\" (the statements of another file) is not supported: merge the files");
     } else if (skipped.count(t[0]) == 0) {
-      lines.fail("unknown statement \"" + t[0] + "\" (an OBJ file has v, f, vt, vn, g, o, s, usemtl, ... lines)");
+      lines.fail("unknown statement " + quoted(t[0]) + " (an OBJ file has v, f, vt, vn, g, o, s, usemtl, ... lines)");
     }
   }
   if (largest > points.size()) {

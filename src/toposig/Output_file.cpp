@@ -4,6 +4,7 @@
 #include "Output_file.h"
 #include "Command_line.h"
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <climits>
@@ -119,7 +120,15 @@ Output_file::Output_file(const std::string& path) : m_path(names_standard_output
   m_file.open(m_temporary, std::ios::binary);
   if (!m_file) {
     unregister_temporary(m_slot);
-    throw Usage_error("cannot write " + m_path + ": cannot create a file in its folder");
+    const std::size_t slash = target.find_last_of('/');
+    const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : target.substr(0, slash);
+    struct stat folder_info;
+    const bool found = stat(folder.c_str(), &folder_info) == 0;
+    if (!found && errno == ENOENT)
+      throw Usage_error("cannot write " + m_path + ": its folder " + folder + " does not exist");
+    if ((found && !S_ISDIR(folder_info.st_mode)) || (!found && errno == ENOTDIR))
+      throw Usage_error("cannot write " + m_path + ": " + folder + " is not a folder");
+    throw Usage_error("cannot write " + m_path + ": cannot create a file in its folder (no permission?)");
   }
 }
 

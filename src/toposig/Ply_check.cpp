@@ -90,7 +90,7 @@ private:
         const std::string canonical = n[1];
         return Ply_type{written, canonical, std::stoul(canonical.substr(canonical.find_first_of("0123456789"))) / 8};
       }
-    fail("unknown property type \"" + written + "\"");
+    fail("unknown property type " + quoted(written));
   }
 
   // Line by line as CGAL's PLY_reader::init(): "ply", then the format line, then
@@ -112,7 +112,7 @@ private:
         std::string tag, version;
         if (!(words >> tag >> format_ >> version)) fail(where + " is not a format line");
         if (format_ != "ascii" && format_ != "binary_little_endian" && format_ != "binary_big_endian")
-          fail("unknown format \"" + format_ + "\"");
+          fail("unknown format " + quoted(format_));
         continue;
       }
       std::string keyword;
@@ -126,7 +126,7 @@ private:
         std::string count;
         // Read as a string: ">>" into an unsigned count takes "-1" for 2^64 - 1.
         if (!(words >> e.name >> count) || count.find_first_not_of("0123456789") != std::string::npos)
-          fail("the count of the element \"" + e.name + "\" is not a whole number (\"" + count + "\")");
+          fail("the count of the element " + quoted(e.name) + " is not a whole number (" + quoted(count) + ")");
         errno = 0;
         e.count = std::strtoull(count.c_str(), nullptr, 10);
         if (errno == ERANGE) e.count = std::numeric_limits<unsigned long long>::max();
@@ -142,7 +142,7 @@ private:
           p.list = true;
           p.count_type = type_of(p.name);
           if (!(words >> item_type >> p.name)) fail(where + ": a list needs a size type, an item type and a name");
-          if (p.count_type.is_float()) fail("the size of the list \"" + p.name + "\" is of type " + p.count_type.written);
+          if (p.count_type.is_float()) fail("the size of the list " + quoted(p.name) + " is of type " + p.count_type.written);
           p.type = type_of(item_type);
         } else {
           p.type = type_of(type);
@@ -163,7 +163,7 @@ private:
       if (p == nullptr) return;
       for (const char* canonical : canonicals)
         if (!p->list && p->type.canonical == canonical) return;
-      fail("the " + e.name + " property \"" + name + "\" is " + (p->list ? "a list of " : "of type ") + p->type.written +
+      fail("the " + e.name + " property " + quoted(name) + " is " + (p->list ? "a list of " : "of type ") + p->type.written +
            "; CGAL's reader takes " + wanted);
     };
     const bool vertex = e.name == "vertex" || e.name == "vertices", face = e.name == "face" || e.name == "faces";
@@ -178,7 +178,7 @@ private:
     }
     if (vertex)
       for (const char* c : {"x", "y", "z"}) {
-        if (e.find(c) == nullptr) fail("the " + e.name + " element has no property \"" + c + "\"");
+        if (e.find(c) == nullptr) fail("the " + e.name + " element has no property " + quoted(c));
         require(c, {"float32", "float64"}, "float or double coordinates");
       }
     if (face && !e.has("vertex_indices", "int32", true) && !e.has("vertex_indices", "uint32", true) &&
@@ -223,13 +223,12 @@ private:
                     bool size) {
       // Built only on failure: this runs for every value of the file.
       auto refuse = [&](const std::string& what) {
-        const std::string shown = token.size() > 40 ? token.substr(0, 40) + "..." : token;
-        fail("line " + std::to_string(line_number) + ": the property \"" + p.name + "\" of " + e.name + " " +
-             std::to_string(item) + " is \"" + shown + "\", " + what);
+        fail("line " + std::to_string(line_number) + ": the property " + quoted(p.name) + " of " + e.name + " " +
+             std::to_string(item) + " is " + quoted(token) + ", " + what);
       };
       if (!(words >> token))
         fail("line " + std::to_string(line_number) + ": " + e.name + " " + std::to_string(item) +
-             " ends before its property \"" + p.name + "\" (one element per line in ASCII PLY)");
+             " ends before its property " + quoted(p.name) + " (one element per line in ASCII PLY)");
       const std::size_t start = token[0] == '+' || token[0] == '-' ? 1 : 0;
       char* end = nullptr;
       if (type.is_float()) {

@@ -43,7 +43,7 @@ cli_test(stability_noise success "Theorem 3.2 .*\\n.*\\nboth ratios <= 1"
          ${TOOL} stability ${TOPOSIG_TEST_DATA}/knot.off --noise 0.1 --vertices 0-199)
 cli_test(stability_second_mesh success "both ratios <= 1"
          ${TOOL} stability ${TOPOSIG_TEST_DATA}/knot.off --second ${TOPOSIG_TEST_DATA}/knot.off --vertices 0-9)
-cli_test(stability_bad_noise failure "--noise must be a non-negative number" ${TOOL} stability --noise -1)
+cli_test(stability_bad_noise failure "--noise must be a finite number >= 0" ${TOOL} stability --noise -1)
 cli_test(stability_map_without_second failure "--map needs --second" ${TOOL} stability --map x.txt)
 cli_test(diagrams_npy success "^npy ok\\n$"
          bash -c "rm -f ${CMAKE_CURRENT_BINARY_DIR}/dn_*.npy && $<TARGET_FILE:toposig> diagrams --vertices 3,8 --npy ${CMAKE_CURRENT_BINARY_DIR}/dn_ && $<TARGET_FILE:toposig> diagrams --vertices 3,8 -o ${CMAKE_CURRENT_BINARY_DIR}/dn.txt && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_diagram_npy.py ${CMAKE_CURRENT_BINARY_DIR}/dn.txt ${CMAKE_CURRENT_BINARY_DIR}/dn_ 3 8")
@@ -73,6 +73,11 @@ cli_test(unwritable_output failure "cannot write" ${TOOL} signatures --vertices 
 cli_test(info_help success "usage: toposig info" ${TOOL} info --help)
 cli_test(info_genus_0_sphere success "\\nconnected components: 1\\nboundary loops: 0\\nEuler characteristic: 2\\ngenus: 0\\n"
          ${TOOL} info ${TOPOSIG_TEST_DATA}/sphere.off)
+# What info foresees is what the backends do: heat refuses an isolated vertex.
+cli_test(info_isolated_vertex success "\\n  isolated vertices: as base vertices they see no other vertex. heat refuses the mesh"
+         ${TOOL} info ${TOPOSIG_TEST_DATA}/tetrahedron_isolated_vertex.off)
+cli_test(signatures_heat_isolated_vertex failure "needs every vertex on a face, and vertex 4 is isolated"
+         ${TOOL} signatures ${TOPOSIG_TEST_DATA}/tetrahedron_isolated_vertex.off --distance heat)
 cli_test(info_genus_1_knot success "\\nboundary loops: 0\\nEuler characteristic: 0\\ngenus: 1\\n" ${TOOL} info ${TOPOSIG_TEST_DATA}/knot.off)
 cli_test(info_genus_2_femur success "\\nboundary loops: 0\\nEuler characteristic: -2\\ngenus: 2\\n" ${TOOL} info ${TOPOSIG_TEST_DATA}/femur.off)
 cli_test(info_genus_3_elephant success "\\nboundary loops: 0\\nEuler characteristic: -4\\ngenus: 3\\n"
@@ -99,9 +104,9 @@ cli_test(signatures_relative_ball_radius success "^consistent\\n$"
          bash -c "$<TARGET_FILE:toposig> diagrams --vertices 0-39 -o ${OUT}/rb.txt && $<TARGET_FILE:toposig> signatures --vertices 0-39 --no-log --ecc --dim 8 --relative-ball-radius 0.3 -o ${OUT}/rb.csv && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ball_signatures.py ${OUT}/rb.txt ${OUT}/rb.csv 0.3 relative")
 cli_test(signatures_relative_and_absolute_radius failure "--ball-radius and --relative-ball-radius both given: use one"
          ${TOOL} signatures --vertices 0 --ball-radius 1 --relative-ball-radius 0.3)
-cli_test(signatures_relative_ball_radius_negative failure "--relative-ball-radius must be a non-negative number, not \"-0.3\""
+cli_test(signatures_relative_ball_radius_negative failure "--relative-ball-radius must be a finite number >= 0, not \"-0.3\""
          ${TOOL} signatures --vertices 0 --relative-ball-radius -0.3)
-cli_test(signatures_ball_radius_nan failure "--ball-radius must be a non-negative number, not \"nan\""
+cli_test(signatures_ball_radius_nan failure "--ball-radius must be a finite number >= 0, not \"nan\""
          ${TOOL} signatures --vertices 0 --ball-radius nan)
 cli_test(signatures_npy_stdout failure "--format npy is binary and needs -o FILE" ${TOOL} signatures --vertices 0 --format npy)
 cli_test(signatures_bad_format failure "--format must be csv, npy or ply" ${TOOL} signatures --format xml)
@@ -180,8 +185,18 @@ cli_test(obj_short_vertex_message failure "obj_short_vertex.obj, line 3: vertex 
          ${TOOL} info ${BAD}/obj_short_vertex.obj)
 cli_test(obj_carriage_returns_message failure "obj_carriage_returns.obj, line 1: a carriage return inside the line: are the line ends CR alone"
          ${TOOL} info ${BAD}/obj_carriage_returns.obj)
-cli_test(obj_nul_in_number_message failure "obj_nul_in_number.obj, line 2: vertex 1: \"1\\\\x00junk\" is not a number"
+cli_test(obj_nul_in_number_message failure "obj_nul_in_number.obj, line 2: binary data where text was expected \\(byte 0x00 at column 4\\)"
          ${TOOL} info ${BAD}/obj_nul_in_number.obj)
+# A binary file named .off is said to be binary, not taken for CR line ends;
+# a word of a file is quoted at most 40 bytes long.
+cli_test(off_binary_data_message failure "garbage.off, line 1: binary data where text was expected \\(byte 0x1f at column 9\\)"
+         ${TOOL} info ${BAD}/garbage.off)
+cli_test(off_long_word_message failure "long_word.off, line 3: vertex 0: \"x{40}...\" is not a number\\n$"
+         ${TOOL} info ${BAD}/long_word.off)
+cli_test(signatures_vertices_trailing_comma failure "--vertices: \"1,\" has an empty item \\(a comma too many\\?\\)"
+         ${TOOL} signatures --vertices 1,)
+cli_test(bottleneck_overflow failure "overflow.txt, line 1: a value beyond the range of a double: \"1e400 1e401\""
+         ${TOOL} bottleneck ${DIAGRAMS}/a.txt ${DIAGRAMS}/overflow.txt)
 cli_test(obj_call_message failure "obj_call.obj, line 1: \"call\" \\(the statements of another file\\) is not supported"
          ${TOOL} info ${BAD}/obj_call.obj)
 cli_test(obj_unknown_statement_message failure "obj_unknown_statement.obj, line 5: unknown statement \"foo\""
@@ -201,7 +216,7 @@ cli_test(info_empty_mesh success "boundary loops: 0\\nEuler characteristic: 0\\n
          ${TOOL} info ${TOPOSIG_TEST_DATA}/empty_mesh.off)
 cli_test(empty_option_value failure "option -o has an empty value"
          bash -c "$<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/tetrahedron.off -o ''")
-cli_test(features_output_folder_checked_first failure "cannot write ${OUT}/no_such_folder/f.npy: cannot create a file in its folder\\n$"
+cli_test(features_output_folder_checked_first failure "cannot write ${OUT}/no_such_folder/f.npy: its folder ${OUT}/no_such_folder does not exist\\n$"
          ${TOOL} features ${TOPOSIG_TEST_DATA}/tetrahedron.off -o ${OUT}/no_such_folder/f.npy)
 cli_test(signatures_npy_removes_stale_vertex_list success "^gone\\n$"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/tetrahedron.off --vertices 0 --format npy -o ${OUT}/stale.npy --quiet && test -f ${OUT}/stale.npy.vertices.txt && $<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/tetrahedron.off --format npy -o ${OUT}/stale.npy --quiet && (test -e ${OUT}/stale.npy.vertices.txt || echo gone)")
@@ -440,7 +455,7 @@ cli_test(features_vertex_signatures_two_components success "8 faces, 46 features
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/two_tetrahedra.off --dim 21 --ecc --no-log -o ${OUT}/two.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/two_tetrahedra.off --without-hks --vertex-signatures ${OUT}/two.npy -o ${OUT}/two_features.npy")
 cli_test(train_label_too_large failure "big.labels: label 5000 is above 1023"
          bash -c "printf '0\\n1\\n0\\n5000\\n' > ${OUT}/big.labels && $<TARGET_FILE:toposig> train --output ${OUT}/never.model ${TETRA} ${OUT}/big.labels")
-cli_test(train_smoothness_list failure "--smoothness must be a non-negative number, not \"1,2\""
+cli_test(train_smoothness_list failure "--smoothness must be a finite number >= 0, not \"1,2\""
          ${TOOL} train --output x.model --smoothness 1,2 ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_grid_one_shape failure "--smoothness-grid needs two training shapes or more"
          ${TOOL} train --output x.model --smoothness-grid 0,1 ${TETRA} ${LABELING}/tetrahedron.labels)
@@ -521,7 +536,7 @@ cli_test(match_zoomout_options_without_zoomout failure "--zoomout-start and --zo
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --no-zoomout --zoomout-start 5)
 cli_test(match_refine_with_alpha failure "--alpha is for the estimation of the map, which --refine-map skips"
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --refine-map m.map --alpha 2)
-cli_test(evaluate_map_curve_checked_first failure "^toposig evaluate-map: cannot write ${OUT}/no_such_folder/c.csv: cannot create a file in its folder\\n$"
+cli_test(evaluate_map_curve_checked_first failure "^toposig evaluate-map: cannot write ${OUT}/no_such_folder/c.csv: its folder ${OUT}/no_such_folder does not exist\\n$"
          bash -c "printf '0\\n1\\n2\\n3\\n' > ${OUT}/identity.map && printf '1\\n2\\n' > ${OUT}/two.vts && $<TARGET_FILE:toposig> evaluate-map ${TETRA} ${TETRA} ${OUT}/identity.map --truth ${OUT}/two.vts ${OUT}/two.vts --curve ${OUT}/no_such_folder/c.csv")
 cli_test(train_smoothness_grid_twice failure "--smoothness-grid lists 0.0 twice"
          ${TOOL} train --output x.model --smoothness-grid 0,0.0 ${TETRA} ${LABELING}/tetrahedron.labels)
@@ -529,7 +544,7 @@ cli_test(evaluate_map_truth_twice failure "--truth given twice"
          ${TOOL} evaluate-map ${TETRA} ${TETRA} m.map --truth a.vts b.vts --truth c.vts d.vts)
 cli_test(match_quads failure "not a triangle" ${TOOL} match ${TOPOSIG_TEST_DATA}/torus_quad.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
 cli_test(match_small_mesh failure "--basis-size 120 needs meshes of more vertices \\(4\\)" ${TOOL} match ${TOPOSIG_TEST_DATA}/tetrahedron.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
-cli_test(match_bad_alpha failure "--alpha must be a non-negative number" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --alpha -1)
+cli_test(match_bad_alpha failure "--alpha must be a finite number >= 0" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --alpha -1)
 cli_test(match_bad_mesh failure "cannot read .*nan_coordinate" ${TOOL} match ${BAD}/nan_coordinate.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt)
 # learn-weights on the moved copy (its own files: tests may run in parallel),
 # then match with the weights; a weights file for other probes, or malformed, is refused.

@@ -702,6 +702,10 @@ BOOST_AUTO_TEST_CASE(bad_edge_weights_and_bad_base_vertices)
     auto weights = boost::make_static_property_map<Mesh::Edge_index>(w);
     BOOST_CHECK_THROW(TS::vertex_persistence_diagram(m, Vertex(0), TS::parameters::edge_weight_map(weights)),
                       std::invalid_argument);
+    // The exact backend measures the surface: it neither reads nor checks the weights.
+    const auto exact = TS::parameters::distance_backend(TS::Exact_geodesic_distance());
+    check_close(flat_points(TS::vertex_persistence_diagram(m, Vertex(0), exact.edge_weight_map(weights))),
+                flat_points(TS::vertex_persistence_diagram(m, Vertex(0), exact)), 0);
   }
   BOOST_CHECK_THROW(TS::vertex_persistence_diagram(m, Vertex(4)), std::invalid_argument);
 }

@@ -13,8 +13,9 @@ tag to a solver, which it builds once per call and reuses for every base vertex:
 
 - <b>Construction, once per call (per thread with `CGAL::Parallel_tag`)</b>, from
   the graph, its vertex point map, its vertex index map, the named parameters and
-  the compact adjacency of the mesh (by vertex index, with the edge weights,
-  checked finite and non-negative whatever the backend). The solver checks the
+  the compact adjacency of the mesh (by vertex index; for the Dijkstra backends
+  with the edge weights, checked finite and non-negative; the others measure the
+  surface themselves and ignore `edge_weight_map`). The solver checks the
   rest of the input and throws `std::invalid_argument` for what it cannot take
   (exact and heat: a face that is not a triangle or has zero area; heat: a vertex
   on no face), and makes its one-time set-up (`Boost_dijkstra_distance`: the edge

@@ -5,8 +5,11 @@
 The concept `PersistenceDiagramVisitor` describes the callable taken by
 `visit_vertex_persistence_diagrams()`: it receives, for each base vertex, the
 vertex and its persistence diagram. With `CGAL::Sequential_tag` (the default) the
-calls follow the order of the `base_vertices` range (all vertices by default);
-with `CGAL::Parallel_tag` they are made concurrently from several threads, in no
+calls are made from the calling thread, in an order fixed by the mesh and the
+`base_vertices` range (all vertices by default), but not that range's order: the
+default Dijkstra backend computes nearby base vertices together and visits them one
+after another (the other backends follow the range); use the vertex argument, not
+the call count, to know which vertex a diagram belongs to. With `CGAL::Parallel_tag` they are made concurrently from several threads, in no
 given order, and the visitor must synchronize what it shares.
 
 The visitor is taken by value (copied); to keep its state in the caller's

@@ -48,8 +48,8 @@ class Base_vertex_persistence
 public:
   typedef typename boost::graph_traits<Graph>::vertex_descriptor vertex_descriptor;
 
-  /// Builds the distance backend of `g` (the backend named by `np`, Boost.Graph
-  /// Dijkstra by default); throws `std::invalid_argument` on a non-finite point or
+  /// Builds the distance backend of `g` (the backend named by `np`,
+  /// `Dijkstra_distance()` by default); throws `std::invalid_argument` on a non-finite point or
   /// a bad edge weight, as `geodesic_distances()`.
   explicit Base_vertex_persistence(const Graph& g, const NamedParameters& np = parameters::default_values())
     : m_graph(&g), m_np(np), m_pipeline(g, m_np)
