@@ -259,7 +259,7 @@ std::vector<long long> read_numbers_per_line(const std::string& path, const std:
       used = 0;
     }
     if (used != word.size() || value < low || value > high)
-      throw Usage_error(where + ": \"" + word + "\" is not a " + what + " (a whole number from " + std::to_string(low) +
+      throw Usage_error(where + ": " + quoted(word) + " is not a " + what + " (a whole number from " + std::to_string(low) +
                         " to " + std::to_string(high) + ")");
     values.push_back(value);
   });

@@ -34,7 +34,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bump when a feature's definition changes: old cache files are then ignored.
-const char* const classical_version = "classical-v1";
+const char* const classical_version = "classical-v2"; // v2: agd per component
 const char* const signature_version = "vertex-signatures-v1:dijkstra:ecc:nolog:21";
 const std::string local_signature_version = std::string("local-") + signature_version;
 const char* const hks_version = "hks-v1:unit-area:k100:t8";

@@ -106,7 +106,8 @@ const char* train_help =
     "  --cache DIR     folder of cached features (see toposig features)\n"
     "  --samples-per-shape N  training faces drawn per mesh, at random with a fixed\n"
     "                  seed (default 6000; all faces when fewer)\n"
-    "  --rounds R      boosting rounds (default 60; the leave-one-out models: half)\n"
+    "  --rounds R      boosting rounds (default 60; the leave-one-out models: half,\n"
+    "                  at least 10, at most R)\n"
     "  --smoothness L  the CRF weight, instead of choosing it\n"
     "  --smoothness-grid L1,...  the weights tried (default 0,0.02,0.05,0.1,0.2,0.5;\n"
     "                  with one training shape: 0, unless --smoothness is given)\n"
@@ -143,7 +144,7 @@ const char* evaluate_help =
     "mean; with --truth and no --seg, against the segments of the truth.\n"
     "\n"
     "  --truth LABELS  the true labels\n"
-    "  --seg SEG ...   segmentations (every file after --seg)\n";
+    "  --seg SEG ...   segmentations (every file after --seg, up to the next option)\n";
 
 // A deterministic generator (the same draws on every platform, unlike the
 // standard distributions): splitmix64.
@@ -184,6 +185,8 @@ Feature_options feature_options(const Command_line& cl)
   o.signature_quantiles = values == "quantiles";
   if (cl.has("--signature-values") && !o.with_signature)
     throw Usage_error("--signature-values and --without-signature both given: there is no signature to scale");
+  if (cl.has("--signature-dim") && !o.with_signature)
+    throw Usage_error("--signature-dim and --without-signature both given: there is no signature to cut");
   if (cl.has("--signature-radii")) {
     if (!o.with_signature)
       throw Usage_error("--signature-radii and --without-signature both given: there is no signature to localise");
@@ -398,12 +401,8 @@ int run_train(const std::vector<std::string>& args)
     s.mesh_path = files[2 * i];
     meshes[i] = read_mesh(s.mesh_path);
     require_vertices_and_edges(meshes[i], s.mesh_path);
-    s.labels = read_face_labels(files[2 * i + 1], meshes[i].number_of_faces());
-    for (std::size_t l : s.labels)
-      if (l >= max_label_count)
-        throw Usage_error(files[2 * i + 1] + ": label " + std::to_string(l) + " is above " +
-                          std::to_string(max_label_count - 1) + ", the largest label value train takes (renumber the labels "
-                          "from 0)");
+    // One classifier output per label value: the values must be small.
+    s.labels = read_face_labels(files[2 * i + 1], meshes[i].number_of_faces(), max_label_count - 1);
     if (cl.has("--segmentations"))
       s.segmentations = read_segmentations_of(s.mesh_path, cl.value("--segmentations", ""), meshes[i].number_of_faces());
   }
@@ -440,7 +439,7 @@ int run_train(const std::vector<std::string>& args)
         // Half the faces and rounds: the weight is chosen on models a quarter
         // as costly as the final one, which leaves its choice nearly unchanged.
         Xgboost_parameters half = xgb;
-        half.rounds = (std::max)(10, xgb.rounds / 2);
+        half.rounds = (std::max)((std::min)(10, xgb.rounds), xgb.rounds / 2); // half, but not below 10 nor above R
         const std::string fold = train_xgboost(others, model.label_count, half, 2);
         const Training_shape& s = shapes[out];
         const std::vector<double> p = xgboost_predict(fold, as_float(all_face_rows(s.features)), s.features.columns,
@@ -491,6 +490,12 @@ int run_label(const std::vector<std::string>& args)
   if (output.empty()) throw Usage_error("--output LABELS is required");
   if (cl.has("--no-crf") && cl.has("--smoothness")) throw Usage_error("--no-crf and --smoothness exclude each other");
   Labeling_model model = read_model(cl.positional()[0]);
+  // Said before the (costly) features: a kNN model votes, with no CRF.
+  if (model.classifier == "knn")
+    for (const char* option : {"--smoothness", "--probabilities", "--no-crf"})
+      if (cl.has(option))
+        throw Usage_error(std::string(option) + " is for the xgboost classifier: a knn model has no probabilities "
+                                                "and no CRF");
   const std::string path = cl.positional()[1];
   const Mesh mesh = read_mesh(path);
   require_vertices_and_edges(mesh, path);
@@ -505,7 +510,6 @@ int run_label(const std::vector<std::string>& args)
   const Face_features features = compute_face_features(mesh, path, options);
   std::vector<std::size_t> labels;
   if (model.classifier == "knn") {
-    if (cl.has("--smoothness") || cl.has("--probabilities")) throw Usage_error("a knn model has no smoothness nor probabilities");
     std::vector<double> rows;
     std::vector<std::size_t> training_labels;
     unpack_knn_payload(model.payload, features.columns, rows, training_labels);
@@ -539,26 +543,39 @@ int run_label(const std::vector<std::string>& args)
 
 int run_evaluate(const std::vector<std::string>& args)
 {
-  const Command_line cl(args, {"--truth", "--seg"}, {"--help", "-h"});
+  // --seg takes every file after it, up to the next option: split off first,
+  // so that a stray argument before it is not taken for a segmentation.
+  std::vector<std::string> rest, seg_files;
+  bool seg_given = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const bool with_value = args[i].compare(0, 6, "--seg=") == 0;
+    if (args[i] != "--seg" && !with_value) {
+      rest.push_back(args[i]);
+      continue;
+    }
+    if (seg_given) throw Usage_error("--seg given twice: give all the segmentations after one --seg");
+    seg_given = true;
+    if (with_value) seg_files.push_back(args[i].substr(6));
+    while (i + 1 < args.size() && args[i + 1].compare(0, 1, "-") != 0) seg_files.push_back(args[++i]);
+    if (seg_files.empty() || seg_files.front().empty()) throw Usage_error("--seg needs at least one segmentation file");
+  }
+  const Command_line cl(rest, {"--truth"}, {"--help", "-h"});
   if (print_help_if_asked(cl, evaluate_help)) return 0;
   const std::vector<std::string>& p = cl.positional();
   if (p.size() < 2) throw Usage_error("give MESH and LABELS (see --help)");
-  if (p.size() > 2 && !cl.has("--seg")) throw Usage_error("unexpected argument " + p[2] + " (segmentations go after --seg)");
-  if (!cl.has("--truth") && !cl.has("--seg")) throw Usage_error("give --truth LABELS or --seg SEG ... to compare with");
+  if (p.size() > 2) throw Usage_error("unexpected argument " + p[2] + " (segmentations go after --seg)");
+  if (!cl.has("--truth") && !seg_given) throw Usage_error("give --truth LABELS or --seg SEG ... to compare with");
   const Mesh mesh = read_mesh(p[0]);
   const std::size_t nf = mesh.number_of_faces();
   if (nf == 0) throw Usage_error(p[0] + ": the mesh has no faces");
+  // The accuracy weighs the faces by their areas, which are those of triangles.
+  if (!CGAL::is_triangle_mesh(mesh)) throw Usage_error(p[0] + ": evaluate needs a triangle mesh");
   const std::vector<std::size_t> labels = read_face_labels(p[1], nf);
   const TS::Face_adjacency adjacency = TS::face_adjacency(mesh);
   const std::vector<std::size_t> segments = TS::label_connected_components(labels, adjacency.edges);
   std::cout << "faces " << nf << '\n'
             << "segments " << (*std::max_element(segments.begin(), segments.end()) + 1) << '\n';
   std::cout << std::setprecision(6);
-  std::vector<std::string> seg_files;
-  if (cl.has("--seg")) {
-    seg_files.push_back(cl.value("--seg", ""));
-    seg_files.insert(seg_files.end(), p.begin() + 2, p.end());
-  }
   if (cl.has("--truth")) {
     const std::vector<std::size_t> truth = read_face_labels(cl.value("--truth", ""), nf);
     std::cout << "accuracy " << TS::labeling_accuracy(labels, truth, adjacency.face_areas) << '\n';

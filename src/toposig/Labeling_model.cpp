@@ -218,9 +218,9 @@ void unpack_knn_payload(const std::string& payload, std::size_t columns, std::ve
   for (std::size_t& l : labels) l = static_cast<std::size_t>(get_u64(payload, at));
 }
 
-std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t expected)
+std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t expected, long long largest)
 {
-  const std::vector<long long> values = read_numbers_per_line(path, "label", "label", 0, 1 << 20);
+  const std::vector<long long> values = read_numbers_per_line(path, "label", "label", 0, largest);
   if (values.size() != expected)
     throw Usage_error(path + ": " + counted(values.size(), "label", "labels") + " for a mesh of " +
                       counted(expected, "face", "faces") + " (one label per face, in the file's face order)");

@@ -43,9 +43,9 @@ std::string pack_knn_payload(const std::vector<double>& rows, std::size_t column
 void unpack_knn_payload(const std::string& payload, std::size_t columns, std::vector<double>& rows,
                         std::vector<std::size_t>& labels);
 
-/// One whole number >= 0 per line (blank lines and `#` comments skipped);
-/// throws `Usage_error` unless there are exactly `expected` of them.
-std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t expected);
+/// One whole number from 0 to `largest` per line (blank lines and `#` comments
+/// skipped); throws `Usage_error` unless there are exactly `expected` of them.
+std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t expected, long long largest = 1 << 20);
 void write_face_labels(const std::string& path, const std::vector<std::size_t>& labels);
 
 } // namespace toposig

@@ -15,6 +15,7 @@
 #include <CGAL/Topological_signatures_3/Shape_matching/probe_weight_learning.h>
 #include <CGAL/Topological_signatures_3/distance_backends.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -72,7 +73,8 @@ const char* match_help =
     "  --signature-dim D     components of the signature (default 10)\n"
     "  --icp N               spectral ICP iterations before ZoomOut (default 0)\n"
     "  --no-zoomout          no ZoomOut\n"
-    "  --zoomout-start K     ZoomOut starts from the K x K block (default 20)\n"
+    "  --zoomout-start K     ZoomOut starts from the K x K block, at most --fmap-size\n"
+    "                        (default 20, or --fmap-size if smaller)\n"
     "  --zoomout-step S      ZoomOut step (default 5)\n"
     "  --refine-map F        no estimation: refine the map in file F (as written by\n"
     "                        match) from its functional map of size --fmap-size\n"
@@ -390,6 +392,9 @@ int run_match(const std::vector<std::string>& args)
       if (cl.has(option))
         throw Usage_error(std::string(option) + " is for the estimation of the map, which --refine-map skips");
   p.zoomout_start = static_cast<int>(cl.integer("--zoomout-start", p.zoomout_start, 2, p.basis_size));
+  if (cl.has("--zoomout-start") && p.zoomout_start > p.fmap_size)
+    throw Usage_error("--zoomout-start " + std::to_string(p.zoomout_start) + " is above --fmap-size " +
+                      std::to_string(p.fmap_size) + ": ZoomOut starts from a block of the estimated map");
   p.zoomout_step = static_cast<int>(cl.integer("--zoomout-step", p.zoomout_step, 1, p.basis_size));
   if (cl.has("--probe-weights")) {
     if (cl.has("--signature-weight"))
@@ -426,12 +431,15 @@ int run_evaluate_map(const std::vector<std::string>& args)
   std::vector<std::string> rest;
   std::vector<std::string> truth;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--truth") {
-      if (i + 2 >= args.size() || args[i + 1].rfind("--", 0) == 0 || args[i + 2].rfind("--", 0) == 0)
+    const bool with_value = args[i].rfind("--truth=", 0) == 0; // --truth=SRC TGT
+    if (args[i] == "--truth" || with_value) {
+      const std::size_t files = with_value ? 1 : 2;
+      if (i + files >= args.size() || args[i + files].rfind("--", 0) == 0 ||
+          (files == 2 && args[i + 1].rfind("--", 0) == 0) || (with_value && args[i].size() == 8))
         throw Usage_error("--truth needs two files, SRC.vts TGT.vts");
       if (!truth.empty()) throw Usage_error("--truth given twice: give one pair SRC.vts TGT.vts");
-      truth = {args[i + 1], args[i + 2]};
-      i += 2;
+      truth = {with_value ? args[i].substr(8) : args[i + 1], args[i + files]};
+      i += files;
     } else {
       rest.push_back(args[i]);
     }
@@ -483,6 +491,11 @@ int run_evaluate_map(const std::vector<std::string>& args)
                 "symmetry-aware %.6g\n",
                 cl.positional()[m + 2].c_str(), mean(errors[m].strict), mean(errors[m].symmetry_aware), strict[0],
                 sym[0], strict[1], sym[1]);
+    const std::size_t unreachable = static_cast<std::size_t>(
+        std::count_if(errors[m].strict.begin(), errors[m].strict.end(), [](double e) { return std::isinf(e); }));
+    if (unreachable > 0)
+      std::printf("map %s: %zu of %zu points have their image on another component of TARGET (an infinite error)\n",
+                  cl.positional()[m + 2].c_str(), unreachable, errors[m].strict.size());
     curves.push_back(TS::cumulative_error_curve(errors[m].strict, radii));
     curves.push_back(TS::cumulative_error_curve(errors[m].symmetry_aware, radii));
   }

@@ -40,7 +40,8 @@ const char* general_help =
     "  learn-weights the weights of match's probe functions, learned on pairs of\n"
     "               meshes with a known correspondence (TOSCA .vts)\n"
     "\n"
-    "With no mesh argument, a command runs on the mesh carried with the package.\n";
+    "With no mesh argument, info, signatures, diagrams, plot-diagram, render and\n"
+    "stability run on the mesh carried with the package.\n";
 
 // What a command wrote to standard output must have reached it: a full disk
 // or a closed pipe is an error, not a success.

@@ -359,6 +359,20 @@ cli_test(evaluate_itself success "^faces 4\\nsegments 2\\naccuracy 1\\nrand_inde
          ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --truth ${LABELING}/tetrahedron.labels)
 cli_test(evaluate_seg success "rand_index_error 0\\nsegmentations 2\\n$"
          ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --seg ${LABELING}/tetrahedron.labels ${LABELING}/tetrahedron.labels)
+# A file before --seg is not a segmentation; the accuracy needs triangles.
+cli_test(evaluate_stray_argument failure "unexpected argument .*tetrahedron.labels \\(segmentations go after --seg\\)"
+         ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels ${LABELING}/tetrahedron.labels --seg ${LABELING}/tetrahedron.labels)
+cli_test(evaluate_seg_with_value success "rand_index_error 0\\nsegmentations 2\\n$"
+         ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --seg=${LABELING}/tetrahedron.labels ${LABELING}/tetrahedron.labels)
+cli_test(evaluate_seg_empty failure "--seg needs at least one segmentation file"
+         ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --seg --truth ${LABELING}/tetrahedron.labels)
+cli_test(evaluate_quad_mesh failure "torus_quad.off: evaluate needs a triangle mesh"
+         bash -c "seq 25 > ${OUT}/quad.labels && $<TARGET_FILE:toposig> evaluate ${TOPOSIG_TEST_DATA}/torus_quad.off ${OUT}/quad.labels --truth ${OUT}/quad.labels")
+# Options a kNN model cannot use are refused before the features are computed.
+cli_test(label_knn_no_crf failure "^toposig label: --no-crf is for the xgboost classifier: a knn model has no probabilities and no CRF\\n$"
+         ${TOOL} label ${LABELING}/tetrahedron_knn.model ${TETRA} --output ${OUT}/never.lab --no-crf)
+cli_test(features_signature_dim_without_signature failure "--signature-dim and --without-signature both given"
+         ${TOOL} features ${TETRA} --without-signature --signature-dim 5 -o ${OUT}/never.npy)
 cli_test(feature_names success "^sdf\\nsdf_normalized\\nk1@0.010\\n(.*\\n)*sig_ecc_q\\nsig_0_q\\n(.*\\n)*sig_9_q\\n$" ${TOOL} features --names)
 cli_test(feature_names_hks success "(.*\\n)*agd/min\\nhks_0\\n(.*\\n)*hks_7\\nsig_ecc_q\\n" ${TOOL} features --names)
 cli_test(feature_names_without_hks success "(.*\\n)*agd/min\\nsig_ecc_q\\n" ${TOOL} features --without-hks --names)
@@ -453,7 +467,7 @@ cli_test(features_vertex_signatures_log failure "is below its straight-line dist
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/bunny.off --dim 21 --ecc --quiet -o ${OUT}/bunny_log.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/bunny.off --without-hks --quiet --vertex-signatures ${OUT}/bunny_log.npy")
 cli_test(features_vertex_signatures_two_components success "8 faces, 46 features"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/two_tetrahedra.off --dim 21 --ecc --no-log -o ${OUT}/two.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/two_tetrahedra.off --without-hks --vertex-signatures ${OUT}/two.npy -o ${OUT}/two_features.npy")
-cli_test(train_label_too_large failure "big.labels: label 5000 is above 1023"
+cli_test(train_label_too_large failure "big.labels line 4: \"5000\" is not a label \\(a whole number from 0 to 1023\\)"
          bash -c "printf '0\\n1\\n0\\n5000\\n' > ${OUT}/big.labels && $<TARGET_FILE:toposig> train --output ${OUT}/never.model ${TETRA} ${OUT}/big.labels")
 cli_test(train_smoothness_list failure "--smoothness must be a finite number >= 0, not \"1,2\""
          ${TOOL} train --output x.model --smoothness 1,2 ${TETRA} ${LABELING}/tetrahedron.labels)
@@ -532,6 +546,8 @@ cli_test(match_signature_dim_without_signature failure "--signature-dim is for t
 cli_test(match_no_output failure "--output MAP is needed" ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off)
 cli_test(match_overflowing_weight failure "the map is not finite"
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o ${OUT}/never.map --basis-size 10 --fmap-size 5 --zoomout-start 5 --signature-weight 1e200 --quiet)
+cli_test(match_zoomout_start_above_fmap_size failure "--zoomout-start 20 is above --fmap-size 10"
+         ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --fmap-size 10 --zoomout-start 20)
 cli_test(match_zoomout_options_without_zoomout failure "--zoomout-start and --zoomout-step are for ZoomOut"
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --no-zoomout --zoomout-start 5)
 cli_test(match_refine_with_alpha failure "--alpha is for the estimation of the map, which --refine-map skips"
@@ -568,6 +584,8 @@ cli_test(match_weights_truncated failure "short.w has 2 weights for 60 probe fun
 cli_test(match_weights_and_signature_weight failure "--signature-weight and --probe-weights both given"
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.txt --signature-weight 2 --probe-weights x.w)
 cli_test(evaluate_no_truth failure "--truth SRC.vts TGT.vts is needed" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+cli_test(evaluate_truth_with_value failure "expect.sh line [0-9]+: .*: one value per line expected"
+         ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh --truth=a.vts b.vts)
 cli_test(evaluate_truth_one_file failure "--truth needs two files" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off x.txt --truth a.vts)
 cli_test(evaluate_bad_map failure "expect.sh line [0-9]+: \".*\": one value per line expected" ${TOOL} evaluate-map ${TOPOSIG_TEST_DATA}/knot.off ${TOPOSIG_TEST_DATA}/knot.off ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh --truth a.vts b.vts)
 cli_test(evaluate_short_map failure "has 5 lines for the 2080 source vertices"

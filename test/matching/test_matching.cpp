@@ -389,6 +389,12 @@ BOOST_AUTO_TEST_CASE(learned_weights_turn_down_a_probe_the_true_map_does_not_pre
   BOOST_CHECK_SMALL((C.transpose() * C - Eigen::MatrixXd::Identity(p.fmap_size, p.fmap_size)).norm(), 1e-6);
   BOOST_CHECK_THROW(TS::functional_map_of_correspondence(s.basis, t.basis, {0, 1, 2}, {0, 1, 2}, p.fmap_size),
                     std::invalid_argument);
+  // A map to a vertex the target does not have, or a size beyond the bases: refused, not read out of bounds.
+  std::vector<std::size_t> outside = truth;
+  outside[7] = copy.number_of_vertices();
+  BOOST_CHECK_THROW(TS::functional_map_of(s.basis, t.basis, outside, p.fmap_size), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::functional_map_of(s.basis, t.basis, truth, p.basis_size + 1), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::functional_map_of(s.basis, t.basis, truth, 0), std::invalid_argument);
 
   // Signature component 3 of the target replaced by noise.
   std::mt19937 random(1);

@@ -228,6 +228,23 @@ BOOST_AUTO_TEST_CASE(alpha_expansion_lowers_the_energy)
   // A huge weight on a connected mesh: one label everywhere.
   const std::vector<std::size_t> flat = TS::crf_face_labeling(p, labels, a, 1e6);
   BOOST_CHECK(std::all_of(flat.begin(), flat.end(), [&](std::size_t l) { return l == flat[0]; }));
+  // Inputs that do not fit together, or are not numbers: refused.
+  BOOST_CHECK_THROW(TS::crf_face_labeling(p, labels, a, -1.), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::crf_face_labeling(p, labels, a, std::nan("")), std::invalid_argument);
+  std::vector<double> q = p;
+  q[5] = std::nan("");
+  BOOST_CHECK_THROW(TS::crf_face_labeling(q, labels, a, 1.), std::invalid_argument);
+  q[5] = 1.5;
+  BOOST_CHECK_THROW(TS::crf_face_labeling(q, labels, a, 1.), std::invalid_argument);
+  TS::Face_adjacency b = a;
+  b.weights.pop_back();
+  BOOST_CHECK_THROW(TS::crf_face_labeling(p, labels, b, 1.), std::invalid_argument);
+  b = a;
+  b.edges[3].second = nf;
+  BOOST_CHECK_THROW(TS::crf_face_labeling(p, labels, b, 1.), std::invalid_argument);
+  b = a;
+  b.weights[2] = -1;
+  BOOST_CHECK_THROW(TS::crf_face_labeling(p, labels, b, 1.), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(tetrahedron_edge_weights)
@@ -237,6 +254,8 @@ BOOST_AUTO_TEST_CASE(tetrahedron_edge_weights)
   // face, exterior angle pi - acos(1/sqrt 3).  The file's faces turn inwards,
   // so every edge looks concave; reversed, every edge is convex (theta / 5).
   Mesh mesh = read(data("tetrahedron.off"));
+  // Areas and normals are those of triangles: a quad mesh is refused.
+  BOOST_CHECK_THROW(TS::face_adjacency(read(data("torus_quad.off"))), std::invalid_argument);
   const double mean_length = (3 + 3 * std::sqrt(2.)) / 6;
   auto expected = [&](double length, double theta, bool convex) {
     return -std::log(theta / (convex ? 5 : 1) / CGAL_PI) * length / mean_length;
@@ -400,6 +419,44 @@ BOOST_AUTO_TEST_CASE(invariant_under_rigid_motion_and_scaling)
   }
   // The names: unique.
   BOOST_CHECK_EQUAL(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+}
+
+BOOST_AUTO_TEST_CASE(average_geodesic_distance_per_component)
+{
+  // Two copies of a mesh in one (the same place, separate vertices): each
+  // copy's average geodesic distance is that of the mesh alone with half the
+  // sources, divided by sqrt(2) (the area doubles); agd/min is unchanged.
+  const Mesh mesh = read(data("elephant.off"));
+  Mesh doubled = mesh;
+  const std::size_t nv = mesh.number_of_vertices(), nf = mesh.number_of_faces();
+  for (Mesh::Vertex_index v : mesh.vertices()) doubled.add_vertex(mesh.point(v));
+  for (Mesh::Face_index f : mesh.faces()) {
+    std::vector<Mesh::Vertex_index> corners;
+    for (Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh))
+      corners.push_back(Mesh::Vertex_index(static_cast<Mesh::size_type>(std::size_t(v) + nv)));
+    BOOST_REQUIRE(doubled.add_face(corners) != Mesh::null_face());
+  }
+  TS::Classical_face_feature_options alone, both;
+  alone.geodesic_sources = 16;
+  both.geodesic_sources = 32;
+  const std::vector<std::string> names = TS::classical_face_feature_names(alone);
+  const std::size_t columns = names.size();
+  const std::size_t agd = std::find(names.begin(), names.end(), "agd") - names.begin();
+  BOOST_REQUIRE(agd + 1 < columns && names[agd + 1] == "agd/min");
+  const std::vector<double> f = TS::classical_face_features(mesh, alone), g = TS::classical_face_features(doubled, both);
+  BOOST_REQUIRE_EQUAL(g.size(), 2 * nf * columns);
+  for (std::size_t copy = 0; copy < 2; ++copy)
+    for (std::size_t r = 0; r < nf; ++r) {
+      const double* single = &f[r * columns];
+      const double* in_two = &g[(copy * nf + r) * columns];
+      BOOST_REQUIRE_CLOSE(in_two[agd] * std::sqrt(2.), single[agd], 1e-9);
+      BOOST_REQUIRE_CLOSE(in_two[agd + 1], single[agd + 1], 1e-9);
+    }
+  // More components than sources: each still gets one.
+  TS::Classical_face_feature_options one;
+  one.geodesic_sources = 1;
+  const std::vector<double> h = TS::classical_face_features(doubled, one);
+  for (std::size_t r = 0; r < 2 * nf; ++r) BOOST_REQUIRE(h[r * columns + agd] > 0);
 }
 
 BOOST_AUTO_TEST_CASE(sphere_curvature_and_pca)

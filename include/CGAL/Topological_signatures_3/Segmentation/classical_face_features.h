@@ -149,7 +149,10 @@ void neighbourhood_features(const std::vector<Point>& points, const std::vector<
 ///   of the covariance of the vertices in the ball; averaged over the vertices;
 /// - `agd`: the mean graph-geodesic distance from the face's vertices to
 ///   `geodesic_sources` vertices chosen by farthest-point sampling, divided by
-///   `sqrt(area)`; `agd/min`: the same divided by its minimum over the mesh.
+///   `sqrt(area)`; on a mesh of several components, each vertex averages over
+///   the sources of its own component, and every component has one (more
+///   sources are taken when there are more components than `geodesic_sources`);
+///   `agd/min`: the same divided by its minimum over the mesh.
 /// Throws `std::invalid_argument` on a mesh that is not triangulated or has no
 /// area, or when no ray of the shape diameter function meets it (faces
 /// oriented inward: the rays go from each face against its normal; or an
@@ -198,25 +201,41 @@ std::vector<double> classical_face_features(const TriangleMesh& mesh,
 
   // Average geodesic distance from farthest-point samples (graph distance;
   // the farthest point from the sources chosen so far is the next source).
+  // A vertex averages over the sources of its own component: those of other
+  // components are at infinity, so each component gets a source before any
+  // gets a second, and sampling goes on until every component has one.
   {
-    std::vector<double> sum(nv, 0.), nearest(nv, std::numeric_limits<double>::infinity()), d(nv);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> sum(nv, 0.), nearest(nv, inf), d(nv);
+    std::vector<std::size_t> reached(nv, 0);
     auto distance_map = boost::make_iterator_property_map(d.begin(), vertex_index);
     std::vector<vertex_descriptor> by_index(nv);
-    for (vertex_descriptor v : vertices(mesh)) by_index[get(vertex_index, v)] = v;
-    std::size_t source = 0;
+    std::size_t source = nv;
+    for (vertex_descriptor v : vertices(mesh)) {
+      const std::size_t i = get(vertex_index, v);
+      by_index[i] = v;
+      if (halfedge(v, mesh) == boost::graph_traits<TriangleMesh>::null_halfedge())
+        nearest[i] = 0; // on no face: never a source
+      else if (source == nv)
+        source = i;
+    }
     const std::size_t sources = (std::min)(options.geodesic_sources, nv);
-    for (std::size_t s = 0; s < sources; ++s) {
+    for (std::size_t runs = 1; source < nv; ++runs) {
       geodesic_distances(mesh, by_index[source], distance_map);
-      std::size_t farthest = 0;
+      std::size_t farthest = 0; // compared only once updated: the loop updates vertex 0 first
       for (std::size_t v = 0; v < nv; ++v) {
-        const double dv = std::isfinite(d[v]) ? d[v] / scale : 0.; // other components count 0
-        sum[v] += dv;
-        nearest[v] = (std::min)(nearest[v], dv);
+        if (std::isfinite(d[v])) {
+          sum[v] += d[v] / scale;
+          ++reached[v];
+          nearest[v] = (std::min)(nearest[v], d[v] / scale);
+        }
         if (nearest[v] > nearest[farthest]) farthest = v;
       }
-      source = farthest;
+      const bool every_component = nearest[farthest] < inf;
+      source = (runs >= sources && every_component) || nearest[farthest] == 0 ? nv : farthest;
     }
-    for (std::size_t v = 0; v < nv; ++v) per_vertex[v * vertex_columns + vertex_columns - 1] = sum[v] / double(sources);
+    for (std::size_t v = 0; v < nv; ++v)
+      per_vertex[v * vertex_columns + vertex_columns - 1] = reached[v] > 0 ? sum[v] / double(reached[v]) : 0.;
   }
 
   // Shape diameter function, post-processed by CGAL, which returns the range

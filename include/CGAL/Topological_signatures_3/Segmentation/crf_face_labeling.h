@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -40,6 +41,8 @@ struct Face_adjacency
 /// exterior dihedral angle (0 when flat), divided by 5 on convex edges: part
 /// boundaries run along concave creases (Kalogerakis et al. 2010 use the same
 /// idea), so cutting there is cheap, and cutting a flat region is expensive.
+/// Throws `std::invalid_argument` on a face that is not a triangle (its area
+/// and normal would be those of its first three corners).
 template <typename TriangleMesh>
 Face_adjacency face_adjacency(const TriangleMesh& mesh)
 {
@@ -58,6 +61,9 @@ Face_adjacency face_adjacency(const TriangleMesh& mesh)
   std::vector<Vector> normals(num_faces(mesh), Vector(0, 0, 0));
   for (face_descriptor f : faces(mesh)) {
     halfedge_descriptor h = halfedge(f, mesh);
+    if (next(next(next(h, mesh), mesh), mesh) != h)
+      throw std::invalid_argument("face_adjacency: face " + std::to_string(get(face_index, f)) +
+                                  " is not a triangle");
     const Point& a = get(vpm, source(h, mesh));
     const Point& b = get(vpm, target(h, mesh));
     const Point& c = get(vpm, target(next(h, mesh), mesh));
@@ -99,12 +105,32 @@ Face_adjacency face_adjacency(const TriangleMesh& mesh)
 /// by alpha-expansion with CGAL's default (Boost.Graph) max-flow; starting from
 /// the most probable label of each face.  `probabilities` is row-major, one row
 /// of `labels` values per face.  `smoothness` 0 gives the most probable labels.
+/// Throws `std::invalid_argument` when the sizes do not match (the faces are
+/// those of `adjacency.face_areas`; one weight per edge, edges between faces),
+/// on a probability that is NaN or outside [0, 1], on a negative or
+/// non-finite area or weight, and on a negative or non-finite `smoothness`.
 inline std::vector<std::size_t> crf_face_labeling(const std::vector<double>& probabilities, std::size_t labels,
                                                   const Face_adjacency& adjacency, double smoothness)
 {
   const std::size_t nf = adjacency.face_areas.size();
   if (labels == 0 || probabilities.size() != nf * labels)
     throw std::invalid_argument("crf_face_labeling: probabilities do not match the faces and labels");
+  if (adjacency.weights.size() != adjacency.edges.size())
+    throw std::invalid_argument("crf_face_labeling: " + std::to_string(adjacency.weights.size()) + " weights for " +
+                                std::to_string(adjacency.edges.size()) + " edges");
+  for (const auto& e : adjacency.edges)
+    if (e.first >= nf || e.second >= nf || e.first == e.second)
+      throw std::invalid_argument("crf_face_labeling: an edge (" + std::to_string(e.first) + ", " +
+                                  std::to_string(e.second) + ") that does not join two of the " +
+                                  std::to_string(nf) + " faces");
+  for (double p : probabilities)
+    if (!(p >= 0 && p <= 1)) throw std::invalid_argument("crf_face_labeling: a probability is NaN or outside [0, 1]");
+  for (double a : adjacency.face_areas)
+    if (!(a >= 0) || !std::isfinite(a)) throw std::invalid_argument("crf_face_labeling: a negative or non-finite face area");
+  for (double w : adjacency.weights)
+    if (!(w >= 0) || !std::isfinite(w)) throw std::invalid_argument("crf_face_labeling: a negative or non-finite edge weight");
+  if (!(smoothness >= 0) || !std::isfinite(smoothness))
+    throw std::invalid_argument("crf_face_labeling: the smoothness must be finite and >= 0");
   double mean_area = 0;
   for (double a : adjacency.face_areas) mean_area += a;
   mean_area = nf ? mean_area / double(nf) : 1.;

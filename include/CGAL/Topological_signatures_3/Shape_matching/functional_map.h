@@ -212,11 +212,19 @@ inline Point_to_point_map point_to_point_map(const Laplace_beltrami_basis& sourc
 
 /// \ingroup PkgTopologicalSignatures3Matching
 /// The functional map (`k x k`) of a point-to-point map: `Phi_S^T M_S Pi Phi_T`.
+/// Throws `std::invalid_argument` unless `map` has one target vertex per source
+/// vertex and `1 <= k <=` the size of both bases.
 inline Eigen::MatrixXd functional_map_of(const Laplace_beltrami_basis& source, const Laplace_beltrami_basis& target,
                                          const Point_to_point_map& map, Eigen::Index k)
 {
   if (map.size() != static_cast<std::size_t>(source.eigenvectors.rows()))
     throw std::invalid_argument("functional_map_of: the map does not have one entry per source vertex");
+  if (k < 1 || k > std::min(source.eigenvectors.cols(), target.eigenvectors.cols()))
+    throw std::invalid_argument("functional_map_of: the size " + std::to_string(k) + " is not that of both bases");
+  for (std::size_t x = 0; x < map.size(); ++x)
+    if (map[x] >= static_cast<std::size_t>(target.eigenvectors.rows()))
+      throw std::invalid_argument("functional_map_of: source vertex " + std::to_string(x) + " is sent to " +
+                                  std::to_string(map[x]) + ", not a target vertex");
   Eigen::MatrixXd pulled(static_cast<Eigen::Index>(map.size()), k);
   for (std::size_t x = 0; x < map.size(); ++x) pulled.row(static_cast<Eigen::Index>(x)) = target.eigenvectors.row(
       static_cast<Eigen::Index>(map[x])).head(k);

@@ -50,7 +50,7 @@ struct Matching_parameters
   double descriptor_commutativity_weight = 0.1; ///< beta of estimate_functional_map()
   int operator_stride = 2;     ///< every stride-th probe gives a multiplication operator
   int icp_iterations = 0;      ///< spectral ICP on the estimated map before ZoomOut
-  int zoomout_start = 20;      ///< ZoomOut starts from this top-left block
+  int zoomout_start = 20;      ///< ZoomOut starts from this top-left block (at most `fmap_size`: the smaller is used)
   int zoomout_step = 5;
   bool zoomout = true;
 };
