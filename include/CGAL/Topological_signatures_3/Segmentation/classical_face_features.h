@@ -151,7 +151,8 @@ void neighbourhood_features(const std::vector<Point>& points, const std::vector<
 ///   `geodesic_sources` vertices chosen by farthest-point sampling, divided by
 ///   `sqrt(area)`; on a mesh of several components, each vertex averages over
 ///   the sources of its own component, and every component has one (more
-///   sources are taken when there are more components than `geodesic_sources`);
+///   sources are taken when there are more components than `geodesic_sources`:
+///   one graph Dijkstra over the mesh each);
 ///   `agd/min`: the same divided by its minimum over the mesh.
 /// Throws `std::invalid_argument` on a mesh that is not triangulated or has no
 /// area, or when no ray of the shape diameter function meets it (faces
