@@ -126,17 +126,20 @@ std::string distance_option(const Command_line& cl, const std::vector<std::strin
   throw Usage_error("--distance must be " + list + ", not \"" + distance + "\"");
 }
 
-std::string printable(const std::string& text)
+std::string hex_byte(unsigned char byte)
 {
   static const char hex[] = "0123456789abcdef";
+  return {hex[byte >> 4], hex[byte & 15]};
+}
+
+std::string printable(const std::string& text)
+{
   std::string shown;
   shown.reserve(text.size());
   for (const char c : text) {
     const unsigned char byte = static_cast<unsigned char>(c);
     if ((byte < 0x20 && byte != '\n') || byte == 0x7f) {
-      shown += "\\x";
-      shown += hex[byte >> 4];
-      shown += hex[byte & 15];
+      shown += "\\x" + hex_byte(byte);
     } else {
       shown += c;
     }

@@ -24,6 +24,9 @@ namespace toposig {
 /// terminal escape.
 std::string printable(const std::string& text);
 
+/// The two lower-case hexadecimal digits of a byte ("1f").
+std::string hex_byte(unsigned char byte);
+
 /// A word of an input file, quoted for a message: "word", or its first 40 bytes
 /// (not cutting a UTF-8 character) then "...": a binary file read as text can
 /// hold one word of thousands of bytes.

@@ -17,29 +17,22 @@ namespace toposig {
 
 namespace {
 
-bool parse_number(const std::string& token, double& x)
+enum class Number { ok, not_a_number, too_large };
+
+Number parse_number(const std::string& token, double& x)
 {
   if (token == "inf" || token == "+inf" || token == "Inf" || token == "infinity") {
     x = std::numeric_limits<double>::infinity();
-    return true;
+    return Number::ok;
   }
   // strtod reads hexadecimal floats too; diagrams are written in decimal.
-  if (token.find_first_of("xX") != std::string::npos) return false;
+  if (token.find_first_of("xX") != std::string::npos) return Number::not_a_number;
   errno = 0;
   char* end = nullptr;
   x = std::strtod(token.c_str(), &end);
+  if (end == token.c_str() || *end != '\0') return Number::not_a_number;
   // An underflow (1e-400) is a number, read as 0 or a subnormal; an overflow is not.
-  return end != token.c_str() && *end == '\0' && !(errno == ERANGE && std::isinf(x));
-}
-
-/// A decimal number too large for a double (1e400), which parse_number() refuses.
-bool overflows(const std::string& token)
-{
-  if (token.find_first_of("xX") != std::string::npos) return false;
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(token.c_str(), &end);
-  return end != token.c_str() && *end == '\0' && errno == ERANGE && std::isinf(x);
+  return errno == ERANGE && std::isinf(x) ? Number::too_large : Number::ok;
 }
 
 } // namespace
@@ -71,8 +64,9 @@ CGAL::Topological_signatures_3::Persistence_diagram read_diagram(const std::stri
                           fields[0] + "); give the diagram of one");
     }
     CGAL::Topological_signatures_3::Persistence_point p;
-    if (!parse_number(fields[columns - 2], p.birth) || !parse_number(fields[columns - 1], p.death))
-      throw Usage_error(where + (overflows(fields[columns - 2]) || overflows(fields[columns - 1])
+    const Number birth = parse_number(fields[columns - 2], p.birth), death = parse_number(fields[columns - 1], p.death);
+    if (birth != Number::ok || death != Number::ok)
+      throw Usage_error(where + (birth == Number::too_large || death == Number::too_large
                                      ? "a value beyond the range of a double: \""
                                      : "not a number: \"") +
                         fields[columns - 2] + " " + fields[columns - 1] + "\"");

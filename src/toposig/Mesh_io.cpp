@@ -232,11 +232,9 @@ struct Text_lines
       for (std::size_t c = 0; c < line.size(); ++c) {
         const unsigned char byte = static_cast<unsigned char>(line[c]);
         const bool space = byte == '\t' || byte == '\r' || byte == '\v' || byte == '\f';
-        if ((byte < 0x20 && !space) || byte == 0x7f) {
-          static const char hex[] = "0123456789abcdef";
-          fail(std::string("binary data where text was expected (byte 0x") + hex[byte >> 4] + hex[byte & 15] +
-               " at column " + std::to_string(c + 1) + ")");
-        }
+        if ((byte < 0x20 && !space) || byte == 0x7f)
+          fail("binary data where text was expected (byte 0x" + hex_byte(byte) + " at column " + std::to_string(c + 1) +
+               ")");
       }
       const std::size_t cr = line.find('\r');
       if (cr != std::string::npos && line.find_first_not_of(" \t\r", cr) != std::string::npos)

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Xgboost_model_check.h"
+#include "Command_line.h"
 
 #include <algorithm>
 #include <cmath>
@@ -79,8 +80,7 @@ private:
   {
     const unsigned char u = static_cast<unsigned char>(c);
     if (u >= 32 && u < 127) return std::string(1, c);
-    static const char* hex = "0123456789abcdef";
-    return std::string("\\x") + hex[u >> 4] + hex[u & 15];
+    return "\\x" + hex_byte(u);
   }
 
   char next_byte(const char* expected)
