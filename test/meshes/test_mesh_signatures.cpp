@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <string>
@@ -698,7 +699,8 @@ BOOST_AUTO_TEST_CASE(heat_method_without_a_solution_throws)
 BOOST_AUTO_TEST_CASE(bad_edge_weights_and_bad_base_vertices)
 {
   Mesh m = read(data("tetrahedron.off"));
-  for (double w : {-1.0, std::nan(""), inf}) {
+  // 1e308: each weight is finite, but their sum is not, so path lengths could overflow.
+  for (double w : {-1.0, std::nan(""), inf, 1e308}) {
     auto weights = boost::make_static_property_map<Mesh::Edge_index>(w);
     BOOST_CHECK_THROW(TS::vertex_persistence_diagram(m, Vertex(0), TS::parameters::edge_weight_map(weights)),
                       std::invalid_argument);
@@ -708,6 +710,78 @@ BOOST_AUTO_TEST_CASE(bad_edge_weights_and_bad_base_vertices)
                 flat_points(TS::vertex_persistence_diagram(m, Vertex(0), exact)), 0);
   }
   BOOST_CHECK_THROW(TS::vertex_persistence_diagram(m, Vertex(4)), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(removed_vertices_and_bad_index_maps_are_refused)
+{
+  // A Surface_mesh with a removed vertex not yet collected: num_vertices()
+  // counts it, vertices() skips it, so its index names no vertex.
+  Mesh m = read(data("tetrahedron.off"));
+  const Vertex lone = m.add_vertex(K::Point_3(5, 5, 5));
+  m.remove_vertex(lone);
+  auto refused = [](auto&& call) {
+    try {
+      call();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what()).find("collect_garbage") != std::string::npos;
+    }
+    return false;
+  };
+  BOOST_TEST(refused([&] { TS::vertex_persistence_diagram(m, Vertex(0)); }));
+  BOOST_TEST(refused([&] {
+    TS::vertex_persistence_diagram(m, Vertex(0), TS::parameters::distance_backend(TS::Boost_dijkstra_distance()));
+  }));
+  BOOST_TEST(refused([&] {
+    TS::vertex_persistence_diagram(m, Vertex(0), TS::parameters::distance_backend(TS::Exact_geodesic_distance()));
+  }));
+  BOOST_TEST(refused([&] {
+    TS::vertex_persistence_diagram(m, Vertex(0), TS::parameters::distance_backend(TS::Heat_method_distance<>()));
+  }));
+  m.collect_garbage();
+  BOOST_TEST((TS::vertex_persistence_diagram(m, Vertex(0)) ==
+              TS::vertex_persistence_diagram(read(data("tetrahedron.off")), Vertex(0))));
+
+  // A user index map that gives two vertices one index, or an index out of range.
+  const Mesh t = read(data("tetrahedron.off"));
+  for (std::size_t bad : {0u, 9u}) {
+    std::map<Vertex, std::size_t> index;
+    for (Vertex v : t.vertices()) index[v] = v == Vertex(3) ? bad : std::size_t(v);
+    BOOST_CHECK_THROW(TS::vertex_persistence_diagram(t, Vertex(0),
+                                                     TS::parameters::vertex_index_map(boost::make_assoc_property_map(index))),
+                      std::invalid_argument);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(signature_parameters_are_checked_before_the_distances)
+{
+  // Even with no base vertex to compute, a bad signature parameter is refused.
+  const Mesh m = read(data("tetrahedron.off"));
+  auto signatures = boost::make_vector_property_map<std::vector<double> >(get(boost::vertex_index, m));
+  const std::vector<Vertex> none;
+  BOOST_CHECK_THROW(TS::compute_vertex_signatures(m, signatures, TS::parameters::base_vertices(none).ball_radius(std::nan(""))),
+                    std::invalid_argument);
+  BOOST_CHECK_THROW(TS::compute_vertex_signatures(m, signatures, TS::parameters::base_vertices(none).signature_dimension(-1)),
+                    std::invalid_argument);
+  std::vector<double> out;
+  BOOST_CHECK_THROW(TS::vertex_signature(m, Vertex(0), std::back_inserter(out), TS::parameters::ball_radius(-2.)),
+                    std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(heat_method_copies_outlive_the_original)
+{
+  // CGAL's copy of the heat method in its intrinsic Delaunay mode refers to the
+  // original's intrinsic mesh: a copy must stay valid once the original is gone.
+  const Mesh m = read(data("knot.off"));
+  const auto np = TS::parameters::distance_backend(TS::Heat_method_distance<>());
+  typedef TS::Base_vertex_persistence<Mesh, std::decay_t<decltype(np)> > Query;
+  const TS::Persistence_diagram expected = TS::vertex_persistence_diagram(m, Vertex(7), np);
+  std::unique_ptr<Query> original(new Query(m, np));
+  std::unique_ptr<Query> copy(new Query(*original));
+  original.reset();
+  BOOST_TEST((copy->diagram(Vertex(7)) == expected));
+  Query copy_of_copy(*copy);
+  copy.reset();
+  BOOST_TEST((copy_of_copy.diagram(Vertex(7)) == expected));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

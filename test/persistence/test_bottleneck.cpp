@@ -419,6 +419,9 @@ BOOST_AUTO_TEST_CASE(closed_forms_and_special_cases)
   BOOST_TEST(TS::bottleneck_distance(Diagram{{0, inf}, {0, 1}}, Diagram{{0, 1}}) == inf);
   BOOST_TEST(TS::bottleneck_distance(Diagram{{2, inf}, {0, 8}}, Diagram{{2.5, inf}}) == 4.);
   BOOST_TEST(TS::bottleneck_matching(Diagram{{0, inf}}, empty).pairs.empty());
+  // A point whose death - birth overflows a double, though its half does not.
+  BOOST_TEST(TS::bottleneck_distance(Diagram{{-1e308, 1e308}}, empty) == 1e308);
+  BOOST_TEST(TS::bottleneck_matching(Diagram{{-1e308, 1e308}}, empty).pairs.size() == 1u);
 
   // Ranges of Persistence_point and of integer pairs.
   TS::Persistence_diagram pa(2), pb(1);

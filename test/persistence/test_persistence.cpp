@@ -353,6 +353,15 @@ BOOST_AUTO_TEST_CASE(vector_rejects_bad_points)
   BOOST_CHECK_THROW(vec({{2, 1}}, 3), std::invalid_argument);
   BOOST_CHECK_THROW(vec({{inf, inf}}, 3), std::invalid_argument);
   BOOST_CHECK_THROW(vec({{-2, 1}}, 3, true), std::invalid_argument);
+  // A birth of -infinity, of either kind of point, is infinite too (without the
+  // log scaling, which would refuse it anyway).
+  BOOST_CHECK_THROW(vec({{-inf, 1}}, 3, false), std::invalid_argument);
+  BOOST_CHECK_THROW(vec({{-inf, -inf}}, 3, false), std::invalid_argument);
+  BOOST_CHECK_THROW(vec({{-inf, inf}}, 3, false, true), std::invalid_argument);
+  // The distance to the diagonal of a point whose death - birth overflows a
+  // double, though its half does not (its pair term with the essential point).
+  BOOST_TEST(vec({{-1e308, 1e308}, {0, inf}}, 1, false) == std::vector<double>({1e308}),
+             boost::test_tools::per_element());
 }
 
 // Every pair, sorted: the definition itself, against the pruned selection.
@@ -474,5 +483,6 @@ BOOST_AUTO_TEST_CASE(ball_radius_closed_form_and_errors)
              boost::test_tools::per_element());
   BOOST_CHECK_THROW(vec({{0, 4}}, 3, false, false, std::nan("")), std::invalid_argument);
   BOOST_CHECK_THROW(vec({{0, 4}}, 3, true, false, -1), std::invalid_argument);
+  BOOST_CHECK_THROW(vec({{0, 4}}, 3, false, false, -inf), std::invalid_argument);
   BOOST_TEST(vec({{0, 4}, {2, inf}}, 3, false, true, -1) == V({-1, 0, 0}), boost::test_tools::per_element());
 }

@@ -4,12 +4,26 @@
 #ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_PERSISTENCE_DIAGRAM_H
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_PERSISTENCE_DIAGRAM_H
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
 
 namespace CGAL {
 namespace Topological_signatures_3 {
+namespace internal {
+
+/// `(death - birth) / 2`, without overflowing where the difference exceeds the
+/// largest double but its half does not (birth -1e308, death 1e308); the same
+/// double as `(death - birth) / 2` everywhere else.
+inline double half_difference(double birth, double death)
+{
+  const double difference = death - birth;
+  return std::isinf(difference) && std::isfinite(birth) && std::isfinite(death) ? death / 2 - birth / 2
+                                                                                : difference / 2;
+}
+
+} // namespace internal
 
 /// \ingroup PkgTopologicalSignatures3Ref
 /// A point of a 0-dimensional persistence diagram, in the convention of the
@@ -32,7 +46,7 @@ struct Persistence_point
 
   bool is_essential() const { return death == std::numeric_limits<double>::infinity(); }
   /// The l-infinity distance to the diagonal, `(death - birth) / 2`; `+infinity` when essential.
-  double distance_to_diagonal() const { return (death - birth) / 2; }
+  double distance_to_diagonal() const { return internal::half_difference(birth, death); }
 };
 
 inline bool operator==(const Persistence_point& a, const Persistence_point& b)

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -137,7 +138,8 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
   const bool with_eccentricity = choose_parameter(get_parameter(np, internal_np::eccentricity_term), false);
   const double inf = std::numeric_limits<double>::infinity();
   const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius), inf);
-  if (std::isnan(radius)) throw std::invalid_argument("signature_vector: the ball radius is NaN");
+  if (std::isnan(radius) || radius == -inf)
+    throw std::invalid_argument("signature_vector: the ball radius is NaN or -infinity");
   if (use_log && radius <= -1)
     throw std::invalid_argument("signature_vector: with log(1 + t) scaling the ball radius must be above -1");
 
@@ -150,7 +152,7 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
     if (d < b)
       throw std::invalid_argument("signature_vector: a diagram point lies below the diagonal "
                                   "(death < birth); the package's convention is (saddle value, peak value)");
-    if (b == inf)
+    if (std::isinf(b))
       throw std::invalid_argument("signature_vector: a diagram point has an infinite birth");
     // The diagram of min(f, R): a finite point whose saddle is at or above R
     // dies inside the plateau at R (no persistence left); the others keep
@@ -170,7 +172,7 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
       d = internal::log_scale(d);
     }
     if (d == inf) eccentricity = (std::max)(eccentricity, b);
-    scaled.push_back({b, d, d == inf ? inf : (d - b) / 2});
+    scaled.push_back({b, d, d == inf ? inf : internal::half_difference(b, d)});
   }
 
   std::size_t pairwise = dimension;
@@ -183,6 +185,20 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
   for (double t : terms) *out++ = t;
   return out;
 }
+
+namespace internal {
+
+/// Throws as `signature_vector()` does on its named parameters (a negative
+/// dimension, a bad ball radius), so that the drivers refuse them before
+/// computing any distance.
+template <typename NamedParameters>
+void check_signature_parameters(const NamedParameters& np)
+{
+  std::vector<double> unused;
+  signature_vector(Persistence_diagram(), std::back_inserter(unused), np);
+}
+
+} // namespace internal
 
 } // namespace Topological_signatures_3
 } // namespace CGAL

@@ -4,6 +4,7 @@
 #ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_BOTTLENECK_MATCHER_H
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_BOTTLENECK_MATCHER_H
 
+#include <CGAL/Topological_signatures_3/Persistence_diagram.h>
 #include <CGAL/Topological_signatures_3/internal/Linf_kd_tree.h>
 
 #include <algorithm>
@@ -29,7 +30,7 @@ struct Finite_points
   {
     birth.push_back(b);
     death.push_back(d);
-    to_diagonal.push_back((d - b) / 2);
+    to_diagonal.push_back(half_difference(b, d));
   }
 };
 

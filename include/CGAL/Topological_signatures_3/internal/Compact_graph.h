@@ -4,6 +4,8 @@
 #ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_COMPACT_GRAPH_H
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_COMPACT_GRAPH_H
 
+#include <CGAL/Topological_signatures_3/internal/vertices_by_index.h>
+
 #include <CGAL/boost/graph/iterator.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -41,8 +43,7 @@ struct Compact_graph
     const std::size_t n = num_vertices(g);
     if (n >= std::numeric_limits<Index>::max())
       throw std::invalid_argument("the mesh has too many vertices (at most 2^32 - 2)");
-    std::vector<vertex_descriptor> vertex_of(n);
-    for (vertex_descriptor v : make_range(vertices(g))) vertex_of[get(vim, v)] = v;
+    const std::vector<vertex_descriptor> vertex_of = vertices_by_index(g, vim);
     offsets.assign(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t degree = 0;
@@ -50,10 +51,16 @@ struct Compact_graph
         (void)e;
         ++degree;
       }
+      if (degree >= std::numeric_limits<Index>::max() - offsets[i])
+        throw std::invalid_argument("the mesh has too many edges (at most 2^32 - 2 directed edges)");
       offsets[i + 1] = static_cast<Index>(offsets[i] + degree);
     }
     targets.reserve(offsets[n]);
     weights.reserve(offsets[n]);
+    // A shortest path is simple, so its length is at most the sum of all the
+    // weights: while that sum is finite, no sum of the shortest-path kernels
+    // overflows into a false "unreachable".
+    double total = 0;
     for (std::size_t i = 0; i < n; ++i)
       for (auto e : make_range(out_edges(vertex_of[i], g))) {
         const std::size_t j = get(vim, target(e, g));
@@ -66,7 +73,11 @@ struct Compact_graph
         }
         targets.push_back(static_cast<Index>(j));
         weights.push_back(w);
+        total += w;
       }
+    if (!std::isfinite(total))
+      throw std::invalid_argument("the edge weights add up beyond the largest double, so path lengths could "
+                                  "overflow: scale the weights down");
   }
 };
 

@@ -5,6 +5,7 @@
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_DIJKSTRA_DISTANCE_SOLVER_H
 
 #include <CGAL/Topological_signatures_3/internal/euclidean_length.h>
+#include <CGAL/Topological_signatures_3/internal/vertices_by_index.h>
 
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
@@ -45,9 +46,8 @@ class Dijkstra_distance_solver
 
 public:
   Dijkstra_distance_solver(const Graph& g, VertexIndexMap vim, EdgeWeightMap weights)
-    : m_graph(g), m_vim(vim), m_weights(weights), m_vertex_of(num_vertices(g))
+    : m_graph(g), m_vim(vim), m_weights(weights), m_vertex_of(vertices_by_index(g, vim))
   {
-    for (vertex_descriptor v : make_range(vertices(g))) m_vertex_of[get(vim, v)] = v;
     // The weights were checked when the compact graph was built (Compact_graph).
   }
 

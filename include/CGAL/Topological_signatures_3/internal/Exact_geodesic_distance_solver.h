@@ -5,6 +5,7 @@
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_EXACT_GEODESIC_DISTANCE_SOLVER_H
 
 #include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
+#include <CGAL/Topological_signatures_3/internal/vertices_by_index.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
@@ -39,10 +40,9 @@ class Exact_geodesic_distance_solver
 public:
   Exact_geodesic_distance_solver(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim,
                                  HalfedgeIndexMap him, FaceIndexMap fim)
-    : m_mesh(tm), m_vim(vim), m_vertex_of(num_vertices(tm))
+    : m_mesh(tm), m_vim(vim), m_vertex_of(vertices_by_index(tm, vim))
   {
     check_nondegenerate_triangle_mesh(tm, vpm, "the exact geodesic backend");
-    for (vertex_descriptor v : make_range(vertices(tm))) m_vertex_of[get(vim, v)] = v;
     m_shortest_path.reset(new Shortest_path(tm, vim, him, fim, vpm));
   }
 

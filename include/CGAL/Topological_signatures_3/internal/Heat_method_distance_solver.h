@@ -6,6 +6,7 @@
 
 #include <CGAL/Topological_signatures_3/internal/connected_components.h>
 #include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
+#include <CGAL/Topological_signatures_3/internal/vertices_by_index.h>
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -31,7 +32,10 @@ namespace internal {
 /// One object is not thread-safe, but its copies can run in other threads: a
 /// copy shares the factorizations (CGAL's `Eigen_solver_traits` holds its
 /// solver by shared pointer, and solving with a factorization only reads it)
-/// and has its own right-hand sides and solutions.
+/// and has its own right-hand sides and solutions.  In the intrinsic Delaunay
+/// mode, CGAL's copy also keeps references into the original's intrinsic mesh,
+/// so every copy holds the heat method first built (`m_origin`) alive: a copy
+/// stays valid after the object it was copied from is gone.
 template <typename TriangleMesh, typename Mode, typename VertexPointMap, typename VertexIndexMap>
 class Heat_method_distance_solver
 {
@@ -42,16 +46,16 @@ class Heat_method_distance_solver
   VertexIndexMap m_vim;
   std::shared_ptr<const std::vector<vertex_descriptor> > m_vertex_of;
   std::shared_ptr<const std::vector<std::size_t> > m_component;
-  std::unique_ptr<Heat_method> m_heat_method;
+  std::shared_ptr<Heat_method> m_origin;      // built by the constructor, kept alive by every copy
+  std::shared_ptr<Heat_method> m_heat_method; // this object's own: m_origin, or a copy
 
 public:
   Heat_method_distance_solver(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim)
     : m_mesh(tm), m_vim(vim)
   {
     check_nondegenerate_triangle_mesh(tm, vpm, "the heat method backend");
-    std::vector<vertex_descriptor> vertex_of(num_vertices(tm));
-    for (vertex_descriptor v : make_range(vertices(tm))) {
-      vertex_of[get(vim, v)] = v;
+    std::vector<vertex_descriptor> vertex_of = vertices_by_index(tm, vim);
+    for (vertex_descriptor v : vertex_of) {
       if (halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
         throw std::invalid_argument("the heat method backend needs every vertex on a face, and vertex " +
                                     std::to_string(get(vim, v)) +
@@ -61,7 +65,7 @@ public:
     connected_component_labels(tm, vim, component);
     m_vertex_of = std::make_shared<const std::vector<vertex_descriptor> >(std::move(vertex_of));
     m_component = std::make_shared<const std::vector<std::size_t> >(std::move(component));
-    if (num_faces(tm) > 0) m_heat_method.reset(new Heat_method(tm, vpm));
+    if (num_faces(tm) > 0) m_origin = m_heat_method = std::make_shared<Heat_method>(tm, vpm);
   }
 
   Heat_method_distance_solver(const Heat_method_distance_solver& other)
@@ -69,7 +73,8 @@ public:
       m_vim(other.m_vim),
       m_vertex_of(other.m_vertex_of),
       m_component(other.m_component),
-      m_heat_method(other.m_heat_method ? new Heat_method(*other.m_heat_method) : nullptr)
+      m_origin(other.m_origin),
+      m_heat_method(other.m_heat_method ? std::make_shared<Heat_method>(*other.m_heat_method) : nullptr)
   {}
   Heat_method_distance_solver& operator=(const Heat_method_distance_solver&) = delete;
 

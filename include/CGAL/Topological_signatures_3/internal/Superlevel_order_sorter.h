@@ -46,8 +46,8 @@ public:
     m_sorted.resize(m);
     if (m == 0) return m_order;
     // About two buckets per vertex: few share one, so the final insertion pass
-    // rarely moves anything.
-    const std::size_t buckets = 2 * m;
+    // rarely moves anything.  (At most as many as a bucket number can name.)
+    const std::size_t buckets = std::min<std::size_t>(2 * m, std::numeric_limits<Index>::max());
     double scale = (static_cast<double>(buckets) - 1) / (highest - lowest);
     if (!(scale < std::numeric_limits<double>::infinity())) scale = 0; // one value, or a range that overflows
     // highest - x does not decrease as x does, nor does its product with

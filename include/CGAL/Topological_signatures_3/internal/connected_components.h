@@ -4,6 +4,8 @@
 #ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_CONNECTED_COMPONENTS_H
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_INTERNAL_CONNECTED_COMPONENTS_H
 
+#include <CGAL/Topological_signatures_3/internal/vertices_by_index.h>
+
 #include <CGAL/boost/graph/iterator.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -23,8 +25,7 @@ std::size_t connected_component_labels(const Graph& g, VertexIndexMap vim, std::
   typedef typename boost::graph_traits<Graph>::vertex_descriptor vertex_descriptor;
   const std::size_t n = num_vertices(g);
   const std::size_t unset = static_cast<std::size_t>(-1);
-  std::vector<vertex_descriptor> vertex_of(n);
-  for (vertex_descriptor v : make_range(vertices(g))) vertex_of[get(vim, v)] = v;
+  const std::vector<vertex_descriptor> vertex_of = vertices_by_index(g, vim);
   label.assign(n, unset);
   std::size_t count = 0;
   std::vector<std::size_t> stack;
