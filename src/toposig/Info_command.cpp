@@ -9,8 +9,6 @@
 #include "Mesh_io.h"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
-#include <boost/iterator/function_output_iterator.hpp>
 #include <CGAL/Topological_signatures_3/internal/euclidean_length.h>
 #include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
 
@@ -34,9 +32,10 @@ const char* info_help =
     "usage: toposig info [MESH]\n"
     "\n"
     "Describes a mesh: counts of vertices, edges and faces, connected components,\n"
-    "boundary loops, Euler characteristic and genus, isolated and non-manifold\n"
-    "vertices, degenerate faces, zero-length edges, bounding box, mean edge\n"
-    "length; then what the signature computation will do with it.\n"
+    "boundary loops, Euler characteristic and genus, isolated vertices,\n"
+    "degenerate faces, zero-length edges, bounding box, mean edge length; then\n"
+    "what the signature computation will do with it.  (A mesh that is not a\n"
+    "manifold surface is refused when it is read, as by every command.)\n"
     "\n"
     "  MESH            OFF, OBJ, PLY or STL file (default: the mesh carried with the package)\n";
 
@@ -151,14 +150,9 @@ int run_info(const std::vector<std::string>& args)
     for (auto g = h; !seen[std::size_t(g)]; g = mesh.next(g)) seen[std::size_t(g)] = true;
   }
 
-  // One pass over the halfedges: is_non_manifold_vertex() visits every
-  // halfedge of the mesh for each vertex, minutes on a mesh of 200,000.
-  std::vector<bool> pinched(nv, false);
-  CGAL::Polygon_mesh_processing::non_manifold_vertices(
-      mesh, boost::make_function_output_iterator([&](Mesh::Halfedge_index h) { pinched[std::size_t(mesh.target(h))] = true; }));
+  // (No count of non-manifold vertices: read_mesh() refuses a mesh that has one.)
   std::size_t isolated = 0;
   for (auto v : mesh.vertices()) isolated += mesh.is_isolated(v);
-  const std::size_t non_manifold = std::size_t(std::count(pinched.begin(), pinched.end(), true));
 
   const long long chi = static_cast<long long>(nv) - static_cast<long long>(mesh.number_of_edges()) +
                         static_cast<long long>(mesh.number_of_faces());
@@ -201,7 +195,6 @@ int run_info(const std::vector<std::string>& args)
           << '\n';
   }
   out << "isolated vertices: " << isolated << '\n';
-  out << "non-manifold vertices: " << non_manifold << '\n';
   out << "degenerate faces: " << degenerate_faces << " (zero-area triangles)\n";
   out << "zero-length edges: " << zero_length_edges << '\n';
   if (nv > 0) {
@@ -235,7 +228,6 @@ int run_info(const std::vector<std::string>& args)
                      "every vertex on a face)"},
       {boundary_loops > 0, "boundary: allowed by every backend; distances go around the boundary, not across it"},
       {zero_length_edges > 0, "zero-length edges: their ends are at the same distance from every base vertex (ties)"},
-      {non_manifold > 0, "non-manifold vertices: dijkstra uses the edges as they are; the genus above assumes a manifold"},
   };
   bool any = false;
   for (const auto& r : remarks)

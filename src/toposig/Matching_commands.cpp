@@ -99,9 +99,9 @@ const char* evaluate_help =
     "  --truth SRC TGT   the ground-truth files (two values)\n"
     "  --sym F           the symmetric ground truth on TARGET\n"
     "  --distance B      unfolded (default: Dijkstra on the edges and on the\n"
-    "                    diagonals of adjacent triangles unfolded flat, within\n"
-    "                    about 1 % of exact), dijkstra (the edges only: a few %\n"
-    "                    longer), exact (polyhedral geodesics, about 1 s per\n"
+    "                    diagonals of adjacent triangles unfolded flat: about\n"
+    "                    5 % above exact), dijkstra (the edges only: about 10 %\n"
+    "                    above exact), exact (polyhedral geodesics, about 1 s per\n"
     "                    true image on 5,000 vertices) or heat (heat method)\n"
     "  --curve FILE.csv  the cumulative curves, r from 0 to 0.25 by 0.0025: columns\n"
     "                    r, then strict and symmetry-aware fractions of each map\n";

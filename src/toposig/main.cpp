@@ -44,13 +44,14 @@ const char* general_help =
     "stability run on the mesh carried with the package.\n";
 
 // What a command wrote to standard output must have reached it: a full disk
-// or a closed pipe is an error, not a success.
+// or a closed pipe is an error, not a success (status 2, as for an output file
+// that cannot be written).
 int finish(int status, const std::string& who)
 {
   std::cout.flush();
   if (std::cout) return status;
   std::cerr << who << ": cannot write to standard output\n";
-  return status == 0 ? 1 : status;
+  return status == 0 ? 2 : status;
 }
 
 } // namespace
@@ -60,9 +61,13 @@ int main(int argc, char** argv)
   // Ctrl-C leaves no temporary output file behind, and exits with status 130.
   toposig::install_interrupt_handler();
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+  if (args.empty()) { // a usage error: the help goes with the other errors
+    std::cerr << general_help;
+    return 2;
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << general_help;
-    return finish(args.empty() ? 2 : 0, "toposig");
+    return finish(0, "toposig");
   }
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"info", toposig::run_info},
