@@ -30,7 +30,9 @@ namespace Topological_signatures_3 {
 /// An object is not thread-safe: give each thread its own.  A copy shares the
 /// read-only parts of the first (the compact adjacency, the heat method's
 /// factorizations, the edge lengths), so copies for threads cost little; the
-/// results never depend on which object computes them.
+/// results never depend on which object computes them.  Copy an object while no
+/// other thread is using it (the copy reads its state); a copy stays valid after
+/// the object it was copied from is destroyed.
 ///
 /// \tparam Graph a model of `FaceListGraph` (triangle faces for the heat and
 ///         exact backends), as for `geodesic_distances()`.
