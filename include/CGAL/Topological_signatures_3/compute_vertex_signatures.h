@@ -81,7 +81,7 @@ template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Graph, typena
 void compute_vertex_signatures(const Graph& g, VertexSignatureMap signatures,
                                const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  internal::check_signature_parameters(np);
+  internal::signature_parameters(np); // refuses bad parameters before any distance
   visit_vertex_persistence_diagrams<ConcurrencyTag>(
       g,
       [&](auto v, const Persistence_diagram& d) {

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
-#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -89,6 +88,36 @@ inline void largest_pairwise_terms(std::vector<Scaled_point>& points, std::size_
   result.resize(k, 0.);
 }
 
+/// The named parameters of `signature_vector()`, read and checked in one place:
+/// the drivers call this before computing any distance, so that a bad parameter
+/// is refused at once.
+struct Signature_parameters
+{
+  std::size_t dimension;
+  bool use_log, with_eccentricity;
+  double radius;
+};
+
+template <typename NamedParameters>
+Signature_parameters signature_parameters(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto requested = choose_parameter(get_parameter(np, internal_np::signature_dimension), default_signature_dimension);
+  if constexpr (std::is_signed<decltype(requested)>::value) {
+    if (requested < 0) throw std::invalid_argument("signature_vector: the signature dimension is negative");
+  }
+  const bool use_log = choose_parameter(get_parameter(np, internal_np::use_log_scaling), true);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius), inf);
+  if (std::isnan(radius) || radius == -inf)
+    throw std::invalid_argument("signature_vector: the ball radius is NaN or -infinity");
+  if (use_log && radius <= -1)
+    throw std::invalid_argument("signature_vector: with log(1 + t) scaling the ball radius must be above -1");
+  return {static_cast<std::size_t>(requested), use_log,
+          choose_parameter(get_parameter(np, internal_np::eccentricity_term), false), radius};
+}
+
 } // namespace internal
 
 /// \ingroup PkgTopologicalSignatures3Ref
@@ -121,27 +150,17 @@ inline void largest_pairwise_terms(std::vector<Scaled_point>& points, std::size_
 ///     above.  `R` is in the units of the function, before the scaling.  The
 ///     stability holds against the diagrams before truncation: clipping moves no
 ///     point farther from another or from the diagonal, so `|X - Y|_inf <= 2
-///     d_bottleneck(PD1, PD2)` still.  A NaN radius, or one of at most -1 with
-///     the log scaling, throws `std::invalid_argument`.
+///     d_bottleneck(PD1, PD2)` still.  A NaN or -infinity radius, or one of at most -1
+///     with the log scaling, throws `std::invalid_argument`.
 template <typename PointRange, typename OutputIterator, typename CGAL_NP_TEMPLATE_PARAMETERS>
 OutputIterator signature_vector(const PointRange& points, OutputIterator out,
                                 const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  const auto requested = choose_parameter(get_parameter(np, internal_np::signature_dimension), default_signature_dimension);
-  if constexpr (std::is_signed<decltype(requested)>::value) {
-    if (requested < 0) throw std::invalid_argument("signature_vector: the signature dimension is negative");
-  }
-  const std::size_t dimension = static_cast<std::size_t>(requested);
-  const bool use_log = choose_parameter(get_parameter(np, internal_np::use_log_scaling), true);
-  const bool with_eccentricity = choose_parameter(get_parameter(np, internal_np::eccentricity_term), false);
+  const internal::Signature_parameters parameters = internal::signature_parameters(np);
+  const std::size_t dimension = parameters.dimension;
+  const bool use_log = parameters.use_log, with_eccentricity = parameters.with_eccentricity;
+  const double radius = parameters.radius;
   const double inf = std::numeric_limits<double>::infinity();
-  const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius), inf);
-  if (std::isnan(radius) || radius == -inf)
-    throw std::invalid_argument("signature_vector: the ball radius is NaN or -infinity");
-  if (use_log && radius <= -1)
-    throw std::invalid_argument("signature_vector: with log(1 + t) scaling the ball radius must be above -1");
 
   std::vector<internal::Scaled_point> scaled;
   double eccentricity = -inf; // the largest essential birth; 0 when there is none
@@ -185,20 +204,6 @@ OutputIterator signature_vector(const PointRange& points, OutputIterator out,
   for (double t : terms) *out++ = t;
   return out;
 }
-
-namespace internal {
-
-/// Throws as `signature_vector()` does on its named parameters (a negative
-/// dimension, a bad ball radius), so that the drivers refuse them before
-/// computing any distance.
-template <typename NamedParameters>
-void check_signature_parameters(const NamedParameters& np)
-{
-  std::vector<double> unused;
-  signature_vector(Persistence_diagram(), std::back_inserter(unused), np);
-}
-
-} // namespace internal
 
 } // namespace Topological_signatures_3
 } // namespace CGAL

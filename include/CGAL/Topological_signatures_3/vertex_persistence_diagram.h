@@ -39,7 +39,7 @@ template <typename Graph, typename OutputIterator, typename CGAL_NP_TEMPLATE_PAR
 OutputIterator vertex_signature(const Graph& g, typename boost::graph_traits<Graph>::vertex_descriptor x,
                                 OutputIterator out, const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  internal::check_signature_parameters(np);
+  internal::signature_parameters(np); // refuses bad parameters before any distance
   return signature_vector(vertex_persistence_diagram(g, x, np), out, np);
 }
 
