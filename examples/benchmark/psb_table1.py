@@ -121,7 +121,9 @@ def category_run(args, category, ids):
             hks = ["--without-hks"] if args.without_hks and name != "knn" else []
             # train reads only the segmentations named after its training meshes.
             segs = ["--segmentations", os.path.join(psb, "seg")] if args.segmentations and name != "knn" else []
-            run([args.toposig, "train", "--output", model, "--signature-dim", str(args.signature_dim)]
+            # The classical pipeline has no signature: train refuses --signature-dim for it.
+            dim = ["--signature-dim", str(args.signature_dim)] if name != "classical" else []
+            run([args.toposig, "train", "--output", model] + dim
                 + options + hks + grid + segs + (radii if name == "signature" else []) + common + pairs, log)
             train_time = time.time() - t0
             t0 = time.time()

@@ -24,6 +24,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 namespace toposig {
@@ -37,7 +38,8 @@ namespace {
 const char* const classical_version = "classical-v2"; // v2: agd per component
 const char* const signature_version = "vertex-signatures-v1:dijkstra:ecc:nolog:21";
 const std::string local_signature_version = std::string("local-") + signature_version;
-const char* const hks_version = "hks-v1:unit-area:k100:t8";
+// v2: vertices on no non-degenerate triangle left out of the eigenproblem
+const char* const hks_version = "hks-v2:unit-area:k100:t8";
 
 // The cache file of one mesh and one kind of feature: named after the mesh
 // file, keyed by its absolute path, size and modification time, and the
@@ -149,6 +151,11 @@ std::vector<std::vector<double> > local_vertex_signatures(const Mesh& mesh, cons
 
 } // namespace
 
+std::string feature_definitions()
+{
+  return std::string(classical_version) + "," + signature_version + "," + hks_version;
+}
+
 std::vector<std::string> face_feature_names(const Feature_options& options)
 {
   std::vector<std::string> names;
@@ -215,7 +222,7 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
       try {
         classical = TS::classical_face_features(mesh, classical_options);
       } catch (const std::invalid_argument& e) {
-        throw Usage_error(path + ": " + e.what());
+        throw std::invalid_argument(path + ": " + e.what());
       }
       if (!options.quiet) std::cerr << path << ": classical features in " << seconds_since(start) << " s\n";
       if (!file.empty()) write_matrix(file, classical, classical_columns);

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <exception>
 
+#include <stdexcept>
+
 namespace toposig {
 
 namespace TS = CGAL::Topological_signatures_3;
@@ -28,9 +30,13 @@ std::vector<double> face_heat_kernel_signatures(const Mesh& mesh, const std::str
     const TS::Laplace_beltrami_basis basis =
         TS::laplace_beltrami_basis(TS::cotangent_laplacian(scaled), std::min(hks_basis_size, nv - 1));
     hks = TS::heat_kernel_signatures(basis, hks_times);
-  } catch (const std::exception& e) {
-    throw Usage_error(path + ": no heat kernel signature (" + e.what() +
-                      "): a degenerate mesh? (--without-hks leaves it out)");
+  } catch (const std::invalid_argument& e) {
+    // The mesh refused (exit status 1, as every computation that refuses its
+    // input); a solver failure stays an error; out of memory passes through.
+    throw std::invalid_argument(path + ": no heat kernel signature (" + e.what() +
+                                "): a degenerate mesh? (--without-hks leaves it out)");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": no heat kernel signature (" + e.what() + "; --without-hks leaves it out)");
   }
   std::vector<double> result(nf * columns, 0.);
   for (auto f : scaled.faces()) {

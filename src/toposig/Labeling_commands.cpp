@@ -52,7 +52,8 @@ const char* features_help =
     "  --cache DIR     folder of the cached features (created if needed)\n"
     "  --vertex-signatures F  the vertex signatures computed earlier by\n"
     "                  `toposig signatures MESH --dim 21 --ecc --no-log -o F.npy`\n"
-    "                  (one MESH only): checked and cached instead of recomputed\n"
+    "                  (one MESH only, default Dijkstra distances): checked, and\n"
+    "                  cached in place of the computed ones for later runs\n"
     "  --without-signature  classical features only\n"
     "  --without-hks   no heat kernel signature (by default among the classical\n"
     "                  features: 8 times, from 100 eigenpairs of the Laplace-Beltrami\n"
@@ -250,7 +251,7 @@ std::vector<std::vector<std::size_t> > read_segmentations_of(const std::string& 
     throw Usage_error("--segmentations " + dir + ": no " + stem + ".seg nor " + stem + "_*.seg for " + mesh_path);
   std::sort(files.begin(), files.end());
   std::vector<std::vector<std::size_t> > result;
-  for (const std::string& f : files) result.push_back(read_face_labels(f, faces));
+  for (const std::string& f : files) result.push_back(read_face_segments(f, faces));
   return result;
 }
 
@@ -512,9 +513,7 @@ int run_label(const std::vector<std::string>& args)
   if (model.classifier == "knn") {
     std::vector<double> rows;
     std::vector<std::size_t> training_labels;
-    unpack_knn_payload(model.payload, features.columns, rows, training_labels);
-    for (std::size_t l : training_labels)
-      if (l >= model.label_count) throw Usage_error(cl.positional()[0] + ": a kNN training label exceeds the label count");
+    unpack_knn_payload(model.payload, features.columns, rows, training_labels); // checked by read_model()
     const TS::Knn_index index(std::move(rows), features.columns,
                               model.knn_metric == "chebyshev" ? TS::Knn_metric::chebyshev : TS::Knn_metric::euclidean);
     labels = TS::knn_labels(index, training_labels, features.values, features.columns, model.neighbours);
@@ -585,7 +584,7 @@ int run_evaluate(const std::vector<std::string>& args)
   }
   if (!seg_files.empty()) {
     double sum = 0;
-    for (const std::string& f : seg_files) sum += TS::rand_index_error(segments, read_face_labels(f, nf));
+    for (const std::string& f : seg_files) sum += TS::rand_index_error(segments, read_face_segments(f, nf));
     std::cout << "rand_index_error " << sum / double(seg_files.size()) << '\n'
               << "segmentations " << seg_files.size() << '\n';
   }

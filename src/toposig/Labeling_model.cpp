@@ -19,13 +19,16 @@ namespace toposig {
 
 namespace {
 
-// Version 5 adds the signature radii (global, local); version 4 the signature
+// Version 6 adds the definitions of the features (the versions the cache keys
+// them by), so that a model is not applied to features computed otherwise;
+// version 5 the signature radii (global, local); version 4 the signature
 // values (area quantiles or raw); version 3 the payload's checksum (a corrupt
 // XGBoost model can crash or hang XGBoost's loader); version 2 the heat kernel
 // signature flag and the kNN metric.  Files of versions 1 (no HKS, Euclidean
 // kNN), 2 (no checksum) and 3 are still read, all three with raw signature
 // values; they and those of version 4 hold the global signature alone.
-const char* const magic = "toposig-labeling-model 5";
+const char* const magic = "toposig-labeling-model 6";
+const char* const magic_version_5 = "toposig-labeling-model 5";
 const char* const magic_version_4 = "toposig-labeling-model 4";
 const char* const magic_version_3 = "toposig-labeling-model 3";
 const char* const magic_version_2 = "toposig-labeling-model 2";
@@ -83,6 +86,7 @@ void write_model(const std::string& path, const Labeling_model& m)
     << "signature_values "
     << (!m.features.with_signature ? "none" : m.features.signature_quantiles ? "quantiles" : "raw") << '\n'
     << "signature_radii " << join(radius_texts(m.features.signature_radii)) << '\n'
+    << "feature_definitions " << feature_definitions() << '\n'
     << "features " << m.feature_names.size() << ' ' << join(m.feature_names) << '\n';
   s.precision(17);
   s << "smoothness " << m.smoothness << '\n'
@@ -100,11 +104,12 @@ Labeling_model read_model(const std::string& path)
   std::ifstream in = open_input_file(path, "model", true);
   std::string line;
   if (!std::getline(in, line) ||
-      (line != magic && line != magic_version_4 && line != magic_version_3 && line != magic_version_2 &&
-       line != magic_version_1))
+      (line != magic && line != magic_version_5 && line != magic_version_4 && line != magic_version_3 &&
+       line != magic_version_2 && line != magic_version_1))
     throw Usage_error(path + ": not a toposig labeling model (written by toposig train)");
-  const bool version_1 = line == magic_version_1, version_5 = line == magic;
-  const bool version_4 = version_5 || line == magic_version_4; // version 4 or later
+  const bool version_1 = line == magic_version_1, version_6 = line == magic;
+  const bool version_5 = version_6 || line == magic_version_5; // version 5 or later
+  const bool version_4 = version_5 || line == magic_version_4;
   const bool with_checksum = version_4 || line == magic_version_3;
   Labeling_model m;
   auto field = [&](const std::string& name) {
@@ -139,6 +144,12 @@ Labeling_model read_model(const std::string& path)
   }
   if (version_5) // before, the global signature alone
     m.features.signature_radii = parse_signature_radii(field("signature_radii"), path + ": malformed model file, signature_radii");
+  if (version_6) { // before, unrecorded: the features of the toposig that reads the file
+    const std::string theirs = field("feature_definitions"), ours = feature_definitions();
+    if (theirs != ours)
+      throw Usage_error(path + ": a model of features defined otherwise (" + theirs + ") than this toposig computes (" +
+                        ours + "): train it again");
+  }
   {
     std::istringstream is(field("features"));
     std::size_t count = 0;
@@ -178,6 +189,19 @@ Labeling_model read_model(const std::string& path)
     if (const std::string problem = xgboost_model_problem(m.payload, m.feature_names.size(), m.label_count);
         !problem.empty())
       throw Usage_error(path + ": corrupt model file (its XGBoost payload " + problem + ")");
+  if (m.classifier == "knn") { // checked here, before any feature is computed
+    std::vector<double> rows;
+    std::vector<std::size_t> labels;
+    try {
+      unpack_knn_payload(m.payload, m.feature_names.size(), rows, labels);
+    } catch (const Usage_error& e) {
+      throw Usage_error(path + ": corrupt model file (" + e.what() + ")");
+    }
+    for (std::size_t l : labels)
+      if (l >= m.label_count)
+        throw Usage_error(path + ": corrupt model file (a kNN training label, " + std::to_string(l) +
+                          ", is not below the label count " + std::to_string(m.label_count) + ")");
+  }
   return m;
 }
 
@@ -218,13 +242,29 @@ void unpack_knn_payload(const std::string& payload, std::size_t columns, std::ve
   for (std::size_t& l : labels) l = static_cast<std::size_t>(get_u64(payload, at));
 }
 
+namespace {
+
+// One whole number per face; `kind` names the file, `one` and `many` its numbers.
+std::vector<std::size_t> read_per_face(const std::string& path, std::size_t expected, long long largest,
+                                       const std::string& kind, const std::string& one, const std::string& many)
+{
+  const std::vector<long long> values = read_numbers_per_line(path, kind, one, 0, largest);
+  if (values.size() != expected)
+    throw Usage_error(path + ": " + counted(values.size(), one, many) + " for a mesh of " +
+                      counted(expected, "face", "faces") + " (one " + one + " per face, in the file's face order)");
+  return std::vector<std::size_t>(values.begin(), values.end());
+}
+
+} // namespace
+
 std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t expected, long long largest)
 {
-  const std::vector<long long> values = read_numbers_per_line(path, "label", "label", 0, largest);
-  if (values.size() != expected)
-    throw Usage_error(path + ": " + counted(values.size(), "label", "labels") + " for a mesh of " +
-                      counted(expected, "face", "faces") + " (one label per face, in the file's face order)");
-  return std::vector<std::size_t>(values.begin(), values.end());
+  return read_per_face(path, expected, largest, "label", "label", "labels");
+}
+
+std::vector<std::size_t> read_face_segments(const std::string& path, std::size_t expected)
+{
+  return read_per_face(path, expected, 1 << 20, "segmentation", "segment id", "segment ids");
 }
 
 void write_face_labels(const std::string& path, const std::vector<std::size_t>& labels)

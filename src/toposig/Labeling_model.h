@@ -46,6 +46,9 @@ void unpack_knn_payload(const std::string& payload, std::size_t columns, std::ve
 /// One whole number from 0 to `largest` per line (blank lines and `#` comments
 /// skipped); throws `Usage_error` unless there are exactly `expected` of them.
 std::vector<std::size_t> read_face_labels(const std::string& path, std::size_t expected, long long largest = 1 << 20);
+/// The same for a segmentation (`.seg`: a segment id per face), with messages
+/// that say so.
+std::vector<std::size_t> read_face_segments(const std::string& path, std::size_t expected);
 void write_face_labels(const std::string& path, const std::vector<std::size_t>& labels);
 
 } // namespace toposig

@@ -100,7 +100,7 @@ const char* evaluate_help =
     "  --sym F           the symmetric ground truth on TARGET\n"
     "  --distance B      unfolded (default: Dijkstra on the edges and on the\n"
     "                    diagonals of adjacent triangles unfolded flat: about\n"
-    "                    5 % above exact), dijkstra (the edges only: about 10 %\n"
+    "                    5 % above exact), dijkstra (the edges only: about 12 %\n"
     "                    above exact), exact (polyhedral geodesics, about 1 s per\n"
     "                    true image on 5,000 vertices) or heat (heat method)\n"
     "  --curve FILE.csv  the cumulative curves, r from 0 to 0.25 by 0.0025: columns\n"
@@ -136,7 +136,8 @@ std::string file_contents(const std::string& path)
 
 // --- the per-shape cache: raw doubles behind a header that names what they are.
 
-const std::uint64_t cache_magic = 0x31504d4d53544f54ull; // "TOTSMMP1"
+// Version 2: vertices on no non-degenerate triangle are left out of the basis.
+const std::uint64_t cache_magic = 0x32504d4d53544f54ull; // "TOTSMMP2"
 
 void write_matrix(std::ostream& out, const Eigen::MatrixXd& m)
 {
@@ -309,7 +310,8 @@ TS::Matching_parameters matching_parameters(const Command_line& cl)
     for (const char* option : {"--signature-weight", "--signature-dim"})
       if (cl.has(option)) throw Usage_error(std::string(option) + " is for the signature: not with --without-signature");
   p.basis_size = static_cast<int>(cl.integer("--basis-size", p.basis_size, 3, 1000));
-  p.fmap_size = static_cast<int>(cl.integer("--fmap-size", p.fmap_size, 2, p.basis_size));
+  // Without --fmap-size, the default is cut to a smaller basis.
+  p.fmap_size = static_cast<int>(cl.integer("--fmap-size", std::min(p.fmap_size, p.basis_size), 2, p.basis_size));
   p.commutativity_weight = cl.non_negative_number("--alpha", p.commutativity_weight);
   p.signature_weight = cl.non_negative_number("--signature-weight", p.signature_weight);
   p.descriptor_commutativity_weight = cl.non_negative_number("--beta", p.descriptor_commutativity_weight);
@@ -410,14 +412,19 @@ int run_match(const std::vector<std::string>& args)
   Output_file map_file(output);
   std::unique_ptr<Output_file> initial_file;
   if (cl.has("--initial-output")) initial_file = std::make_unique<Output_file>(cl.value("--initial-output", ""));
-  const TS::Matching_shape source = shape_of(source_path, source_mesh, p, cache_dir, quiet, "source");
-  const TS::Matching_shape target = shape_of(target_path, target_mesh, p, cache_dir, quiet, "target");
+  // A map to refine is read before the shapes are prepared, so that a bad file
+  // fails at once; refining uses the bases only, not the signatures.
+  const bool refine = cl.has("--refine-map");
+  const TS::Point_to_point_map given =
+      refine ? read_map(cl.value("--refine-map", ""), source_mesh.number_of_vertices(), target_mesh.number_of_vertices())
+             : TS::Point_to_point_map();
+  TS::Matching_parameters shape_parameters = p;
+  if (refine) shape_parameters.use_signature = false;
+  const TS::Matching_shape source = shape_of(source_path, source_mesh, shape_parameters, cache_dir, quiet, "source");
+  const TS::Matching_shape target = shape_of(target_path, target_mesh, shape_parameters, cache_dir, quiet, "target");
   const auto matching = std::chrono::steady_clock::now();
   const TS::Matching_result result =
-      cl.has("--refine-map")
-          ? TS::refine_point_to_point_map(source, target, read_map(cl.value("--refine-map", ""), source_mesh.number_of_vertices(),
-                                                                   target_mesh.number_of_vertices()), p)
-          : TS::match_shapes(source, target, p);
+      refine ? TS::refine_point_to_point_map(source, target, given, p) : TS::match_shapes(source, target, p);
   if (!quiet) std::cout << "functional map and refinement in " << seconds_since(matching) << " s\n";
   if (initial_file) write_map(*initial_file, result.initial);
   write_map(map_file, result.final_map());
@@ -570,12 +577,9 @@ int run_learn_weights(const std::vector<std::string>& args)
     pairs[i / 4].target = &shapes.at(files[i + 1]);
   }
   const auto learning = std::chrono::steady_clock::now();
-  TS::Probe_weight_learning_result result;
-  try {
-    result = TS::learn_probe_weights(pairs, p, regularization);
-  } catch (const std::invalid_argument& e) {
-    throw Usage_error(e.what());
-  }
+  // A data error (rank-deficient correspondences, a degenerate pair) refuses
+  // the input: it reaches main as std::invalid_argument, exit status 1.
+  const TS::Probe_weight_learning_result result = TS::learn_probe_weights(pairs, p, regularization);
   write_probe_weights(output, p, result.weights);
   if (!quiet)
     std::cout << pairs.size() << " training pairs, " << result.weights.size() << " weights: objective "

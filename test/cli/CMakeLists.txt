@@ -364,6 +364,8 @@ cli_test(evaluate_stray_argument failure "unexpected argument .*tetrahedron.labe
          ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels ${LABELING}/tetrahedron.labels --seg ${LABELING}/tetrahedron.labels)
 cli_test(evaluate_seg_with_value success "rand_index_error 0\\nsegmentations 2\\n$"
          ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --seg=${LABELING}/tetrahedron.labels ${LABELING}/tetrahedron.labels)
+cli_test(evaluate_seg_too_short failure "short.seg: 2 segment ids for a mesh of 4 faces \\(one segment id per face"
+         bash -c "printf '0\\n1\\n' > ${OUT}/short.seg && $<TARGET_FILE:toposig> evaluate ${TETRA} ${LABELING}/tetrahedron.labels --seg ${OUT}/short.seg")
 cli_test(evaluate_seg_empty failure "--seg needs at least one segmentation file"
          ${TOOL} evaluate ${TETRA} ${LABELING}/tetrahedron.labels --seg --truth ${LABELING}/tetrahedron.labels)
 cli_test(evaluate_quad_mesh failure "torus_quad.off: evaluate needs a triangle mesh"
@@ -515,11 +517,17 @@ cli_test(label_ubjson_not_xgboost failure "XGBoost loading the model: (?![\\s\\S
 cli_test(label_truncated_ubjson failure "corrupt model file \\(its XGBoost payload is not well-formed UBJSON: the bytes end inside a key length at byte 294\\)"
          ${TOOL} label ${LABELING}/truncated_xgboost_v2.model ${TETRA_OUTWARD} --output ${OUT}/never.lab --quiet)
 cli_test(label_version_3_model success "^same labels\\n$"
-         bash -c "m=${OUT}/raw.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/raw.lab --quiet && sed -e '1s/ 5$/ 3/' -e '/^signature_values /d' -e '/^signature_radii /d' $m > ${OUT}/v3.model && head -1 ${OUT}/v3.model | grep -q 'model 3$' && $<TARGET_FILE:toposig> label ${OUT}/v3.model ${TETRA} --output ${OUT}/v3.lab --quiet && cmp ${OUT}/raw.lab ${OUT}/v3.lab && echo same labels")
+         bash -c "m=${OUT}/raw.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --signature-values raw --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/raw.lab --quiet && sed -e '1s/ 6$/ 3/' -e '/^signature_values /d' -e '/^signature_radii /d' -e '/^feature_definitions /d' $m > ${OUT}/v3.model && head -1 ${OUT}/v3.model | grep -q 'model 3$' && $<TARGET_FILE:toposig> label ${OUT}/v3.model ${TETRA} --output ${OUT}/v3.lab --quiet && cmp ${OUT}/raw.lab ${OUT}/v3.lab && echo same labels")
 # A model of version 4 (before the signature radii were recorded: the global
-# signature alone) labels as the same model of version 5.
+# signature alone) labels as the same model of version 6.
 cli_test(label_version_4_model success "^same labels\\n$"
-         bash -c "m=${OUT}/v5.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/v5.lab --quiet && grep -a -q '^signature_radii global$' $m && sed -e '1s/ 5$/ 4/' -e '/^signature_radii /d' $m > ${OUT}/v4.model && head -1 ${OUT}/v4.model | grep -q 'model 4$' && $<TARGET_FILE:toposig> label ${OUT}/v4.model ${TETRA} --output ${OUT}/v4.lab --quiet && cmp ${OUT}/v5.lab ${OUT}/v4.lab && echo same labels")
+         bash -c "m=${OUT}/v5.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/v5.lab --quiet && grep -a -q '^signature_radii global$' $m && sed -e '1s/ 6$/ 4/' -e '/^signature_radii /d' -e '/^feature_definitions /d' $m > ${OUT}/v4.model && head -1 ${OUT}/v4.model | grep -q 'model 4$' && $<TARGET_FILE:toposig> label ${OUT}/v4.model ${TETRA} --output ${OUT}/v4.lab --quiet && cmp ${OUT}/v5.lab ${OUT}/v4.lab && echo same labels")
+# Version 6 records the definitions of the features: a model of features
+# defined otherwise is refused; a version 5 file, which does not record them, is read.
+cli_test(label_model_of_other_feature_definitions failure "a model of features defined otherwise \\(classical-v1,.*\\) than this toposig computes \\(classical-v2,.*\\): train it again"
+         bash -c "m=${OUT}/defs.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i 's/^feature_definitions classical-v2,/feature_definitions classical-v1,/' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
+cli_test(label_version_5_model success "^same labels\\n$"
+         bash -c "m=${OUT}/v6.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/v6.lab --quiet && sed -e '1s/ 6$/ 5/' -e '/^feature_definitions /d' $m > ${OUT}/v5only.model && head -1 ${OUT}/v5only.model | grep -q 'model 5$' && $<TARGET_FILE:toposig> label ${OUT}/v5only.model ${TETRA} --output ${OUT}/v5only.lab --quiet && cmp ${OUT}/v6.lab ${OUT}/v5only.lab && echo same labels")
 cli_test(label_model_without_signature_radii failure "malformed model file \\(expected the field \"signature_radii\"\\)"
          bash -c "m=${OUT}/nosr.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i '/^signature_radii /d' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 cli_test(label_model_without_signature_values failure "malformed model file \\(expected the field \"signature_values\"\\)"
@@ -550,6 +558,12 @@ cli_test(match_zoomout_start_above_fmap_size failure "--zoomout-start 20 is abov
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --fmap-size 10 --zoomout-start 20)
 cli_test(match_zoomout_options_without_zoomout failure "--zoomout-start and --zoomout-step are for ZoomOut"
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --no-zoomout --zoomout-start 5)
+# A basis below the default map size of 30: the map size follows it.
+cli_test(match_small_basis_default_map_size success "functional map and refinement in"
+         ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o ${OUT}/small_basis.map --basis-size 20 --without-signature)
+# Refining a map needs the bases only: no signatures computed.
+cli_test(match_refine_without_signatures success "^source: 2775 vertices, basis and descriptors in [^\\n]* s\\ntarget: 2775 vertices, basis and descriptors in "
+         bash -c "seq 0 2774 > ${OUT}/identity_elephant.map && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o ${OUT}/refined.map --refine-map ${OUT}/identity_elephant.map")
 cli_test(match_refine_with_alpha failure "--alpha is for the estimation of the map, which --refine-map skips"
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --refine-map m.map --alpha 2)
 cli_test(evaluate_map_curve_checked_first failure "^toposig evaluate-map: cannot write ${OUT}/no_such_folder/c.csv: its folder ${OUT}/no_such_folder does not exist\\n$"

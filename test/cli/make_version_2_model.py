@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 """usage: make_version_2_model.py MODEL OUT nan|key-length|child-index|parent|categories|char-marker
 
-Rewrites a model of `toposig train` (version 5) as a version 2 file, which has
+Rewrites a model of `toposig train` (version 6) as a version 2 file, which has
 no checksum, with one corruption that such an old file can hold and
 `toposig label` must refuse:
   nan         (a kNN model) a NaN as the first value of its training data;
@@ -31,10 +31,10 @@ def main():
     size_line, newline, payload = rest.partition(b"\n")
     lines = head.split(b"\n")
     classifier = b"knn" if corruption == "nan" else b"xgboost"
-    if not lines[0].endswith(b" 5") or b"classifier " + classifier not in lines:
-        sys.exit("not a version 5 %s model: %s" % (classifier.decode(), source))
+    if not lines[0].endswith(b" 6") or b"classifier " + classifier not in lines:
+        sys.exit("not a version 6 %s model: %s" % (classifier.decode(), source))
     lines[0] = lines[0][:-1] + b"2"
-    lines = [l for l in lines if not l.startswith((b"signature_values ", b"signature_radii ", b"checksum "))]
+    lines = [l for l in lines if not l.startswith((b"signature_values ", b"signature_radii ", b"feature_definitions ", b"checksum "))]
     if corruption == "nan":
         # The count and the columns (8 bytes each, little-endian), then the rows.
         payload = payload[:16] + bytes([0, 0, 0, 0, 0, 0, 0xF8, 0x7F]) + payload[24:]

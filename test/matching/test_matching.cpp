@@ -160,6 +160,39 @@ BOOST_AUTO_TEST_CASE(degenerate_triangles_are_left_out_and_counted)
   BOOST_CHECK_EQUAL(TS::internal::triangle_area_from_lengths(1, 1, 3), 0.);
 }
 
+BOOST_AUTO_TEST_CASE(isolated_vertices_are_left_out_of_the_eigenproblem)
+{
+  const Mesh m = read(data("elephant.off"));
+  Mesh with_isolated = m;
+  with_isolated.add_vertex(Point(0.1, 0.2, 0.3));
+  with_isolated.add_vertex(Point(5, 5, 5));
+  const TS::Laplace_beltrami_operator op = TS::cotangent_laplacian(with_isolated);
+  BOOST_CHECK_EQUAL(op.massless_vertices.size(), 2u);
+  const TS::Laplace_beltrami_basis plain = TS::laplace_beltrami_basis(TS::cotangent_laplacian(m), 12);
+  const TS::Laplace_beltrami_basis basis = TS::laplace_beltrami_basis(op, 12);
+  // The same spectrum (no zero eigenvalue for each isolated vertex), and the
+  // isolated vertices at 0 in every eigenvector.
+  for (int i = 1; i < 12; ++i) BOOST_CHECK_CLOSE(basis.eigenvalues[i], plain.eigenvalues[i], 1e-6);
+  const Eigen::Index n = static_cast<Eigen::Index>(m.number_of_vertices());
+  BOOST_CHECK_EQUAL(basis.eigenvectors.bottomRows(2).cwiseAbs().maxCoeff(), 0.);
+  BOOST_CHECK_SMALL((basis.eigenvectors.topRows(n).cwiseAbs() - plain.eigenvectors.cwiseAbs()).cwiseAbs().maxCoeff(),
+                    1e-6 * plain.eigenvectors.cwiseAbs().maxCoeff());
+}
+
+BOOST_AUTO_TEST_CASE(the_operator_does_not_overflow_at_extreme_scales)
+{
+  // Heron's product is the fourth power of the lengths: at 1e80 it overflows
+  // and below 1e-80 it underflows, unless the lengths are divided first.
+  const Mesh m = read(data("elephant.off"));
+  const double area = TS::cotangent_laplacian(m).area;
+  for (double factor : {1e80, 1e-80}) {
+    const TS::Laplace_beltrami_operator op = TS::cotangent_laplacian(TS::scaled_copy(m, factor));
+    BOOST_CHECK_CLOSE(op.area, area * factor * factor, 1e-9);
+    BOOST_CHECK_EQUAL(op.degenerate_triangles, 0u);
+  }
+  BOOST_CHECK_THROW(TS::cotangent_laplacian(TS::scaled_copy(m, 1e160)), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(a_basis_larger_than_the_mesh_is_refused)
 {
   const Mesh m = read(data("tetrahedron.off"));
@@ -187,6 +220,10 @@ BOOST_AUTO_TEST_CASE(hks_and_wks_are_rigid_and_permutation_invariant_and_constan
   }
   BOOST_CHECK_SMALL(hks_difference, 1e-6 * h1.cwiseAbs().maxCoeff());
   BOOST_CHECK_SMALL(wks_difference, 1e-6 * w1.cwiseAbs().maxCoeff());
+  // With 16 energies the paper's sigma would leave no room between the first
+  // and the last energy: they must still differ, in increasing order.
+  BOOST_CHECK_GT((w1.col(0) - w1.col(15)).norm(), 0.1 * w1.col(0).norm());
+  BOOST_CHECK_GT((w1.col(0) - w1.col(1)).norm(), 1e-3 * w1.col(0).norm());
   // On the sphere, whose eigenspaces are complete (the basis ends at l = 3), the
   // sum of phi_i^2 over an eigenspace is (2l + 1) / area everywhere.
   const auto sphere = TS::laplace_beltrami_basis(TS::cotangent_laplacian(unit_sphere(3)), 16);

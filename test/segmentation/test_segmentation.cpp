@@ -195,6 +195,28 @@ double energy(const std::vector<double>& p, std::size_t labels, const TS::Face_a
   return e;
 }
 
+BOOST_AUTO_TEST_CASE(edges_of_zero_area_faces_are_as_dear_to_cut_as_flat_ones)
+{
+  // A flat unit square of two triangles, and a zero-area triangle folded onto
+  // the edge a-b of the first (its normal undefined).
+  Mesh m;
+  const auto a = m.add_vertex(Point(0, 0, 0)), b = m.add_vertex(Point(1, 0, 0)), c = m.add_vertex(Point(1, 1, 0)),
+             d = m.add_vertex(Point(0, 1, 0)), e = m.add_vertex(Point(0.5, 0, 0));
+  m.add_face(a, b, c);
+  m.add_face(a, c, d);
+  m.add_face(b, a, e);
+  const TS::Face_adjacency adjacency = TS::face_adjacency(m);
+  BOOST_REQUIRE_EQUAL(adjacency.edges.size(), 2u);
+  BOOST_CHECK_EQUAL(adjacency.face_areas[2], 0.);
+  // Per unit length, the weight of the flat diagonal and of the sliver's edge:
+  // both -log(0.01).
+  std::vector<double> lengths;
+  for (const auto& [f, g] : adjacency.edges) lengths.push_back(f + g == 1 ? std::sqrt(2.) : 1.);
+  const double mean = (lengths[0] + lengths[1]) / 2;
+  for (std::size_t i = 0; i < 2; ++i)
+    BOOST_CHECK_CLOSE(adjacency.weights[i] * mean / lengths[i], -std::log(0.01), 1e-9);
+}
+
 BOOST_AUTO_TEST_CASE(alpha_expansion_lowers_the_energy)
 {
   const Mesh mesh = read(data("sphere.off"));

@@ -154,10 +154,11 @@ void neighbourhood_features(const std::vector<Point>& points, const std::vector<
 ///   sources are taken when there are more components than `geodesic_sources`:
 ///   one graph Dijkstra over the mesh each);
 ///   `agd/min`: the same divided by its minimum over the mesh.
-/// Throws `std::invalid_argument` on a mesh that is not triangulated or has no
-/// area, or when no ray of the shape diameter function meets it (faces
-/// oriented inward: the rays go from each face against its normal; or an
-/// open or flat mesh).
+/// Throws `std::invalid_argument` on options out of range (a radius that is
+/// not a finite positive number, no ray or no geodesic source), a mesh that is
+/// not triangulated or has no area, or when no ray of the shape diameter
+/// function meets it (faces oriented inward: the rays go from each face against
+/// its normal; or an open or flat mesh).
 template <typename TriangleMesh>
 std::vector<double> classical_face_features(const TriangleMesh& mesh,
                                             const Classical_face_feature_options& options = Classical_face_feature_options())
@@ -169,6 +170,14 @@ std::vector<double> classical_face_features(const TriangleMesh& mesh,
   typedef typename Kernel_traits<Point>::Kernel K;
   namespace PMP = CGAL::Polygon_mesh_processing;
 
+  for (const std::vector<double>* radii : {&options.curvature_radii, &options.pca_radii})
+    for (double r : *radii)
+      if (!(r > 0) || !std::isfinite(r))
+        throw std::invalid_argument("classical face features: a neighbourhood radius of " + std::to_string(r) +
+                                    " (radii are finite positive fractions of sqrt(area))");
+  if (options.sdf_rays < 1) throw std::invalid_argument("classical face features: the shape diameter function needs a ray");
+  if (options.geodesic_sources < 1)
+    throw std::invalid_argument("classical face features: the average geodesic distance needs a source");
   if (!CGAL::is_triangle_mesh(mesh))
     throw std::invalid_argument("classical face features need a triangle mesh");
   const double area = CGAL::to_double(PMP::area(mesh));

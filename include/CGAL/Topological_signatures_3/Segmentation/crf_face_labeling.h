@@ -81,7 +81,11 @@ Face_adjacency face_adjacency(const TriangleMesh& mesh)
     const Point& p = get(vpm, source(h, mesh));
     const Point& q = get(vpm, target(h, mesh));
     lengths.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q))));
-    const double cosine = (std::max)(-1., (std::min)(1., CGAL::to_double(normals[f] * normals[g])));
+    // A zero-area face has no normal: its edges count as flat (the dearest to
+    // cut), not as right angles, so that boundaries are not drawn through slivers.
+    const bool has_normals = result.face_areas[f] > 0 && result.face_areas[g] > 0;
+    const double cosine =
+        has_normals ? (std::max)(-1., (std::min)(1., CGAL::to_double(normals[f] * normals[g]))) : 1.;
     double theta = std::acos(cosine);
     // Convex when the far vertex of g lies behind the plane of f.
     const Point& far_g = get(vpm, target(next(o, mesh), mesh));

@@ -7,6 +7,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Topological_signatures_3/internal/euclidean_length.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
@@ -36,6 +37,10 @@ struct Laplace_beltrami_operator
   Eigen::SparseMatrix<double> mass;
   double area = 0;                   ///< total area of the non-degenerate triangles
   std::size_t degenerate_triangles = 0; ///< triangles left out of `stiffness`
+  /// The vertices on no non-degenerate triangle (isolated ones among them), in
+  /// increasing order: their rows of `stiffness` are empty and `mass` gives them
+  /// a tiny floor; the eigensolver leaves them out.
+  std::vector<std::size_t> massless_vertices;
 };
 
 /// The first eigenpairs of a `Laplace_beltrami_operator`, in increasing order of
@@ -61,15 +66,6 @@ inline double triangle_area_from_lengths(double a, double b, double c)
   const double p = (l[0] + (l[1] + l[2])) * (l[2] - (l[0] - l[1])) * (l[2] + (l[0] - l[1])) *
                    (l[0] + (l[1] - l[2]));
   return p > 0 ? 0.25 * std::sqrt(p) : 0.;
-}
-
-/// The Euclidean distance of two points of any kernel, in doubles.
-template <typename Point>
-double point_distance(const Point& p, const Point& q)
-{
-  const double dx = CGAL::to_double(p.x()) - CGAL::to_double(q.x()), dy = CGAL::to_double(p.y()) - CGAL::to_double(q.y()),
-               dz = CGAL::to_double(p.z()) - CGAL::to_double(q.z());
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
 } // namespace internal
@@ -100,12 +96,12 @@ TriangleMesh scaled_copy(const TriangleMesh& mesh, double factor)
 /// degenerate: it adds nothing to the stiffness and the mass (a cotangent there
 /// would be infinite); such triangles are counted.  A vertex with no mass left
 /// (isolated, or on degenerate triangles only) gets a tiny positive mass so that
-/// `M` stays positive definite.
+/// `M` stays positive definite, and is listed in `massless_vertices`.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
 /// \param np `vertex_point_map`, `vertex_index_map` (CGAL's defaults).
-/// \throws std::invalid_argument for a face that is not a triangle, or a mesh
-///         without a non-degenerate triangle.
+/// \throws std::invalid_argument for a face that is not a triangle, a mesh
+///         without a non-degenerate triangle, or one whose area overflows a double.
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 Laplace_beltrami_operator cotangent_laplacian(const TriangleMesh& mesh,
                                               const NamedParameters& np = parameters::default_values())
@@ -129,20 +125,29 @@ Laplace_beltrami_operator cotangent_laplacian(const TriangleMesh& mesh,
     std::array<double, 3> len; // len[i]: the edge opposite v[i]
     for (int i = 0; i < 3; ++i) {
       v[i] = static_cast<std::size_t>(get(vim, vd[i]));
-      len[i] = internal::point_distance(get(vpm, vd[(i + 1) % 3]), get(vpm, vd[(i + 2) % 3]));
+      len[i] = internal::euclidean_length(get(vpm, vd[(i + 1) % 3]), get(vpm, vd[(i + 2) % 3]));
     }
+    // On the lengths divided by the longest, so that neither Heron's product
+    // (the fourth power of the lengths) nor the cotangents overflow or underflow.
     const double longest = std::max({len[0], len[1], len[2]});
-    const double area = internal::triangle_area_from_lengths(len[0], len[1], len[2]);
-    if (!(area > 1e-12 * longest * longest)) {
+    if (!(longest > 0)) {
       ++op.degenerate_triangles;
       continue;
     }
+    for (double& l : len) l /= longest;
+    const double unit_area = internal::triangle_area_from_lengths(len[0], len[1], len[2]);
+    if (!(unit_area > 1e-12)) {
+      ++op.degenerate_triangles;
+      continue;
+    }
+    const double area = unit_area * longest * longest;
     op.area += area;
     for (int i = 0; i < 3; ++i) {
       lumped[v[i]] += area / 3;
       const int j = (i + 1) % 3, k = (i + 2) % 3;
-      // Half the cotangent of the angle at v[i], the weight of the opposite edge (v[j], v[k]).
-      const double w = (len[j] * len[j] + len[k] * len[k] - len[i] * len[i]) / (8 * area);
+      // Half the cotangent of the angle at v[i], the weight of the opposite edge
+      // (v[j], v[k]); a cotangent does not depend on the scale.
+      const double w = (len[j] * len[j] + len[k] * len[k] - len[i] * len[i]) / (8 * unit_area);
       entries.emplace_back(v[j], v[k], -w);
       entries.emplace_back(v[k], v[j], -w);
       entries.emplace_back(v[j], v[j], w);
@@ -150,9 +155,14 @@ Laplace_beltrami_operator cotangent_laplacian(const TriangleMesh& mesh,
     }
   }
   if (!(op.area > 0)) throw std::invalid_argument("the mesh has no non-degenerate triangle");
+  if (!std::isfinite(op.area))
+    throw std::invalid_argument("the area of the mesh overflows a double: scale the mesh down");
   const double floor_mass = 1e-9 * op.area / static_cast<double>(n);
   std::vector<Eigen::Triplet<double>> mass_entries;
-  for (std::size_t i = 0; i < n; ++i) mass_entries.emplace_back(i, i, std::max(lumped[i], floor_mass));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(lumped[i] > 0)) op.massless_vertices.push_back(i);
+    mass_entries.emplace_back(i, i, std::max(lumped[i], floor_mass));
+  }
   op.stiffness.resize(n, n);
   op.stiffness.setFromTriplets(entries.begin(), entries.end());
   op.mass.resize(n, n);
@@ -164,18 +174,41 @@ Laplace_beltrami_operator cotangent_laplacian(const TriangleMesh& mesh,
 /// The `k` smallest eigenpairs of `S f = lambda M f`, by Spectra's shift-and-invert
 /// Lanczos solver with a small negative shift (the matrix `S - sigma M` is then
 /// positive definite, and the zero eigenvalue of each component is found).
-/// \throws std::invalid_argument when `k` is not in [1, vertices - 1], or
-///         std::runtime_error when the solver does not converge.
+/// The massless vertices of `op` are left out of the eigenproblem and get 0 in
+/// every eigenvector: each would otherwise add a zero eigenvalue whose
+/// eigenvector is a spike on that vertex alone.
+/// \throws std::invalid_argument when `k` is not in [1, n - 1], `n` the number of
+///         vertices with mass, or std::runtime_error when the solver does not converge.
 inline Laplace_beltrami_basis laplace_beltrami_basis(const Laplace_beltrami_operator& op, std::size_t k)
 {
-  const Eigen::Index n = op.stiffness.rows();
+  const Eigen::Index all = op.stiffness.rows();
+  // The index of each vertex in the eigenproblem, -1 for the massless ones.
+  std::vector<Eigen::Index> reduced(static_cast<std::size_t>(all), 0);
+  for (std::size_t i : op.massless_vertices) reduced[i] = -1;
+  Eigen::Index n = 0;
+  for (Eigen::Index& r : reduced) r = r < 0 ? -1 : n++;
   if (k < 1 || static_cast<Eigen::Index>(k) >= n)
     throw std::invalid_argument("the basis size " + std::to_string(k) + " must be between 1 and the number of vertices - 1 (" +
-                                std::to_string(n - 1) + ")");
+                                std::to_string(n - 1) + (op.massless_vertices.empty() ? "" : ", not counting the " +
+                                std::to_string(op.massless_vertices.size()) + " on no non-degenerate triangle") + ")");
+  Eigen::SparseMatrix<double> stiffness = op.stiffness, mass = op.mass;
+  if (!op.massless_vertices.empty()) {
+    std::vector<Eigen::Triplet<double>> s, m;
+    for (Eigen::Index column = 0; column < op.stiffness.outerSize(); ++column)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(op.stiffness, column); it; ++it)
+        s.emplace_back(reduced[static_cast<std::size_t>(it.row())], reduced[static_cast<std::size_t>(it.col())], it.value());
+    for (Eigen::Index i = 0; i < all; ++i)
+      if (reduced[static_cast<std::size_t>(i)] >= 0)
+        m.emplace_back(reduced[static_cast<std::size_t>(i)], reduced[static_cast<std::size_t>(i)], op.mass.coeff(i, i));
+    stiffness.resize(n, n);
+    stiffness.setFromTriplets(s.begin(), s.end());
+    mass.resize(n, n);
+    mass.setFromTriplets(m.begin(), m.end());
+  }
   typedef Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse> Shift_invert;
   typedef Spectra::SparseSymMatProd<double> Mass_product;
-  Shift_invert op_a(op.stiffness, op.mass);
-  Mass_product op_b(op.mass);
+  Shift_invert op_a(stiffness, mass);
+  Mass_product op_b(mass);
   // The shift: a small fraction of the scale of the spectrum (lambda_1 is of the
   // order of 1/area), so that S - sigma M is well conditioned.
   const double sigma = -1e-3 / op.area;
@@ -198,10 +231,12 @@ inline Laplace_beltrami_basis laplace_beltrami_basis(const Laplace_beltrami_oper
   std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return values[a] < values[b]; });
   Laplace_beltrami_basis basis;
   basis.eigenvalues.resize(wanted);
-  basis.eigenvectors.resize(n, wanted);
+  basis.eigenvectors = Eigen::MatrixXd::Zero(all, wanted);
   for (Eigen::Index i = 0; i < wanted; ++i) {
     basis.eigenvalues[i] = std::max(0., values[order[static_cast<std::size_t>(i)]]);
-    basis.eigenvectors.col(i) = vectors.col(order[static_cast<std::size_t>(i)]);
+    for (Eigen::Index v = 0; v < all; ++v)
+      if (reduced[static_cast<std::size_t>(v)] >= 0)
+        basis.eigenvectors(v, i) = vectors(reduced[static_cast<std::size_t>(v)], order[static_cast<std::size_t>(i)]);
     // A sign convention, so that the basis does not depend on the solver's start:
     // the largest-magnitude entry positive.
     Eigen::Index at;

@@ -38,9 +38,14 @@ typedef std::vector<std::size_t> Point_to_point_map;
 /// \ingroup PkgTopologicalSignatures3Matching
 /// The coefficients of functions (columns of `f`) on the first `k` basis
 /// functions: `Phi_k^T M f`, the `M`-orthogonal projection.
+/// Throws `std::invalid_argument` unless `0 <= k <=` the basis size and `f` has
+/// one row per vertex.
 inline Eigen::MatrixXd spectral_coefficients(const Laplace_beltrami_basis& basis, Eigen::Index k,
                                              const Eigen::MatrixXd& f)
 {
+  if (k < 0 || k > basis.eigenvectors.cols() || f.rows() != basis.eigenvectors.rows())
+    throw std::invalid_argument("spectral_coefficients: " + std::to_string(k) + " functions of a basis of " +
+                                std::to_string(basis.eigenvectors.cols()) + ", or not one row of f per vertex");
   return basis.eigenvectors.leftCols(k).transpose() * (basis.mass * f);
 }
 
@@ -100,6 +105,10 @@ inline Eigen::MatrixXd estimate_functional_map(const Eigen::MatrixXd& A, const E
   if (B.rows() != k || A.cols() != B.cols() || source_eigenvalues.size() < k || target_eigenvalues.size() < k ||
       source_operators.size() != target_operators.size())
     throw std::invalid_argument("estimate_functional_map: inconsistent sizes");
+  for (std::size_t f = 0; f < source_operators.size(); ++f)
+    if (source_operators[f].rows() != k || source_operators[f].cols() != k || target_operators[f].rows() != k ||
+        target_operators[f].cols() != k)
+      throw std::invalid_argument("estimate_functional_map: a multiplication operator is not k x k");
   Eigen::VectorXd lambda, mu;
   internal::normalized_eigenvalues(source_eigenvalues, target_eigenvalues, k, lambda, mu);
   const Eigen::MatrixXd BBt = B * B.transpose();
@@ -160,9 +169,14 @@ inline Eigen::MatrixXd estimate_functional_map(const Eigen::MatrixXd& A, const E
 /// The multiplication operator of a function `f` in the first `k` basis
 /// functions: `Phi_k^T M diag(f) Phi_k` (symmetric), for the
 /// descriptor-commutativity term of `estimate_functional_map()`.
+/// Throws `std::invalid_argument` unless `0 <= k <=` the basis size and `f` has
+/// one entry per vertex.
 inline Eigen::MatrixXd multiplication_operator(const Laplace_beltrami_basis& basis, Eigen::Index k,
                                                const Eigen::VectorXd& f)
 {
+  if (k < 0 || k > basis.eigenvectors.cols() || f.size() != basis.eigenvectors.rows())
+    throw std::invalid_argument("multiplication_operator: " + std::to_string(k) + " functions of a basis of " +
+                                std::to_string(basis.eigenvectors.cols()) + ", or not one value of f per vertex");
   const Eigen::VectorXd weights = basis.mass.diagonal().cwiseProduct(f);
   return basis.eigenvectors.leftCols(k).transpose() * (weights.asDiagonal() * basis.eigenvectors.leftCols(k));
 }
@@ -175,6 +189,7 @@ inline Eigen::MatrixXd multiplication_operator(const Laplace_beltrami_basis& bas
 inline Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen::MatrixXd& points)
 {
   if (query.cols() != points.cols()) throw std::invalid_argument("nearest_rows: dimensions differ");
+  if (points.rows() == 0 && query.rows() > 0) throw std::invalid_argument("nearest_rows: no point to be nearest");
   const Eigen::MatrixXf P = points.cast<float>();
   const Eigen::VectorXf p_norms = P.rowwise().squaredNorm();
   const Eigen::MatrixXf Q = query.cast<float>();
@@ -203,10 +218,14 @@ inline Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen
 /// \ingroup PkgTopologicalSignatures3Matching
 /// The point-to-point map `S -> T` of a functional map `C` (`k_S x k_T`):
 /// `pi(x)` is the target vertex whose row of `Phi_T C^T` is nearest to the row `x`
-/// of `Phi_S`.
+/// of `Phi_S`.  Throws `std::invalid_argument` when `C` is larger than the bases.
 inline Point_to_point_map point_to_point_map(const Laplace_beltrami_basis& source,
                                              const Laplace_beltrami_basis& target, const Eigen::MatrixXd& C)
 {
+  if (C.rows() > source.eigenvectors.cols() || C.cols() > target.eigenvectors.cols())
+    throw std::invalid_argument("point_to_point_map: a " + std::to_string(C.rows()) + " x " + std::to_string(C.cols()) +
+                                " functional map for bases of " + std::to_string(source.eigenvectors.cols()) + " and " +
+                                std::to_string(target.eigenvectors.cols()) + " functions");
   return nearest_rows(source.eigenvectors.leftCols(C.rows()), target.eigenvectors.leftCols(C.cols()) * C.transpose());
 }
 

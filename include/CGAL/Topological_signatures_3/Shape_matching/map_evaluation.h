@@ -6,6 +6,9 @@
 
 #include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/functional_map.h>
+#include <CGAL/Topological_signatures_3/internal/Compact_dijkstra_solver.h>
+#include <CGAL/Topological_signatures_3/internal/Compact_graph.h>
+#include <CGAL/Topological_signatures_3/internal/euclidean_length.h>
 #include <CGAL/Topological_signatures_3/internal/for_each_base_vertex.h>
 #include <CGAL/Topological_signatures_3/parameters.h>
 
@@ -19,7 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <memory>
 #include <utility>
 #include <stdexcept>
 #include <string>
@@ -49,73 +52,42 @@ namespace internal {
 /// vertices `c` and `d`, the edge `cd` whose length is the straight segment in the
 /// two triangles unfolded into the plane, when that segment crosses `ab` (then it
 /// is a path on the surface).  Dijkstra on this graph overestimates geodesic
-/// distances much less than on the edges alone.
-struct Unfolded_edge_graph
+/// distances much less than on the edges alone.  Weights checked by `Compact_graph`
+/// (a NaN length is refused, not left to make vertices unreachable).
+template <typename TriangleMesh, typename NamedParameters>
+std::shared_ptr<const Compact_graph> unfolded_edge_graph(const TriangleMesh& mesh, const NamedParameters& np)
 {
-  std::vector<std::size_t> offsets;
-  std::vector<std::pair<std::size_t, double>> arcs;
-
-  template <typename TriangleMesh, typename NamedParameters>
-  Unfolded_edge_graph(const TriangleMesh& mesh, const NamedParameters& np)
-  {
-    const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, ::CGAL::internal_np::vertex_point),
-                                                  get_const_property_map(vertex_point, mesh));
-    const auto vim = CGAL::get_initialized_vertex_index_map(mesh, np);
-    const std::size_t n = static_cast<std::size_t>(num_vertices(mesh));
-    auto length = [&](auto u, auto v) { return point_distance(get(vpm, u), get(vpm, v)); };
-    std::vector<std::vector<std::pair<std::size_t, double>>> adjacency(n);
-    auto add = [&](auto u, auto v, double w) {
-      const std::size_t i = static_cast<std::size_t>(get(vim, u)), j = static_cast<std::size_t>(get(vim, v));
-      adjacency[i].emplace_back(j, w);
-      adjacency[j].emplace_back(i, w);
-    };
-    for (auto e : make_range(edges(mesh))) {
-      const auto h = halfedge(e, mesh);
-      const auto a = source(h, mesh), b = target(h, mesh);
-      const double ab = length(a, b);
-      add(a, b, ab);
-      if (is_border_edge(h, mesh)) continue;
-      const auto c = target(next(h, mesh), mesh), d = target(next(opposite(h, mesh), mesh), mesh);
-      if (c == d) continue;
-      // Unfold: a = (0, 0), b = (ab, 0), c above the axis, d below it.
-      const double ac = length(a, c), bc = length(b, c), ad = length(a, d), bd = length(b, d);
-      if (!(ab > 0)) continue;
-      const double cx = (ac * ac - bc * bc + ab * ab) / (2 * ab), dx = (ad * ad - bd * bd + ab * ab) / (2 * ab);
-      const double cy = std::sqrt(std::max(0., ac * ac - cx * cx)), dy = -std::sqrt(std::max(0., ad * ad - dx * dx));
-      if (!(cy > 0) || !(dy < 0)) continue;
-      const double x = cx + (dx - cx) * cy / (cy - dy); // where cd crosses the axis
-      if (x <= 0 || x >= ab) continue;
-      add(c, d, std::sqrt((cx - dx) * (cx - dx) + (cy - dy) * (cy - dy)));
-    }
-    offsets.assign(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + adjacency[i].size();
-    arcs.reserve(offsets[n]);
-    for (const auto& list : adjacency) arcs.insert(arcs.end(), list.begin(), list.end());
+  const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, ::CGAL::internal_np::vertex_point),
+                                                get_const_property_map(vertex_point, mesh));
+  const auto vim = CGAL::get_initialized_vertex_index_map(mesh, np);
+  const std::size_t n = static_cast<std::size_t>(num_vertices(mesh));
+  auto length = [&](auto u, auto v) { return euclidean_length(get(vpm, u), get(vpm, v)); };
+  std::vector<std::vector<std::pair<std::size_t, double>>> adjacency(n);
+  auto add = [&](auto u, auto v, double w) {
+    const std::size_t i = static_cast<std::size_t>(get(vim, u)), j = static_cast<std::size_t>(get(vim, v));
+    adjacency[i].emplace_back(j, w);
+    adjacency[j].emplace_back(i, w);
+  };
+  for (auto e : make_range(edges(mesh))) {
+    const auto h = halfedge(e, mesh);
+    const auto a = source(h, mesh), b = target(h, mesh);
+    const double ab = length(a, b);
+    add(a, b, ab);
+    if (is_border_edge(h, mesh)) continue;
+    const auto c = target(next(h, mesh), mesh), d = target(next(opposite(h, mesh), mesh), mesh);
+    if (c == d) continue;
+    // Unfold: a = (0, 0), b = (ab, 0), c above the axis, d below it.
+    const double ac = length(a, c), bc = length(b, c), ad = length(a, d), bd = length(b, d);
+    if (!(ab > 0)) continue;
+    const double cx = (ac * ac - bc * bc + ab * ab) / (2 * ab), dx = (ad * ad - bd * bd + ab * ab) / (2 * ab);
+    const double cy = std::sqrt(std::max(0., ac * ac - cx * cx)), dy = -std::sqrt(std::max(0., ad * ad - dx * dx));
+    if (!(cy > 0) || !(dy < 0)) continue;
+    const double x = cx + (dx - cx) * cy / (cy - dy); // where cd crosses the axis
+    if (x <= 0 || x >= ab) continue;
+    add(c, d, std::sqrt((cx - dx) * (cx - dx) + (cy - dy) * (cy - dy)));
   }
-
-  /// Single-source Dijkstra into `d` (resized; +infinity where unreachable).
-  void distances(std::size_t s, std::vector<double>& d) const
-  {
-    const std::size_t n = offsets.size() - 1;
-    d.assign(n, std::numeric_limits<double>::infinity());
-    typedef std::pair<double, std::size_t> Entry;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-    d[s] = 0;
-    queue.emplace(0., s);
-    while (!queue.empty()) {
-      const auto [du, u] = queue.top();
-      queue.pop();
-      if (du > d[u]) continue;
-      for (std::size_t k = offsets[u]; k < offsets[u + 1]; ++k) {
-        const double dv = du + arcs[k].second;
-        if (dv < d[arcs[k].first]) {
-          d[arcs[k].first] = dv;
-          queue.emplace(dv, arcs[k].first);
-        }
-      }
-    }
-  }
-};
+  return std::make_shared<const Compact_graph>(adjacency);
+}
 
 } // namespace internal
 
@@ -126,12 +98,12 @@ struct Unfolded_edge_graph
 /// left-right symmetry of the target (empty: the symmetry-aware errors are the
 /// strict ones).  The error is the distance on the target from the computed image
 /// to the true one, divided by `sqrt(area(T))`.  Distances: one single-source
-/// run from each distinct true image, in parallel, of Dijkstra on the
-/// `Unfolded_edge_graph` of the target by default (exact geodesics cost about a
+/// run from each distinct true image, in parallel, of Dijkstra on the edges and
+/// the unfolded diagonals of the target by default (exact geodesics cost about a
 /// second per source on 5,000 vertices; Dijkstra on the edges alone
-/// overestimates them by several percent, which moves the fraction of errors
-/// under 0.05 by several points), or of the package's backend given by the
-/// named parameter `distance_backend`.  Several maps are evaluated with the same runs.
+/// overestimates the mean error by about 12 %, the unfolded graph by about 5 %,
+/// measured on cat0 -> cat2 of TOSCA, see matching.md), or of the package's
+/// backend given by the named parameter `distance_backend`.  Several maps are evaluated with the same runs.
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 std::vector<Map_errors> evaluate_maps(const TriangleMesh& target, const std::vector<Point_to_point_map>& maps,
                                       const std::vector<std::size_t>& source_points,
@@ -178,12 +150,13 @@ std::vector<Map_errors> evaluate_maps(const TriangleMesh& target, const std::vec
         (slot == 0 ? to_true : to_symmetric)[m][k] = d[maps[m][source_points[k]]] / unit;
   };
   if constexpr (parameters::is_default_parameter<NamedParameters, internal_np::distance_backend_t>::value) {
-    const internal::Unfolded_edge_graph graph(target, np);
+    const std::shared_ptr<const internal::Compact_graph> graph = internal::unfolded_edge_graph(target, np);
     auto run = [&](std::size_t begin, std::size_t end) {
+      internal::Compact_dijkstra_solver dijkstra(graph);
       std::vector<double> d;
       for (std::size_t i = begin; i < end; ++i) {
         const std::size_t s = static_cast<std::size_t>(get(vim, sources[i]));
-        graph.distances(s, d);
+        dijkstra(s, d);
         record(s, d);
       }
     };

@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -57,15 +58,17 @@ inline Eigen::MatrixXd heat_kernel_signatures(const Laplace_beltrami_basis& basi
 /// `g_e(lambda) = exp(-(e - log lambda)^2 / (2 sigma^2))`, over the non-zero
 /// eigenvalues, at `energies` log-energies evenly spaced in
 /// `[log lambda_1 + 2 sigma, log lambda_max - 2 sigma]`, `sigma` seven times the
-/// spacing of `[log lambda_1, log lambda_max]` (the paper's choices).
+/// spacing of `[log lambda_1, log lambda_max]` (the paper's choices), but at most
+/// an eighth of its length: with fewer than 56 energies the paper's `sigma` would
+/// leave the interval empty (or reversed), the energies all alike.
 inline Eigen::MatrixXd wave_kernel_signatures(const Laplace_beltrami_basis& basis, int energies)
 {
   if (energies < 1) throw std::invalid_argument("the wave kernel signature needs at least one energy");
   const Eigen::Index first = internal::first_nonzero_eigenvalue(basis);
   const Eigen::Index k = basis.eigenvalues.size();
   const double e_min = std::log(basis.eigenvalues[first]), e_max = std::log(basis.eigenvalues[k - 1]);
-  const double sigma = 7 * (e_max - e_min) / energies;
-  const double low = e_min + 2 * sigma, high = std::max(low, e_max - 2 * sigma);
+  const double sigma = std::min(7 * (e_max - e_min) / energies, (e_max - e_min) / 8);
+  const double low = e_min + 2 * sigma, high = e_max - 2 * sigma;
   const Eigen::MatrixXd squares = basis.eigenvectors.rightCols(k - first).array().square();
   Eigen::MatrixXd weights(k - first, energies);
   for (int j = 0; j < energies; ++j) {

@@ -16,6 +16,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -62,19 +63,51 @@ struct Compact_graph
     // overflows into a false "unreachable".
     double total = 0;
     for (std::size_t i = 0; i < n; ++i)
-      for (auto e : make_range(out_edges(vertex_of[i], g))) {
-        const std::size_t j = get(vim, target(e, g));
-        const double w = static_cast<double>(weight(e));
-        if (!(w >= 0) || !std::isfinite(w)) {
-          std::ostringstream message;
-          message << "the edge between vertices " << i << " and " << j << " has weight " << w
-                  << ": edge weights must be finite and non-negative";
-          throw std::invalid_argument(message.str());
-        }
-        targets.push_back(static_cast<Index>(j));
-        weights.push_back(w);
-        total += w;
+      for (auto e : make_range(out_edges(vertex_of[i], g)))
+        append(i, get(vim, target(e, g)), static_cast<double>(weight(e)), total);
+    check_total(total);
+  }
+
+  /// From adjacency lists by vertex index: `adjacency[i]` holds the (target,
+  /// weight) pairs of the directed edges out of `i`; weights checked as above.
+  explicit Compact_graph(const std::vector<std::vector<std::pair<std::size_t, double>>>& adjacency)
+  {
+    const std::size_t n = adjacency.size();
+    if (n >= std::numeric_limits<Index>::max())
+      throw std::invalid_argument("the mesh has too many vertices (at most 2^32 - 2)");
+    offsets.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (adjacency[i].size() >= std::numeric_limits<Index>::max() - offsets[i])
+        throw std::invalid_argument("the mesh has too many edges (at most 2^32 - 2 directed edges)");
+      offsets[i + 1] = static_cast<Index>(offsets[i] + adjacency[i].size());
+    }
+    targets.reserve(offsets[n]);
+    weights.reserve(offsets[n]);
+    double total = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (const auto& [j, w] : adjacency[i]) {
+        if (j >= n) throw std::invalid_argument("an edge leads out of the graph");
+        append(i, j, w, total);
       }
+    check_total(total);
+  }
+
+private:
+  void append(std::size_t i, std::size_t j, double w, double& total)
+  {
+    if (!(w >= 0) || !std::isfinite(w)) {
+      std::ostringstream message;
+      message << "the edge between vertices " << i << " and " << j << " has weight " << w
+              << ": edge weights must be finite and non-negative";
+      throw std::invalid_argument(message.str());
+    }
+    targets.push_back(static_cast<Index>(j));
+    weights.push_back(w);
+    total += w;
+  }
+
+  static void check_total(double total)
+  {
     if (!std::isfinite(total))
       throw std::invalid_argument("the edge weights add up beyond the largest double, so path lengths could "
                                   "overflow: scale the weights down");

@@ -25,7 +25,13 @@ class Point_grid
   double m_cell;
   std::unordered_map<std::uint64_t, std::vector<std::size_t> > m_cells;
 
-  std::int64_t coordinate(double x) const { return static_cast<std::int64_t>(std::floor(x / m_cell)); }
+  // Clamped, so that a far point (an isolated vertex far from the surface)
+  // does not overflow the conversion, nor the query loops around it.
+  std::int64_t coordinate(double x) const
+  {
+    const double limit = 4e18, c = std::floor(x / m_cell);
+    return static_cast<std::int64_t>(c > -limit ? (c < limit ? c : limit) : -limit);
+  }
   static std::uint64_t key(std::int64_t i, std::int64_t j, std::int64_t k)
   {
     // 21 bits per axis: enough for any grid these radii make of a unit-area mesh.
