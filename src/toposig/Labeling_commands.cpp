@@ -13,6 +13,7 @@
 #include "Mesh_io.h"
 #include "Output_file.h"
 #include "Signature_radii.h"
+#include "Splitmix64.h"
 #include "Xgboost_classifier.h"
 
 #include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
@@ -148,17 +149,11 @@ const char* evaluate_help =
     "  --seg SEG ...   segmentations (every file after --seg, up to the next option)\n";
 
 // A deterministic generator (the same draws on every platform, unlike the
-// standard distributions): splitmix64.
+// standard distributions).
 struct Random
 {
   std::uint64_t state;
-  std::uint64_t next()
-  {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next() { return splitmix64(state); }
 };
 
 // `count` distinct face ids out of `n`, sorted (all when n <= count).
@@ -454,9 +449,7 @@ int run_train(const std::vector<std::string>& args)
         for (std::size_t g = 0; g < grid.size(); ++g) {
           const std::vector<std::size_t> labels = TS::crf_face_labeling(p, model.label_count, adjacency, grid[g]);
           const std::vector<std::size_t> segments = TS::label_connected_components(labels, s.features.adjacency);
-          double e = 0;
-          for (const std::vector<std::size_t>& reference : references) e += TS::rand_index_error(segments, reference);
-          error[g] += e / double(references.size()) / double(shapes.size());
+          error[g] += TS::mean_rand_index_error(segments, references) / double(shapes.size());
         }
         if (!model.features.quiet)
           std::cerr << "toposig train: fold " << out + 1 << "/" << shapes.size() << " done (" << seconds_since(start)
@@ -583,9 +576,9 @@ int run_evaluate(const std::vector<std::string>& args)
                 << TS::rand_index_error(segments, TS::label_connected_components(truth, adjacency.edges)) << '\n';
   }
   if (!seg_files.empty()) {
-    double sum = 0;
-    for (const std::string& f : seg_files) sum += TS::rand_index_error(segments, read_face_segments(f, nf));
-    std::cout << "rand_index_error " << sum / double(seg_files.size()) << '\n'
+    std::vector<std::vector<std::size_t> > references;
+    for (const std::string& f : seg_files) references.push_back(read_face_segments(f, nf));
+    std::cout << "rand_index_error " << TS::mean_rand_index_error(segments, references) << '\n'
               << "segmentations " << seg_files.size() << '\n';
   }
   return 0;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Sampling.h"
+#include "Splitmix64.h"
 
 #include <CGAL/Topological_signatures_3.h>
 
@@ -14,15 +15,9 @@ namespace TS = CGAL::Topological_signatures_3;
 
 namespace {
 
-// SplitMix64: the same first vertex for a seed on every platform, unlike the
-// standard distributions, whose algorithms are not specified.
-std::uint64_t mix(std::uint64_t x)
-{
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+// SplitMix64's first draw: the same first vertex for a seed on every
+// platform, unlike the standard distributions, whose algorithms are not specified.
+std::uint64_t mix(std::uint64_t x) { return splitmix64(x); }
 
 void distances_from(const Mesh& mesh, Mesh::Vertex_index source, std::vector<double>& d, const std::string& distance)
 {

@@ -54,6 +54,19 @@ double rand_index_error(const std::vector<SegmentA>& a, const std::vector<Segmen
 }
 
 /// \ingroup PkgTopologicalSignatures3Segmentation
+/// The mean of `rand_index_error(segments, r)` over the reference
+/// segmentations `r` of `references` (the benchmark's error of one mesh against
+/// its human segmentations).  Throws `std::invalid_argument` when there is none.
+template <typename SegmentA, typename SegmentB>
+double mean_rand_index_error(const std::vector<SegmentA>& segments, const std::vector<std::vector<SegmentB> >& references)
+{
+  if (references.empty()) throw std::invalid_argument("mean_rand_index_error: no reference segmentation");
+  double sum = 0;
+  for (const std::vector<SegmentB>& reference : references) sum += rand_index_error(segments, reference);
+  return sum / static_cast<double>(references.size());
+}
+
+/// \ingroup PkgTopologicalSignatures3Segmentation
 /// The segments of a face labeling: the connected components of equal label
 /// of the graph whose nodes are the faces and whose `adjacency` pairs are the
 /// edges (two faces sharing an edge).  Segment ids are `0, 1, ...` in the
