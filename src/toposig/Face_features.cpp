@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Face_features.h"
+#include "Feature_versions.h"
 #include "Fnv1a.h"
 
 #include "Array_io.h"
@@ -34,12 +35,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Bump when a feature's definition changes: old cache files are then ignored.
-const char* const classical_version = "classical-v2"; // v2: agd per component
-const char* const signature_version = "vertex-signatures-v1:dijkstra:ecc:nolog:21";
+// The versions (Feature_versions.h) key the cache: old files are then ignored.
 const std::string local_signature_version = std::string("local-") + signature_version;
-// v2: vertices on no non-degenerate triangle left out of the eigenproblem
-const char* const hks_version = "hks-v2:unit-area:k100:t8";
 
 // The cache file of one mesh and one kind of feature: named after the mesh
 // file, keyed by its absolute path, size and modification time, and the
@@ -150,11 +147,6 @@ std::vector<std::vector<double> > local_vertex_signatures(const Mesh& mesh, cons
 }
 
 } // namespace
-
-std::string feature_definitions()
-{
-  return std::string(classical_version) + "," + signature_version + "," + hks_version;
-}
 
 std::vector<std::string> face_feature_names(const Feature_options& options)
 {

@@ -24,10 +24,6 @@ namespace toposig {
 /// the first `signature_dim` of those terms.
 constexpr std::size_t cached_signature_terms = 20;
 
-/// The versions of the features' definitions (classical, vertex signatures,
-/// heat kernel signature), as the cache keys them; a model records them, so
-/// that it is not applied to features computed otherwise.
-std::string feature_definitions();
 
 struct Feature_options
 {

@@ -27,8 +27,11 @@ std::vector<double> face_heat_kernel_signatures(const Mesh& mesh, const std::str
   const Mesh scaled = TS::scaled_copy(mesh, 1 / std::sqrt(area));
   Eigen::MatrixXd hks;
   try {
+    // The basis is at most the vertices with mass, less one.
+    const TS::Laplace_beltrami_operator op = TS::cotangent_laplacian(scaled);
+    const std::size_t with_mass = nv - op.massless_vertices.size();
     const TS::Laplace_beltrami_basis basis =
-        TS::laplace_beltrami_basis(TS::cotangent_laplacian(scaled), std::min(hks_basis_size, nv - 1));
+        TS::laplace_beltrami_basis(op, std::min(hks_basis_size, with_mass > 0 ? with_mass - 1 : 0));
     hks = TS::heat_kernel_signatures(basis, hks_times);
   } catch (const std::invalid_argument& e) {
     // The mesh refused (exit status 1, as every computation that refuses its

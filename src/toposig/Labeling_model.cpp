@@ -4,6 +4,7 @@
 #include "Labeling_model.h"
 
 #include "Command_line.h"
+#include "Feature_versions.h"
 #include "Fnv1a.h"
 #include "Output_file.h"
 #include "Signature_radii.h"
@@ -86,7 +87,8 @@ void write_model(const std::string& path, const Labeling_model& m)
     << "signature_values "
     << (!m.features.with_signature ? "none" : m.features.signature_quantiles ? "quantiles" : "raw") << '\n'
     << "signature_radii " << join(radius_texts(m.features.signature_radii)) << '\n'
-    << "feature_definitions " << feature_definitions() << '\n'
+    << "feature_definitions "
+    << feature_definitions(m.features.with_classical, m.features.with_signature, m.features.with_hks) << '\n'
     << "features " << m.feature_names.size() << ' ' << join(m.feature_names) << '\n';
   s.precision(17);
   s << "smoothness " << m.smoothness << '\n'
@@ -144,8 +146,9 @@ Labeling_model read_model(const std::string& path)
   }
   if (version_5) // before, the global signature alone
     m.features.signature_radii = parse_signature_radii(field("signature_radii"), path + ": malformed model file, signature_radii");
-  if (version_6) { // before, unrecorded: the features of the toposig that reads the file
-    const std::string theirs = field("feature_definitions"), ours = feature_definitions();
+  if (version_6) { // before, unrecorded: read as the features of the toposig that reads the file
+    const std::string theirs = field("feature_definitions");
+    const std::string ours = feature_definitions(m.features.with_classical, m.features.with_signature, m.features.with_hks);
     if (theirs != ours)
       throw Usage_error(path + ": a model of features defined otherwise (" + theirs + ") than this toposig computes (" +
                         ours + "): train it again");

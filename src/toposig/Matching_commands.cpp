@@ -60,7 +60,8 @@ const char* match_help =
     "  --initial-output F    also the map before refinement (ICP and ZoomOut)\n"
     "  --without-signature   HKS and WKS only\n"
     "  --basis-size K        Laplace-Beltrami eigenpairs per shape (default 120)\n"
-    "  --fmap-size K         size of the estimated functional map (default 30)\n"
+    "  --fmap-size K         size of the estimated functional map (default 30, or\n"
+    "                        --basis-size if smaller)\n"
     "  --alpha A             weight of the commutativity with the Laplacians, on\n"
     "                        eigenvalues divided by lambda_K of SOURCE (default 1)\n"
     "  --beta B              weight of the descriptor-commutativity term (every\n"
@@ -390,7 +391,7 @@ int run_match(const std::vector<std::string>& args)
   if (!p.zoomout && (cl.has("--zoomout-start") || cl.has("--zoomout-step")))
     throw Usage_error("--zoomout-start and --zoomout-step are for ZoomOut: not with --no-zoomout");
   if (cl.has("--refine-map"))
-    for (const char* option : {"--probe-weights", "--alpha", "--beta", "--signature-weight"})
+    for (const char* option : {"--probe-weights", "--alpha", "--beta", "--signature-weight", "--signature-dim"})
       if (cl.has(option))
         throw Usage_error(std::string(option) + " is for the estimation of the map, which --refine-map skips");
   p.zoomout_start = static_cast<int>(cl.integer("--zoomout-start", p.zoomout_start, 2, p.basis_size));

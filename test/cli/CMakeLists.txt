@@ -524,8 +524,8 @@ cli_test(label_version_4_model success "^same labels\\n$"
          bash -c "m=${OUT}/v5.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/v5.lab --quiet && grep -a -q '^signature_radii global$' $m && sed -e '1s/ 6$/ 4/' -e '/^signature_radii /d' -e '/^feature_definitions /d' $m > ${OUT}/v4.model && head -1 ${OUT}/v4.model | grep -q 'model 4$' && $<TARGET_FILE:toposig> label ${OUT}/v4.model ${TETRA} --output ${OUT}/v4.lab --quiet && cmp ${OUT}/v5.lab ${OUT}/v4.lab && echo same labels")
 # Version 6 records the definitions of the features: a model of features
 # defined otherwise is refused; a version 5 file, which does not record them, is read.
-cli_test(label_model_of_other_feature_definitions failure "a model of features defined otherwise \\(classical-v1,.*\\) than this toposig computes \\(classical-v2,.*\\): train it again"
-         bash -c "m=${OUT}/defs.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i 's/^feature_definitions classical-v2,/feature_definitions classical-v1,/' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
+cli_test(label_model_of_other_feature_definitions failure "a model of features defined otherwise \\(old-vertex-signatures-v1:[^)]*\\) than this toposig computes \\(vertex-signatures-v1:[^)]*\\): train it again"
+         bash -c "m=${OUT}/defs.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && sed -i 's/^feature_definitions /feature_definitions old-/' $m && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/never.lab --quiet")
 cli_test(label_version_5_model success "^same labels\\n$"
          bash -c "m=${OUT}/v6.model && $<TARGET_FILE:toposig> train --output $m --classifier knn --quiet ${TETRA} ${LABELING}/tetrahedron.labels && $<TARGET_FILE:toposig> label $m ${TETRA} --output ${OUT}/v6.lab --quiet && sed -e '1s/ 6$/ 5/' -e '/^feature_definitions /d' $m > ${OUT}/v5only.model && head -1 ${OUT}/v5only.model | grep -q 'model 5$' && $<TARGET_FILE:toposig> label ${OUT}/v5only.model ${TETRA} --output ${OUT}/v5only.lab --quiet && cmp ${OUT}/v6.lab ${OUT}/v5only.lab && echo same labels")
 cli_test(label_model_without_signature_radii failure "malformed model file \\(expected the field \"signature_radii\"\\)"
@@ -564,6 +564,8 @@ cli_test(match_small_basis_default_map_size success "functional map and refineme
 # Refining a map needs the bases only: no signatures computed.
 cli_test(match_refine_without_signatures success "^source: 2775 vertices, basis and descriptors in [^\\n]* s\\ntarget: 2775 vertices, basis and descriptors in "
          bash -c "seq 0 2774 > ${OUT}/identity_elephant.map && $<TARGET_FILE:toposig> match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o ${OUT}/refined.map --refine-map ${OUT}/identity_elephant.map")
+cli_test(match_refine_with_signature_dim failure "--signature-dim is for the estimation of the map, which --refine-map skips"
+         ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --refine-map m.map --signature-dim 5)
 cli_test(match_refine_with_alpha failure "--alpha is for the estimation of the map, which --refine-map skips"
          ${TOOL} match ${TOPOSIG_TEST_DATA}/elephant.off ${TOPOSIG_TEST_DATA}/elephant.off -o x.map --refine-map m.map --alpha 2)
 cli_test(evaluate_map_curve_checked_first failure "^toposig evaluate-map: cannot write ${OUT}/no_such_folder/c.csv: its folder ${OUT}/no_such_folder does not exist\\n$"

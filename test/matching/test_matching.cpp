@@ -190,7 +190,13 @@ BOOST_AUTO_TEST_CASE(the_operator_does_not_overflow_at_extreme_scales)
     BOOST_CHECK_CLOSE(op.area, area * factor * factor, 1e-9);
     BOOST_CHECK_EQUAL(op.degenerate_triangles, 0u);
   }
-  BOOST_CHECK_THROW(TS::cotangent_laplacian(TS::scaled_copy(m, 1e160)), std::invalid_argument);
+  auto says_scale_down = [](const std::invalid_argument& e) {
+    return std::string(e.what()).find("scale the mesh down") != std::string::npos;
+  };
+  // Edges beyond 1e154 (their squares overflow), and an area sum beyond a double.
+  BOOST_CHECK_EXCEPTION(TS::cotangent_laplacian(TS::scaled_copy(m, 1e160)), std::invalid_argument, says_scale_down);
+  BOOST_CHECK_EXCEPTION(TS::cotangent_laplacian(TS::scaled_copy(m, 2e154 / std::sqrt(area))), std::invalid_argument,
+                        says_scale_down);
 }
 
 BOOST_AUTO_TEST_CASE(a_basis_larger_than_the_mesh_is_refused)
@@ -221,7 +227,7 @@ BOOST_AUTO_TEST_CASE(hks_and_wks_are_rigid_and_permutation_invariant_and_constan
   BOOST_CHECK_SMALL(hks_difference, 1e-6 * h1.cwiseAbs().maxCoeff());
   BOOST_CHECK_SMALL(wks_difference, 1e-6 * w1.cwiseAbs().maxCoeff());
   // With 16 energies the paper's sigma would leave no room between the first
-  // and the last energy: they must still differ, in increasing order.
+  // and the last energy: they must still differ.
   BOOST_CHECK_GT((w1.col(0) - w1.col(15)).norm(), 0.1 * w1.col(0).norm());
   BOOST_CHECK_GT((w1.col(0) - w1.col(1)).norm(), 1e-3 * w1.col(0).norm());
   // On the sphere, whose eigenspaces are complete (the basis ends at l = 3), the

@@ -67,7 +67,7 @@ BOOST_AUTO_TEST_CASE(rand_index_matches_pair_enumeration)
   for (int i = 0; i < 10; ++i) all[i] = i;
   BOOST_CHECK_EQUAL(TS::rand_index_error(one, all), 1.);
   BOOST_CHECK_THROW(TS::rand_index_error(one, std::vector<int>(3)), std::invalid_argument);
-  // Against several references: the mean of the pair counts, here 1 and 0.
+  // Against several references: the mean of the errors, here 1 and 0.
   BOOST_CHECK_EQUAL(TS::mean_rand_index_error(one, std::vector<std::vector<int> >{all, one}), 0.5);
   BOOST_CHECK_THROW(TS::mean_rand_index_error(one, std::vector<std::vector<int> >{}), std::invalid_argument);
 }

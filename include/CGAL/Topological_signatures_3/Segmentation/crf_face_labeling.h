@@ -41,6 +41,7 @@ struct Face_adjacency
 /// exterior dihedral angle (0 when flat), divided by 5 on convex edges: part
 /// boundaries run along concave creases (Kalogerakis et al. 2010 use the same
 /// idea), so cutting there is cheap, and cutting a flat region is expensive.
+/// An edge of a zero-area face, which has no normal, counts as flat.
 /// Throws `std::invalid_argument` on a face that is not a triangle (its area
 /// and normal would be those of its first three corners).
 template <typename TriangleMesh>

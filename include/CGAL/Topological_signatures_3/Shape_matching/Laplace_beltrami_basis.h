@@ -101,7 +101,8 @@ TriangleMesh scaled_copy(const TriangleMesh& mesh, double factor)
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
 /// \param np `vertex_point_map`, `vertex_index_map` (CGAL's defaults).
 /// \throws std::invalid_argument for a face that is not a triangle, a mesh
-///         without a non-degenerate triangle, or one whose area overflows a double.
+///         without a non-degenerate triangle, or one whose edge lengths or area
+///         overflow a double.
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 Laplace_beltrami_operator cotangent_laplacian(const TriangleMesh& mesh,
                                               const NamedParameters& np = parameters::default_values())
@@ -130,6 +131,8 @@ Laplace_beltrami_operator cotangent_laplacian(const TriangleMesh& mesh,
     // On the lengths divided by the longest, so that neither Heron's product
     // (the fourth power of the lengths) nor the cotangents overflow or underflow.
     const double longest = std::max({len[0], len[1], len[2]});
+    if (!std::isfinite(longest))
+      throw std::invalid_argument("an edge length overflows a double (edges beyond about 1e154): scale the mesh down");
     if (!(longest > 0)) {
       ++op.degenerate_triangles;
       continue;
@@ -141,6 +144,10 @@ Laplace_beltrami_operator cotangent_laplacian(const TriangleMesh& mesh,
       continue;
     }
     const double area = unit_area * longest * longest;
+    if (!(area > 0)) { // below about 1e-162 the square of the longest edge underflows
+      ++op.degenerate_triangles;
+      continue;
+    }
     op.area += area;
     for (int i = 0; i < 3; ++i) {
       lumped[v[i]] += area / 3;
@@ -184,7 +191,10 @@ inline Laplace_beltrami_basis laplace_beltrami_basis(const Laplace_beltrami_oper
   const Eigen::Index all = op.stiffness.rows();
   // The index of each vertex in the eigenproblem, -1 for the massless ones.
   std::vector<Eigen::Index> reduced(static_cast<std::size_t>(all), 0);
-  for (std::size_t i : op.massless_vertices) reduced[i] = -1;
+  for (std::size_t i : op.massless_vertices) {
+    if (i >= reduced.size()) throw std::invalid_argument("a massless vertex index beyond the operator's size");
+    reduced[i] = -1;
+  }
   Eigen::Index n = 0;
   for (Eigen::Index& r : reduced) r = r < 0 ? -1 : n++;
   if (k < 1 || static_cast<Eigen::Index>(k) >= n)

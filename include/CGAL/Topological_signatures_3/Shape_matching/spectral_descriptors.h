@@ -59,8 +59,8 @@ inline Eigen::MatrixXd heat_kernel_signatures(const Laplace_beltrami_basis& basi
 /// eigenvalues, at `energies` log-energies evenly spaced in
 /// `[log lambda_1 + 2 sigma, log lambda_max - 2 sigma]`, `sigma` seven times the
 /// spacing of `[log lambda_1, log lambda_max]` (the paper's choices), but at most
-/// an eighth of its length: with fewer than 56 energies the paper's `sigma` would
-/// leave the interval empty (or reversed), the energies all alike.
+/// an eighth of its length, which applies below 56 energies: below 28 the
+/// paper's `sigma` leaves the interval empty, the energies all alike.
 inline Eigen::MatrixXd wave_kernel_signatures(const Laplace_beltrami_basis& basis, int energies)
 {
   if (energies < 1) throw std::invalid_argument("the wave kernel signature needs at least one energy");
