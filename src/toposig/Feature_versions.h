@@ -9,6 +9,8 @@
 // that neither serves features computed otherwise.  Bump one when its
 // feature's definition changes.
 
+#include "Face_features.h"
+
 #include <string>
 
 namespace toposig {
@@ -18,14 +20,14 @@ constexpr const char* signature_version = "vertex-signatures-v1:dijkstra:ecc:nol
 // v2: vertices on no non-degenerate triangle left out of the eigenproblem
 constexpr const char* hks_version = "hks-v2:unit-area:k100:t8";
 
-/// The versions of the features a model uses, comma-separated ("none" for none).
-inline std::string feature_definitions(bool with_classical, bool with_signature, bool with_hks)
+/// The versions of the features that `o` asks for, comma-separated ("none" for none).
+inline std::string feature_definitions(const Feature_options& o)
 {
   std::string s;
   auto add = [&](const char* version) { s += (s.empty() ? "" : ",") + std::string(version); };
-  if (with_classical) add(classical_version);
-  if (with_signature) add(signature_version);
-  if (with_hks) add(hks_version);
+  if (o.with_classical) add(classical_version);
+  if (o.with_signature) add(signature_version);
+  if (o.with_hks) add(hks_version);
   return s.empty() ? "none" : s;
 }
 

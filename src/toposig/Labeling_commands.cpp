@@ -505,12 +505,9 @@ int run_label(const std::vector<std::string>& args)
   const Face_features features = compute_face_features(mesh, path, options);
   std::vector<std::size_t> labels;
   if (model.classifier == "knn") {
-    std::vector<double> rows;
-    std::vector<std::size_t> training_labels;
-    unpack_knn_payload(model.payload, features.columns, rows, training_labels); // checked by read_model()
-    const TS::Knn_index index(std::move(rows), features.columns,
+    const TS::Knn_index index(std::move(model.knn_rows), features.columns,
                               model.knn_metric == "chebyshev" ? TS::Knn_metric::chebyshev : TS::Knn_metric::euclidean);
-    labels = TS::knn_labels(index, training_labels, features.values, features.columns, model.neighbours);
+    labels = TS::knn_labels(index, model.knn_labels, features.values, features.columns, model.neighbours);
   } else {
     const std::vector<double> p =
         xgboost_predict(model.payload, as_float(features.values), features.columns, model.label_count, options.threads);

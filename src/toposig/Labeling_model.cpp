@@ -87,8 +87,7 @@ void write_model(const std::string& path, const Labeling_model& m)
     << "signature_values "
     << (!m.features.with_signature ? "none" : m.features.signature_quantiles ? "quantiles" : "raw") << '\n'
     << "signature_radii " << join(radius_texts(m.features.signature_radii)) << '\n'
-    << "feature_definitions "
-    << feature_definitions(m.features.with_classical, m.features.with_signature, m.features.with_hks) << '\n'
+    << "feature_definitions " << feature_definitions(m.features) << '\n'
     << "features " << m.feature_names.size() << ' ' << join(m.feature_names) << '\n';
   s.precision(17);
   s << "smoothness " << m.smoothness << '\n'
@@ -147,8 +146,7 @@ Labeling_model read_model(const std::string& path)
   if (version_5) // before, the global signature alone
     m.features.signature_radii = parse_signature_radii(field("signature_radii"), path + ": malformed model file, signature_radii");
   if (version_6) { // before, unrecorded: read as the features of the toposig that reads the file
-    const std::string theirs = field("feature_definitions");
-    const std::string ours = feature_definitions(m.features.with_classical, m.features.with_signature, m.features.with_hks);
+    const std::string theirs = field("feature_definitions"), ours = feature_definitions(m.features);
     if (theirs != ours)
       throw Usage_error(path + ": a model of features defined otherwise (" + theirs + ") than this toposig computes (" +
                         ours + "): train it again");
@@ -192,15 +190,13 @@ Labeling_model read_model(const std::string& path)
     if (const std::string problem = xgboost_model_problem(m.payload, m.feature_names.size(), m.label_count);
         !problem.empty())
       throw Usage_error(path + ": corrupt model file (its XGBoost payload " + problem + ")");
-  if (m.classifier == "knn") { // checked here, before any feature is computed
-    std::vector<double> rows;
-    std::vector<std::size_t> labels;
+  if (m.classifier == "knn") { // unpacked and checked here, before any feature is computed
     try {
-      unpack_knn_payload(m.payload, m.feature_names.size(), rows, labels);
+      unpack_knn_payload(m.payload, m.feature_names.size(), m.knn_rows, m.knn_labels);
     } catch (const Usage_error& e) {
       throw Usage_error(path + ": corrupt model file (" + e.what() + ")");
     }
-    for (std::size_t l : labels)
+    for (std::size_t l : m.knn_labels)
       if (l >= m.label_count)
         throw Usage_error(path + ": corrupt model file (a kNN training label, " + std::to_string(l) +
                           ", is not below the label count " + std::to_string(m.label_count) + ")");

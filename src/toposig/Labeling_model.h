@@ -32,6 +32,10 @@ struct Labeling_model
   std::size_t neighbours = 100;        // knn only
   std::string knn_metric = "euclidean"; // knn only: "chebyshev" or "euclidean" (the only one of version 1 files)
   std::string payload;                 // XGBoost model bytes, or the kNN training set
+  // A kNN model as read_model() unpacked and checked it (empty otherwise): the
+  // training faces' rows (row-major) and labels.
+  std::vector<double> knn_rows;
+  std::vector<std::size_t> knn_labels;
 };
 
 void write_model(const std::string& path, const Labeling_model& model);

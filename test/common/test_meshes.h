@@ -31,4 +31,19 @@ inline Mesh read(const std::string& path)
   return m;
 }
 
+/// A flat unit square of three triangles split at e = (0.5, 0, 0), and a
+/// zero-area triangle a-b-e on its edge a-b (collinear, with the opposite
+/// orientation on that edge): a face with no normal among flat neighbours.
+inline Mesh unit_square_with_sliver()
+{
+  Mesh m;
+  const Vertex a = m.add_vertex(Point(0, 0, 0)), b = m.add_vertex(Point(1, 0, 0)), c = m.add_vertex(Point(1, 1, 0)),
+               d = m.add_vertex(Point(0, 1, 0)), e = m.add_vertex(Point(0.5, 0, 0));
+  m.add_face(a, e, c);
+  m.add_face(e, b, c);
+  m.add_face(a, c, d);
+  m.add_face(a, b, e);
+  return m;
+}
+
 #endif // TOPOSIG_TEST_MESHES_H

@@ -34,15 +34,9 @@ void read_as(int reader, const std::string& path)
 {
   namespace TS = CGAL::Topological_signatures_3;
   switch (reader) {
-  case 0: {
-    const toposig::Labeling_model model = toposig::read_model(path);
-    if (model.classifier == "knn") {
-      std::vector<double> rows;
-      std::vector<std::size_t> labels;
-      toposig::unpack_knn_payload(model.payload, model.feature_names.size(), rows, labels);
-    }
+  case 0: // a kNN payload is unpacked and checked by read_model() itself
+    toposig::read_model(path);
     break;
-  }
   case 1:
     toposig::read_face_labels(path, 4);
     break;

@@ -141,14 +141,7 @@ BOOST_AUTO_TEST_CASE(first_eigenvector_is_constant_and_basis_is_mass_orthonormal
 
 BOOST_AUTO_TEST_CASE(degenerate_triangles_are_left_out_and_counted)
 {
-  // A square of two triangles and a zero-area triangle on its edge.
-  Mesh m;
-  const Vertex a = m.add_vertex(Point(0, 0, 0)), b = m.add_vertex(Point(1, 0, 0)), c = m.add_vertex(Point(1, 1, 0)),
-               d = m.add_vertex(Point(0, 1, 0)), e = m.add_vertex(Point(0.5, 0, 0));
-  m.add_face(a, e, c);
-  m.add_face(e, b, c);
-  m.add_face(a, c, d);
-  m.add_face(a, b, e); // collinear: zero area, opposite orientation on the edge a-b
+  const Mesh m = unit_square_with_sliver();
   const TS::Laplace_beltrami_operator op = TS::cotangent_laplacian(m);
   BOOST_CHECK_EQUAL(op.degenerate_triangles, 1u);
   BOOST_CHECK_CLOSE(op.area, 1.0, 1e-9);

@@ -200,23 +200,19 @@ double energy(const std::vector<double>& p, std::size_t labels, const TS::Face_a
 
 BOOST_AUTO_TEST_CASE(edges_of_zero_area_faces_are_as_dear_to_cut_as_flat_ones)
 {
-  // A flat unit square of two triangles, and a zero-area triangle folded onto
-  // the edge a-b of the first (its normal undefined).
-  Mesh m;
-  const auto a = m.add_vertex(Point(0, 0, 0)), b = m.add_vertex(Point(1, 0, 0)), c = m.add_vertex(Point(1, 1, 0)),
-             d = m.add_vertex(Point(0, 1, 0)), e = m.add_vertex(Point(0.5, 0, 0));
-  m.add_face(a, b, c);
-  m.add_face(a, c, d);
-  m.add_face(b, a, e);
+  const Mesh m = unit_square_with_sliver();
   const TS::Face_adjacency adjacency = TS::face_adjacency(m);
-  BOOST_REQUIRE_EQUAL(adjacency.edges.size(), 2u);
-  BOOST_CHECK_EQUAL(adjacency.face_areas[2], 0.);
-  // Per unit length, the weight of the flat diagonal and of the sliver's edge:
-  // both -log(0.01).
+  BOOST_REQUIRE_EQUAL(adjacency.edges.size(), 4u); // a-e and e-b by the sliver, e-c, a-c
+  BOOST_CHECK_EQUAL(adjacency.face_areas[3], 0.);
+  // Per unit length, the weight of every edge, flat ones and the sliver's
+  // alike: -log(0.01).  The lengths in face_adjacency()'s order: the interior edges.
   std::vector<double> lengths;
-  for (const auto& [f, g] : adjacency.edges) lengths.push_back(f + g == 1 ? std::sqrt(2.) : 1.);
-  const double mean = (lengths[0] + lengths[1]) / 2;
-  for (std::size_t i = 0; i < 2; ++i)
+  for (auto e : m.edges())
+    if (!m.is_border(e)) lengths.push_back(std::sqrt(CGAL::squared_distance(m.point(m.source(m.halfedge(e))),
+                                                                            m.point(m.target(m.halfedge(e))))));
+  BOOST_REQUIRE_EQUAL(lengths.size(), 4u);
+  const double mean = (lengths[0] + lengths[1] + lengths[2] + lengths[3]) / 4;
+  for (std::size_t i = 0; i < 4; ++i)
     BOOST_CHECK_CLOSE(adjacency.weights[i] * mean / lengths[i], -std::log(0.01), 1e-9);
 }
 

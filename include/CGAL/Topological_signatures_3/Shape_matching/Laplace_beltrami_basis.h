@@ -201,7 +201,8 @@ inline Laplace_beltrami_basis laplace_beltrami_basis(const Laplace_beltrami_oper
     throw std::invalid_argument("the basis size " + std::to_string(k) + " must be between 1 and the number of vertices - 1 (" +
                                 std::to_string(n - 1) + (op.massless_vertices.empty() ? "" : ", not counting the " +
                                 std::to_string(op.massless_vertices.size()) + " on no non-degenerate triangle") + ")");
-  Eigen::SparseMatrix<double> stiffness = op.stiffness, mass = op.mass;
+  // The matrices without the massless vertices (built only when there are some).
+  Eigen::SparseMatrix<double> reduced_stiffness, reduced_mass;
   if (!op.massless_vertices.empty()) {
     std::vector<Eigen::Triplet<double>> s, m;
     for (Eigen::Index column = 0; column < op.stiffness.outerSize(); ++column)
@@ -210,11 +211,13 @@ inline Laplace_beltrami_basis laplace_beltrami_basis(const Laplace_beltrami_oper
     for (Eigen::Index i = 0; i < all; ++i)
       if (reduced[static_cast<std::size_t>(i)] >= 0)
         m.emplace_back(reduced[static_cast<std::size_t>(i)], reduced[static_cast<std::size_t>(i)], op.mass.coeff(i, i));
-    stiffness.resize(n, n);
-    stiffness.setFromTriplets(s.begin(), s.end());
-    mass.resize(n, n);
-    mass.setFromTriplets(m.begin(), m.end());
+    reduced_stiffness.resize(n, n);
+    reduced_stiffness.setFromTriplets(s.begin(), s.end());
+    reduced_mass.resize(n, n);
+    reduced_mass.setFromTriplets(m.begin(), m.end());
   }
+  const Eigen::SparseMatrix<double>& stiffness = op.massless_vertices.empty() ? op.stiffness : reduced_stiffness;
+  const Eigen::SparseMatrix<double>& mass = op.massless_vertices.empty() ? op.mass : reduced_mass;
   typedef Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse> Shift_invert;
   typedef Spectra::SparseSymMatProd<double> Mass_product;
   Shift_invert op_a(stiffness, mass);

@@ -35,6 +35,19 @@ namespace Topological_signatures_3 {
 /// A point-to-point map: entry `x` is the index of the image of source vertex `x`.
 typedef std::vector<std::size_t> Point_to_point_map;
 
+namespace internal {
+
+// `k` basis functions and a function with `rows` values, checked against `basis`.
+inline void check_basis_functions(const Laplace_beltrami_basis& basis, Eigen::Index k, Eigen::Index rows,
+                                  const char* who)
+{
+  if (k < 0 || k > basis.eigenvectors.cols() || rows != basis.eigenvectors.rows())
+    throw std::invalid_argument(std::string(who) + ": " + std::to_string(k) + " functions of a basis of " +
+                                std::to_string(basis.eigenvectors.cols()) + ", or not one value per vertex");
+}
+
+} // namespace internal
+
 /// \ingroup PkgTopologicalSignatures3Matching
 /// The coefficients of functions (columns of `f`) on the first `k` basis
 /// functions: `Phi_k^T M f`, the `M`-orthogonal projection.
@@ -43,9 +56,7 @@ typedef std::vector<std::size_t> Point_to_point_map;
 inline Eigen::MatrixXd spectral_coefficients(const Laplace_beltrami_basis& basis, Eigen::Index k,
                                              const Eigen::MatrixXd& f)
 {
-  if (k < 0 || k > basis.eigenvectors.cols() || f.rows() != basis.eigenvectors.rows())
-    throw std::invalid_argument("spectral_coefficients: " + std::to_string(k) + " functions of a basis of " +
-                                std::to_string(basis.eigenvectors.cols()) + ", or not one row of f per vertex");
+  internal::check_basis_functions(basis, k, f.rows(), "spectral_coefficients");
   return basis.eigenvectors.leftCols(k).transpose() * (basis.mass * f);
 }
 
@@ -174,9 +185,7 @@ inline Eigen::MatrixXd estimate_functional_map(const Eigen::MatrixXd& A, const E
 inline Eigen::MatrixXd multiplication_operator(const Laplace_beltrami_basis& basis, Eigen::Index k,
                                                const Eigen::VectorXd& f)
 {
-  if (k < 0 || k > basis.eigenvectors.cols() || f.size() != basis.eigenvectors.rows())
-    throw std::invalid_argument("multiplication_operator: " + std::to_string(k) + " functions of a basis of " +
-                                std::to_string(basis.eigenvectors.cols()) + ", or not one value of f per vertex");
+  internal::check_basis_functions(basis, k, f.size(), "multiplication_operator");
   const Eigen::VectorXd weights = basis.mass.diagonal().cwiseProduct(f);
   return basis.eigenvectors.leftCols(k).transpose() * (weights.asDiagonal() * basis.eigenvectors.leftCols(k));
 }

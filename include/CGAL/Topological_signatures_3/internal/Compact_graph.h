@@ -42,22 +42,16 @@ struct Compact_graph
   {
     typedef typename boost::graph_traits<Graph>::vertex_descriptor vertex_descriptor;
     const std::size_t n = num_vertices(g);
-    if (n >= std::numeric_limits<Index>::max())
-      throw std::invalid_argument("the mesh has too many vertices (at most 2^32 - 2)");
+    check_vertex_count(n);
     const std::vector<vertex_descriptor> vertex_of = vertices_by_index(g, vim);
-    offsets.assign(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
+    set_offsets(n, [&](std::size_t i) {
       std::size_t degree = 0;
       for (auto e : make_range(out_edges(vertex_of[i], g))) {
         (void)e;
         ++degree;
       }
-      if (degree >= std::numeric_limits<Index>::max() - offsets[i])
-        throw std::invalid_argument("the mesh has too many edges (at most 2^32 - 2 directed edges)");
-      offsets[i + 1] = static_cast<Index>(offsets[i] + degree);
-    }
-    targets.reserve(offsets[n]);
-    weights.reserve(offsets[n]);
+      return degree;
+    });
     // A shortest path is simple, so its length is at most the sum of all the
     // weights: while that sum is finite, no sum of the shortest-path kernels
     // overflows into a false "unreachable".
@@ -73,16 +67,8 @@ struct Compact_graph
   explicit Compact_graph(const std::vector<std::vector<std::pair<std::size_t, double>>>& adjacency)
   {
     const std::size_t n = adjacency.size();
-    if (n >= std::numeric_limits<Index>::max())
-      throw std::invalid_argument("the mesh has too many vertices (at most 2^32 - 2)");
-    offsets.assign(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (adjacency[i].size() >= std::numeric_limits<Index>::max() - offsets[i])
-        throw std::invalid_argument("the mesh has too many edges (at most 2^32 - 2 directed edges)");
-      offsets[i + 1] = static_cast<Index>(offsets[i] + adjacency[i].size());
-    }
-    targets.reserve(offsets[n]);
-    weights.reserve(offsets[n]);
+    check_vertex_count(n);
+    set_offsets(n, [&](std::size_t i) { return adjacency[i].size(); });
     double total = 0;
     for (std::size_t i = 0; i < n; ++i)
       for (const auto& [j, w] : adjacency[i]) {
@@ -93,6 +79,27 @@ struct Compact_graph
   }
 
 private:
+  static void check_vertex_count(std::size_t n)
+  {
+    if (n >= std::numeric_limits<Index>::max())
+      throw std::invalid_argument("the mesh has too many vertices (at most 2^32 - 2)");
+  }
+
+  // The row offsets from the out-degree of each vertex, and room for the arcs.
+  template <typename Degree>
+  void set_offsets(std::size_t n, Degree degree)
+  {
+    offsets.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t d = degree(i);
+      if (d >= std::numeric_limits<Index>::max() - offsets[i])
+        throw std::invalid_argument("the mesh has too many edges (at most 2^32 - 2 directed edges)");
+      offsets[i + 1] = static_cast<Index>(offsets[i] + d);
+    }
+    targets.reserve(offsets[n]);
+    weights.reserve(offsets[n]);
+  }
+
   void append(std::size_t i, std::size_t j, double w, double& total)
   {
     if (!(w >= 0) || !std::isfinite(w)) {
