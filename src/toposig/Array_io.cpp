@@ -54,9 +54,12 @@ Rgb viridis(double t)
   return {c[0], c[1], c[2]};
 }
 
-void write_npy(std::ostream& out, const std::vector<const std::vector<double>*>& rows, std::size_t columns)
+namespace {
+
+// Magic, version, header length and the header of a float64 C-order matrix.
+void write_npy_header(std::ostream& out, std::size_t rows, std::size_t columns)
 {
-  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(rows.size()) + ", " +
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(rows) + ", " +
                        std::to_string(columns) + "), }";
   // Magic (6) + version (2) + length (2) + header, padded with spaces and ended
   // by a newline to a multiple of 64 bytes, as format 1.0 asks.
@@ -67,8 +70,24 @@ void write_npy(std::ostream& out, const std::vector<const std::vector<double>*>&
   out.write("\x93NUMPY\x01\x00", 8);
   put_uint(out, header.size(), 2);
   out << header;
+}
+
+} // namespace
+
+void write_npy(std::ostream& out, const std::vector<const std::vector<double>*>& rows, std::size_t columns)
+{
+  write_npy_header(out, rows.size(), columns);
   for (const std::vector<double>* row : rows)
     for (std::size_t k = 0; k < columns; ++k) put_double(out, (*row)[k]);
+}
+
+void write_npy(std::ostream& out, const std::vector<double>& values, std::size_t columns)
+{
+  if (columns == 0 ? !values.empty() : values.size() % columns != 0)
+    throw std::invalid_argument("NPY matrix: " + std::to_string(values.size()) + " values do not fill rows of " +
+                                std::to_string(columns));
+  write_npy_header(out, columns == 0 ? 0 : values.size() / columns, columns);
+  for (double v : values) put_double(out, v);
 }
 
 void write_ply(std::ostream& out, const Mesh& mesh, const std::vector<std::vector<double> >& values,

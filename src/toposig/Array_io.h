@@ -30,6 +30,9 @@ Rgb viridis(double t);
 /// each row must have `columns` values.
 void write_npy(std::ostream& out, const std::vector<const std::vector<double>*>& rows, std::size_t columns);
 
+/// The same from a row-major matrix of `values.size() / columns` rows.
+void write_npy(std::ostream& out, const std::vector<double>& values, std::size_t columns);
+
 /// Reads a float64 NPY file of two dimensions (C order); throws `Usage_error`
 /// naming the file when it is not one.
 std::vector<double> read_npy_matrix(const std::string& path, std::size_t& rows, std::size_t& columns);

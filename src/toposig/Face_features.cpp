@@ -57,14 +57,8 @@ std::string cache_file(const std::string& dir, const std::string& mesh_path, con
 
 void write_matrix(const std::string& path, const std::vector<double>& values, std::size_t columns)
 {
-  std::vector<std::vector<double> > rows(columns ? values.size() / columns : 0);
-  std::vector<const std::vector<double>*> pointers;
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    rows[r].assign(values.begin() + r * columns, values.begin() + (r + 1) * columns);
-    pointers.push_back(&rows[r]);
-  }
   Output_file out(path);
-  write_npy(out.stream(), pointers, columns);
+  write_npy(out.stream(), values, columns);
   out.commit();
 }
 

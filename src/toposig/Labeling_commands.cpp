@@ -329,13 +329,7 @@ int run_features(const std::vector<std::string>& args)
       std::cerr << path << ": " << mesh.number_of_faces() << " faces, " << f.columns << " features in "
                 << seconds_since(start) << " s\n";
     if (out) {
-      std::vector<std::vector<double> > rows(mesh.number_of_faces());
-      std::vector<const std::vector<double>*> pointers;
-      for (std::size_t r = 0; r < rows.size(); ++r) {
-        rows[r].assign(f.values.begin() + r * f.columns, f.values.begin() + (r + 1) * f.columns);
-        pointers.push_back(&rows[r]);
-      }
-      write_npy(out->stream(), pointers, f.columns);
+      write_npy(out->stream(), f.values, f.columns);
       out->commit();
     }
   }
@@ -512,14 +506,8 @@ int run_label(const std::vector<std::string>& args)
     const std::vector<double> p =
         xgboost_predict(model.payload, as_float(features.values), features.columns, model.label_count, options.threads);
     if (cl.has("--probabilities")) {
-      std::vector<std::vector<double> > rows(mesh.number_of_faces());
-      std::vector<const std::vector<double>*> pointers;
-      for (std::size_t r = 0; r < rows.size(); ++r) {
-        rows[r].assign(p.begin() + r * model.label_count, p.begin() + (r + 1) * model.label_count);
-        pointers.push_back(&rows[r]);
-      }
       Output_file probabilities(cl.value("--probabilities", ""));
-      write_npy(probabilities.stream(), pointers, model.label_count);
+      write_npy(probabilities.stream(), p, model.label_count);
       probabilities.commit();
     }
     const double smoothness =

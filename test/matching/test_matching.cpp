@@ -298,6 +298,33 @@ BOOST_AUTO_TEST_CASE(nearest_rows_agree_with_brute_force)
   BOOST_CHECK_EQUAL(disagreements, 0);
 }
 
+BOOST_AUTO_TEST_CASE(nearest_rows_over_several_chunks_of_points)
+{
+  // More points than one chunk of nearest_rows (16,384): the minimum is kept
+  // across chunks, and an exact tie between two chunks goes to the smaller index.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  Eigen::MatrixXd P(40000, 3), Q(300, 3);
+  for (Eigen::Index i = 0; i < P.size(); ++i) P.data()[i] = uniform(random);
+  for (Eigen::Index i = 0; i < Q.size(); ++i) Q.data()[i] = uniform(random);
+  // Query 0 sits on two identical rows, one in the first chunk, one in the third.
+  P.row(39000) = P.row(7);
+  Q.row(0) = P.row(7);
+  // Query 1's nearest row is only in the last chunk.
+  Q.row(1) = P.row(38123);
+  const TS::Point_to_point_map nn = TS::nearest_rows(Q, P);
+  BOOST_CHECK_EQUAL(nn[0], 7u);
+  BOOST_CHECK_EQUAL(nn[1], 38123u);
+  int disagreements = 0;
+  for (Eigen::Index i = 0; i < Q.rows(); ++i) {
+    Eigen::Index best;
+    const double d_best = (P.rowwise() - Q.row(i)).rowwise().squaredNorm().minCoeff(&best);
+    const double d_found = (P.row(static_cast<Eigen::Index>(nn[static_cast<std::size_t>(i)])) - Q.row(i)).squaredNorm();
+    if (static_cast<std::size_t>(best) != nn[static_cast<std::size_t>(i)] && d_found > d_best + 1e-5) ++disagreements;
+  }
+  BOOST_CHECK_EQUAL(disagreements, 0);
+}
+
 BOOST_AUTO_TEST_CASE(evaluation_agrees_with_direct_distances)
 {
   const Mesh m = read(data("knot.off"));

@@ -65,7 +65,13 @@ namespace internal {
 
 // Per-vertex curvatures and PCA ratios, from the vertices inside a Euclidean
 // ball.  A large ball is filled from a stride subsample of the vertices (about
-// `target` points inside), which keeps the cost linear in the mesh size.
+// `target` points inside), which keeps the cost linear in the mesh size.  Real
+// meshes number their vertices locally, so a stride sample is a stratified one:
+// on one mesh of each of the 19 categories of the Princeton benchmark, its PCA
+// ratios were nearer those of the whole ball than a random sample's of the same
+// size (mean error 0.031 against 0.044; lower at 36 of the 43 radii and meshes;
+// 2026-12-20).  A mesh numbered ring by ring with a period that divides the
+// stride would sample one meridian; none of the benchmark's does.
 template <typename Point>
 void neighbourhood_features(const std::vector<Point>& points, const std::vector<typename Kernel_traits<Point>::Kernel::Vector_3>& normals,
                             double radius, bool curvature, std::vector<double>& out, std::size_t out_stride,

@@ -194,7 +194,9 @@ inline Eigen::MatrixXd multiplication_operator(const Laplace_beltrami_basis& bas
 /// For each row of `query`, the index of the nearest row of `points`
 /// (Euclidean), ties to the smallest index.  Brute force by blocks of matrix
 /// products in single precision (`|q|^2 - 2 q.p + |p|^2`), in parallel with TBB:
-/// in 30 to 200 dimensions a kd-tree prunes little.
+/// in 30 to 200 dimensions a kd-tree prunes little.  A block is 256 query rows
+/// against at most 16,384 rows of `points` (16 MB per thread), whatever the size
+/// of `points`.
 inline Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen::MatrixXd& points)
 {
   if (query.cols() != points.cols()) throw std::invalid_argument("nearest_rows: dimensions differ");
@@ -202,15 +204,24 @@ inline Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen
   const Eigen::MatrixXf P = points.cast<float>();
   const Eigen::VectorXf p_norms = P.rowwise().squaredNorm();
   const Eigen::MatrixXf Q = query.cast<float>();
-  const Eigen::Index n = Q.rows(), block = 256;
+  const Eigen::Index n = Q.rows(), m = P.rows(), block = 256, chunk = 16384;
   Point_to_point_map result(static_cast<std::size_t>(n));
   auto run = [&](Eigen::Index begin, Eigen::Index end) {
-    const Eigen::MatrixXf d = (-2.f * (Q.middleRows(begin, end - begin) * P.transpose())).rowwise() +
-                              p_norms.transpose();
-    for (Eigen::Index r = 0; r < d.rows(); ++r) {
-      Eigen::Index at;
-      d.row(r).minCoeff(&at);
-      result[static_cast<std::size_t>(begin + r)] = static_cast<std::size_t>(at);
+    std::vector<float> best(static_cast<std::size_t>(end - begin), std::numeric_limits<float>::infinity());
+    // Chunks in increasing order, replaced only by a strictly smaller distance:
+    // ties stay with the smallest index.
+    for (Eigen::Index first = 0; first < m; first += chunk) {
+      const Eigen::Index size = std::min(chunk, m - first);
+      const Eigen::MatrixXf d = (-2.f * (Q.middleRows(begin, end - begin) * P.middleRows(first, size).transpose())).rowwise() +
+                                p_norms.segment(first, size).transpose();
+      for (Eigen::Index r = 0; r < d.rows(); ++r) {
+        Eigen::Index at;
+        const float value = d.row(r).minCoeff(&at);
+        if (first == 0 || value < best[static_cast<std::size_t>(r)]) {
+          best[static_cast<std::size_t>(r)] = value;
+          result[static_cast<std::size_t>(begin + r)] = static_cast<std::size_t>(first + at);
+        }
+      }
     }
   };
   const Eigen::Index blocks = (n + block - 1) / block;
