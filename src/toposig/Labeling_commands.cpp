@@ -79,10 +79,11 @@ const char* features_help =
     "  --quiet         no timing lines on standard error\n";
 
 const char* train_help =
-    "usage: toposig train --output MODEL [--without-signature] [--without-hks] [--classifier xgboost|knn [--knn-metric M]]\n"
+    "usage: toposig train --output MODEL [--without-signature] [--without-hks]\n"
+    "                     [--classifier xgboost|forest|knn] [--knn-metric M]\n"
     "                     [--signature-dim D] [--signature-values V] [--signature-radii LIST] [--cache DIR]\n"
     "                     [--samples-per-shape N]\n"
-    "                     [--rounds R]\n"
+    "                     [--rounds R | --trees T]\n"
     "                     [--smoothness L | --smoothness-grid L1,L2,...] [--segmentations DIR]\n"
     "                     [--threads N] [--quiet] MESH LABELS [MESH LABELS ...]\n"
     "\n"
@@ -93,13 +94,14 @@ const char* train_help =
     "classical ones alone with --without-signature); `label` then smooths them\n"
     "with a CRF whose weight is chosen here by leave-one-shape-out on the\n"
     "training meshes (the weight of the grid with the lowest mean Rand index\n"
-    "error).  knn: the paper's baseline, the majority label of the 100 nearest\n"
-    "training faces in signature space, no smoothing.\n"
+    "error).  forest: the same with a random forest (XGBoost's random-forest\n"
+    "mode) instead of boosting.  knn: the paper's baseline, the majority label of\n"
+    "the 100 nearest training faces in signature space, no smoothing.\n"
     "\n"
     "  --output MODEL  the model file (records labels, features and options)\n"
     "  --without-signature  classical features only\n"
     "  --without-hks   no heat kernel signature (see toposig features --help)\n"
-    "  --classifier C  xgboost (default) or knn\n"
+    "  --classifier C  xgboost (default: boosted trees), forest or knn\n"
     "  --knn-metric M  knn only: chebyshev (default: the infinity norm, as in the\n"
     "                  paper) or euclidean\n"
     "  --signature-dim D  signature pair terms (default 10, at most 20)\n"
@@ -109,8 +111,11 @@ const char* train_help =
     "  --cache DIR     folder of cached features (see toposig features)\n"
     "  --samples-per-shape N  training faces drawn per mesh, at random with a fixed\n"
     "                  seed (default 6000; all faces when fewer)\n"
-    "  --rounds R      boosting rounds (default 60; the leave-one-out models: half,\n"
-    "                  at least 10, at most R)\n"
+    "  --rounds R      xgboost only: boosting rounds (default 60; the leave-one-out\n"
+    "                  models: half, at least 10, at most R)\n"
+    "  --trees T       forest only: trees per label (default 100, of depth 12, each\n"
+    "                  on 63 % of the faces and sqrt(features) features per split;\n"
+    "                  the leave-one-out models: half, at least 10, at most T)\n"
     "  --smoothness L  the CRF weight, instead of choosing it\n"
     "  --smoothness-grid L1,...  the weights tried (default 0,0.02,0.05,0.1,0.2,0.5;\n"
     "                  with one training shape: 0, unless --smoothness is given)\n"
@@ -341,7 +346,7 @@ int run_train(const std::vector<std::string>& args)
   const Command_line cl(args,
                         {"--output", "-o", "--classifier", "--knn-metric", "--signature-dim", "--signature-values",
                          "--signature-radii", "--cache",
-                         "--samples-per-shape", "--rounds", "--smoothness", "--smoothness-grid", "--segmentations",
+                         "--samples-per-shape", "--rounds", "--trees", "--smoothness", "--smoothness-grid", "--segmentations",
                          "--threads"},
                         {"--without-signature", "--without-hks", "--quiet", "--help", "-h"});
   if (print_help_if_asked(cl, train_help)) return 0;
@@ -351,14 +356,16 @@ int run_train(const std::vector<std::string>& args)
   if (files.empty() || files.size() % 2 != 0) throw Usage_error("give pairs of MESH LABELS (see --help)");
   Labeling_model model;
   model.classifier = cl.value("--classifier", "xgboost");
-  if (model.classifier != "xgboost" && model.classifier != "knn")
-    throw Usage_error("--classifier must be xgboost or knn");
+  if (model.classifier != "xgboost" && model.classifier != "forest" && model.classifier != "knn")
+    throw Usage_error("--classifier must be xgboost, forest or knn, not \"" + model.classifier + "\"");
+  if (cl.has("--rounds") && model.classifier != "xgboost")
+    throw Usage_error("--rounds is for --classifier xgboost (boosting rounds)");
+  if (cl.has("--trees") && model.classifier != "forest") throw Usage_error("--trees is for --classifier forest");
   model.features = feature_options(cl);
   if (model.classifier == "knn") {
     if (cl.has("--without-signature")) throw Usage_error("the knn classifier works on the signature: no --without-signature");
-    for (const char* option : {"--rounds", "--without-hks"})
-      if (cl.has(option))
-        throw Usage_error(std::string(option) + " is for --classifier xgboost (knn uses the signature alone, no boosting)");
+    if (cl.has("--without-hks"))
+      throw Usage_error("--without-hks is for --classifier xgboost or forest (knn uses the signature alone)");
     model.features.with_hks = false;
     model.features.with_classical = false;
     if (cl.has("--smoothness") || cl.has("--smoothness-grid") || cl.has("--segmentations"))
@@ -374,8 +381,9 @@ int run_train(const std::vector<std::string>& args)
     throw Usage_error("--segmentations serve to choose the CRF weight, which --smoothness gives: not both");
   model.feature_names = face_feature_names(model.features);
   const std::size_t per_shape = static_cast<std::size_t>(cl.integer("--samples-per-shape", 6000, 1, 100000000));
-  Xgboost_parameters xgb;
-  xgb.rounds = static_cast<int>(cl.integer("--rounds", 60, 1, 100000));
+  Xgboost_parameters xgb = model.classifier == "forest" ? random_forest(static_cast<int>(cl.integer("--trees", 100, 1, 10000)))
+                                                          : Xgboost_parameters();
+  if (model.classifier == "xgboost") xgb.rounds = static_cast<int>(cl.integer("--rounds", 60, 1, 100000));
   xgb.threads = model.features.threads;
   const std::vector<double> grid =
       cl.has("--smoothness") ? std::vector<double>{cl.non_negative_number("--smoothness", 0)}
@@ -430,7 +438,9 @@ int run_train(const std::vector<std::string>& args)
         // Half the faces and rounds: the weight is chosen on models a quarter
         // as costly as the final one, which leaves its choice nearly unchanged.
         Xgboost_parameters half = xgb;
-        half.rounds = (std::max)((std::min)(10, xgb.rounds), xgb.rounds / 2); // half, but not below 10 nor above R
+        // Half the rounds (or trees), but not below 10 nor above R (or T).
+        half.rounds = (std::max)((std::min)(10, xgb.rounds), xgb.rounds / 2);
+        half.forest_trees = (std::max)((std::min)(10, xgb.forest_trees), xgb.forest_trees / 2);
         const std::string fold = train_xgboost(others, model.label_count, half, 2);
         const Training_shape& s = shapes[out];
         const std::vector<double> p = xgboost_predict(fold, as_float(all_face_rows(s.features)), s.features.columns,
@@ -483,8 +493,8 @@ int run_label(const std::vector<std::string>& args)
   if (model.classifier == "knn")
     for (const char* option : {"--smoothness", "--probabilities", "--no-crf"})
       if (cl.has(option))
-        throw Usage_error(std::string(option) + " is for the xgboost classifier: a knn model has no probabilities "
-                                                "and no CRF");
+        throw Usage_error(std::string(option) + " is for the xgboost and forest classifiers: a knn model has no "
+                                                "probabilities and no CRF");
   const std::string path = cl.positional()[1];
   const Mesh mesh = read_mesh(path);
   require_vertices_and_edges(mesh, path);

@@ -128,7 +128,7 @@ Labeling_model read_model(const std::string& path)
     return x;
   };
   m.classifier = field("classifier");
-  if (m.classifier != "xgboost" && m.classifier != "knn")
+  if (m.classifier != "xgboost" && m.classifier != "forest" && m.classifier != "knn")
     throw Usage_error(path + ": unknown classifier \"" + m.classifier + "\" in the model");
   m.label_count = static_cast<std::size_t>(number("labels", 1, max_label_count));
   m.features.with_signature = number("with_signature", 0, 1) == 1;
@@ -186,7 +186,7 @@ Labeling_model read_model(const std::string& path)
   if (with_checksum && checksum != hex(fnv1a(m.payload)))
     throw Usage_error(path + ": corrupt model file (its payload does not match its checksum)");
   // Even with a checksum: the one place where outside bytes reach XGBoost's loader.
-  if (m.classifier == "xgboost")
+  if (m.classifier != "knn") // boosted trees or a forest: an XGBoost model either way
     if (const std::string problem = xgboost_model_problem(m.payload, m.feature_names.size(), m.label_count);
         !problem.empty())
       throw Usage_error(path + ": corrupt model file (its XGBoost payload " + problem + ")");

@@ -24,7 +24,7 @@ constexpr std::size_t max_label_count = 1024;
 
 struct Labeling_model
 {
-  std::string classifier;              // "xgboost" or "knn"
+  std::string classifier;              // "xgboost" (boosted trees), "forest" (an XGBoost random forest) or "knn"
   std::size_t label_count = 0;
   Feature_options features;            // with_signature, with_classical, with_hks, signature_dim, signature_quantiles
   std::vector<std::string> feature_names;

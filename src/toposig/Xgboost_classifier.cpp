@@ -62,15 +62,35 @@ std::string xgboost_train(const std::vector<float>& features, std::size_t column
   booster.set("max_depth", std::to_string(p.max_depth));
   booster.set("eta", std::to_string(p.learning_rate));
   booster.set("subsample", std::to_string(p.subsample));
-  booster.set("colsample_bytree", std::to_string(p.column_sample));
+  if (p.forest_trees > 0) {
+    // Columns drawn at each split, as random forests do: sqrt(columns) of them.
+    booster.set("num_parallel_tree", std::to_string(p.forest_trees));
+    booster.set("colsample_bynode", std::to_string(std::sqrt(double(columns)) / double(columns)));
+    // Leaves as near their Newton step as XGBoost allows (its default shrinks them).
+    booster.set("lambda", "1e-5");
+  } else {
+    booster.set("colsample_bytree", std::to_string(p.column_sample));
+  }
   booster.set("nthread", std::to_string(p.threads));
   booster.set("seed", std::to_string(p.seed));
   booster.set("verbosity", "0");
-  for (int round = 0; round < p.rounds; ++round) check(XGBoosterUpdateOneIter(booster.handle, round, train.handle), "training");
+  const int rounds = p.forest_trees > 0 ? 1 : p.rounds;
+  for (int round = 0; round < rounds; ++round) check(XGBoosterUpdateOneIter(booster.handle, round, train.handle), "training");
   bst_ulong length = 0;
   const char* bytes = nullptr;
   check(XGBoosterSaveModelToBuffer(booster.handle, "{\"format\": \"ubj\"}", &length, &bytes), "saving");
   return std::string(bytes, bytes + length);
+}
+
+Xgboost_parameters random_forest(int trees)
+{
+  Xgboost_parameters p;
+  p.forest_trees = trees;
+  p.rounds = 1;
+  p.max_depth = 12;
+  p.learning_rate = 1;
+  p.subsample = 0.63;
+  return p;
 }
 
 std::vector<double> xgboost_predict(const std::string& model, const std::vector<float>& features, std::size_t columns,

@@ -23,7 +23,16 @@ struct Xgboost_parameters
   double column_sample = 0.7;
   int threads = 0;          // 0: all cores
   int seed = 0;
+  // A random forest instead of boosting (XGBoost's random-forest mode): one
+  // round of `forest_trees` trees per label, averaged, each on `subsample` of
+  // the rows and `sqrt(columns)` columns per split.  See random_forest().
+  int forest_trees = 0;
 };
+
+/// XGBoost's random-forest mode as `train --classifier forest` sets it: `trees`
+/// trees per label of depth 12, each on 63 % of the rows (the fraction of
+/// distinct rows in a bootstrap sample), one round at learning rate 1.
+Xgboost_parameters random_forest(int trees);
 
 /// Trains a multi-class model on `rows` x `columns` features (row-major) with
 /// labels in [0, label_count); returns the serialized model.

@@ -351,7 +351,7 @@ cli_test(train_help success "usage: toposig train" ${TOOL} train --help)
 cli_test(label_help success "usage: toposig label" ${TOOL} label --help)
 cli_test(evaluate_help success "usage: toposig evaluate" ${TOOL} evaluate --help)
 cli_test(features_help success "usage: toposig features" ${TOOL} features --help)
-cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nwithout hks accuracy 0\\.9[0-9]*\\nsegmentations accuracy 0\\.9[0-9]*\\nknn accuracy [0-9.]+\\nlocal accuracy 0\\.9[0-9]*\\nlocal model checks passed\\n$"
+cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nwithout hks accuracy 0\\.9[0-9]*\\nsegmentations accuracy 0\\.9[0-9]*\\nknn accuracy [0-9.]+\\nforest accuracy 0\\.9[0-9]*\\nlocal accuracy 0\\.9[0-9]*\\nlocal model checks passed\\n$"
          bash ${CMAKE_CURRENT_SOURCE_DIR}/labeling_end_to_end.sh ${TOOL} ${TOPOSIG_TEST_DATA}/elephant.off
          ${CMAKE_CURRENT_BINARY_DIR}/labeling)
 set_tests_properties(cli_labeling_end_to_end PROPERTIES TIMEOUT 300)
@@ -371,7 +371,7 @@ cli_test(evaluate_seg_empty failure "--seg needs at least one segmentation file"
 cli_test(evaluate_quad_mesh failure "torus_quad.off: evaluate needs a triangle mesh"
          bash -c "seq 25 > ${OUT}/quad.labels && $<TARGET_FILE:toposig> evaluate ${TOPOSIG_TEST_DATA}/torus_quad.off ${OUT}/quad.labels --truth ${OUT}/quad.labels")
 # Options a kNN model cannot use are refused before the features are computed.
-cli_test(label_knn_no_crf failure "^toposig label: --no-crf is for the xgboost classifier: a knn model has no probabilities and no CRF\\n$"
+cli_test(label_knn_no_crf failure "^toposig label: --no-crf is for the xgboost and forest classifiers: a knn model has no probabilities and no CRF\\n$"
          ${TOOL} label ${LABELING}/tetrahedron_knn.model ${TETRA} --output ${OUT}/never.lab --no-crf)
 cli_test(features_signature_dim_without_signature failure "--signature-dim and --without-signature both given"
          ${TOOL} features ${TETRA} --without-signature --signature-dim 5 -o ${OUT}/never.npy)
@@ -434,7 +434,7 @@ cli_test(labels_negative failure "line 2: \"-1\" is not a label"
 cli_test(train_odd_arguments failure "give pairs of MESH LABELS" ${TOOL} train --output x.model ${TETRA})
 cli_test(train_no_output failure "--output MODEL is required" ${TOOL} train ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_output_twice failure "--output and -o both given" ${TOOL} train --output x.model -o y.model ${TETRA} ${LABELING}/tetrahedron.labels)
-cli_test(train_bad_classifier failure "--classifier must be xgboost or knn"
+cli_test(train_bad_classifier failure "--classifier must be xgboost, forest or knn, not \"svm\""
          ${TOOL} train --output x.model --classifier svm ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_bad_knn_metric failure "--knn-metric must be chebyshev or euclidean, not \"manhattan\""
          ${TOOL} train --output x.model --classifier knn --knn-metric manhattan ${TETRA} ${LABELING}/tetrahedron.labels)
@@ -449,11 +449,17 @@ foreach(option --rounds --without-hks)
   cli_test(train_knn${option} failure "${option} is for --classifier xgboost"
            ${TOOL} train --output x.model --classifier knn ${option} ${value} ${TETRA} ${LABELING}/tetrahedron.labels)
 endforeach()
+cli_test(train_forest_rounds failure "--rounds is for --classifier xgboost \\(boosting rounds\\)"
+         ${TOOL} train --output x.model --classifier forest --rounds 5 ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_trees_without_forest failure "--trees is for --classifier forest"
+         ${TOOL} train --output x.model --trees 5 ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_forest_no_trees failure "option --trees must be between 1 and 10000, not 0"
+         ${TOOL} train --output x.model --classifier forest --trees 0 ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_quads failure "the face features need a triangle mesh"
          bash -c "yes 0 | head -n 25 > ${CMAKE_CURRENT_BINARY_DIR}/quads.lab && $<TARGET_FILE:toposig> train --output ${CMAKE_CURRENT_BINARY_DIR}/never.model ${TOPOSIG_TEST_DATA}/torus_quad.off ${CMAKE_CURRENT_BINARY_DIR}/quads.lab")
 cli_test(label_not_a_model failure "not a toposig labeling model"
          ${TOOL} label ${LABELING}/not_a_model.model ${TETRA} --output ${CMAKE_CURRENT_BINARY_DIR}/never.lab)
-cli_test(label_unknown_classifier failure "unknown classifier \"forest\""
+cli_test(label_unknown_classifier failure "unknown classifier \"svm\""
          ${TOOL} label ${LABELING}/unknown_classifier.model ${TETRA} --output ${CMAKE_CURRENT_BINARY_DIR}/never.lab)
 cli_test(label_model_mismatch failure "the model was trained on other features"
          ${TOOL} label ${LABELING}/other_features.model ${TETRA} --output ${CMAKE_CURRENT_BINARY_DIR}/never.lab)

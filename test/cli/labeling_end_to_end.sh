@@ -72,6 +72,13 @@ every_error "$WORK/seg1.log" above 0.4
 "$TOOL" train --classifier knn --output "$WORK/knn.model" --cache "$WORK/cache" --quiet "$MESH" "$WORK/truth.lab"
 "$TOOL" label "$WORK/knn.model" "$WORK/copy2.off" --output "$WORK/knn.lab" --cache "$WORK/cache" --quiet
 "$TOOL" evaluate "$WORK/copy2.off" "$WORK/knn.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "knn accuracy " $2; exit !($2 >= 0.6) }'
+# A random forest instead of boosted trees: the same features, CRF and model
+# file, its classifier named.
+"$TOOL" train --classifier forest --trees 30 --output "$WORK/forest.model" --cache "$WORK/cache" --quiet \
+  --samples-per-shape 3000 "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
+grep -a -q '^classifier forest$' "$WORK/forest.model"
+"$TOOL" label "$WORK/forest.model" "$WORK/copy2.off" --output "$WORK/forest.lab" --cache "$WORK/cache" --quiet
+"$TOOL" evaluate "$WORK/copy2.off" "$WORK/forest.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "forest accuracy " $2; exit !($2 >= 0.85) }'
 # Local signatures (of geodesic balls of 0.3 times the mean eccentricity)
 # instead of the global one: recorded in the model, which label then follows.
 "$TOOL" train --signature-radii 0.3 --output "$WORK/local.model" --cache "$WORK/cache" --quiet --rounds 30 \
