@@ -12,8 +12,9 @@ each face, no CRF: the CRF moves the error by less than a point, see
 segmentation.md), their mean, spread, accuracy, and the error of the averaged
 probabilities of all the seeds.  Same classifier settings as `toposig train`
 (multi:softprob, hist trees of depth 6, 60 rounds, eta 0.2, subsampling 0.7,
-6000 faces per training mesh), through XGBoost's Python module (Debian
-python3-xgboost, not a dependency of the package).
+6000 faces per training mesh; with --forest those of `train --classifier
+forest`), through XGBoost's Python module (Debian python3-xgboost, not a
+dependency of the package).
 
   examples/benchmark/psb_table1.py --toposig build/src/toposig --work build/psb_bench   # data, feature cache
   examples/benchmark/psb_seed_study.py --toposig build/src/toposig --work build/psb_bench --seeds 5 \\
@@ -122,6 +123,8 @@ def main():
     parser.add_argument("--local-radii", default="",
                         help="r1,r2,...: the second pipeline takes local signatures of these radii "
                              "(fractions of the mean eccentricity) instead of the global one")
+    parser.add_argument("--forest", action="store_true",
+                        help="the settings of train --classifier forest (XGBoost's random forest) instead of boosting")
     parser.add_argument("--without-hks", action="store_true",
                         help="leave the heat kernel signature out of both pipelines (psb_table1.py --without-hks)")
     parser.add_argument("--threads", type=int, default=2, help="of toposig diagrams")
@@ -189,7 +192,13 @@ def main():
                 labels = np.concatenate([y[i][sample[i]] for i in train])
                 parameters = dict(objective="multi:softprob", num_class=label_count, tree_method="hist", max_depth=6,
                                   eta=0.2, subsample=0.7, colsample_bytree=0.7, nthread=2, seed=seed, verbosity=0)
-                model = xgboost.train(parameters, xgboost.DMatrix(rows, label=labels), 60)
+                rounds = 60
+                if args.forest:  # train --classifier forest's settings
+                    parameters.update(max_depth=12, eta=1, subsample=0.63, num_parallel_tree=100, reg_lambda=1e-5,
+                                      colsample_bynode=np.sqrt(len(columns)) / len(columns))
+                    del parameters["colsample_bytree"]
+                    rounds = 1
+                model = xgboost.train(parameters, xgboost.DMatrix(rows, label=labels), rounds)
                 score = np.zeros(2)
                 for i in test:
                     p = model.predict(xgboost.DMatrix(x[i][:, columns]))
