@@ -24,7 +24,6 @@ namespace toposig {
 /// the first `signature_dim` of those terms.
 constexpr std::size_t cached_signature_terms = 20;
 
-
 struct Feature_options
 {
   bool with_signature = true;      // the topological signature of the face

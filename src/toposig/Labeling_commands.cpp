@@ -437,10 +437,11 @@ int run_train(const std::vector<std::string>& args)
           if (i != out) others.push_back(&shapes[i]);
         // Half the faces and rounds: the weight is chosen on models a quarter
         // as costly as the final one, which leaves its choice nearly unchanged.
-        Xgboost_parameters half = xgb;
         // Half the rounds (or trees), but not below 10 nor above R (or T).
-        half.rounds = (std::max)((std::min)(10, xgb.rounds), xgb.rounds / 2);
-        half.forest_trees = (std::max)((std::min)(10, xgb.forest_trees), xgb.forest_trees / 2);
+        auto halved = [](int n) { return (std::max)((std::min)(10, n), n / 2); };
+        Xgboost_parameters half = xgb;
+        half.rounds = halved(xgb.rounds);
+        half.forest_trees = halved(xgb.forest_trees);
         const std::string fold = train_xgboost(others, model.label_count, half, 2);
         const Training_shape& s = shapes[out];
         const std::vector<double> p = xgboost_predict(fold, as_float(all_face_rows(s.features)), s.features.columns,

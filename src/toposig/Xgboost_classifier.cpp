@@ -74,8 +74,7 @@ std::string xgboost_train(const std::vector<float>& features, std::size_t column
   booster.set("nthread", std::to_string(p.threads));
   booster.set("seed", std::to_string(p.seed));
   booster.set("verbosity", "0");
-  const int rounds = p.forest_trees > 0 ? 1 : p.rounds;
-  for (int round = 0; round < rounds; ++round) check(XGBoosterUpdateOneIter(booster.handle, round, train.handle), "training");
+  for (int round = 0; round < p.rounds; ++round) check(XGBoosterUpdateOneIter(booster.handle, round, train.handle), "training");
   bst_ulong length = 0;
   const char* bytes = nullptr;
   check(XGBoosterSaveModelToBuffer(booster.handle, "{\"format\": \"ubj\"}", &length, &bytes), "saving");

@@ -23,9 +23,10 @@ struct Xgboost_parameters
   double column_sample = 0.7;
   int threads = 0;          // 0: all cores
   int seed = 0;
-  // A random forest instead of boosting (XGBoost's random-forest mode): one
-  // round of `forest_trees` trees per label, averaged, each on `subsample` of
-  // the rows and `sqrt(columns)` columns per split.  See random_forest().
+  // A random forest instead of boosting (XGBoost's random-forest mode): each
+  // round grows `forest_trees` trees per label, averaged, each on `subsample`
+  // of the rows and `sqrt(columns)` columns per split; random_forest() sets
+  // one round.
   int forest_trees = 0;
 };
 

@@ -278,24 +278,34 @@ BOOST_AUTO_TEST_CASE(overflowing_descriptors_are_refused_not_turned_into_a_map_o
   BOOST_CHECK_THROW(TS::estimate_functional_map(1e200 * A, 1e200 * B, lambda, mu, 0.1), std::overflow_error);
 }
 
-BOOST_AUTO_TEST_CASE(nearest_rows_agree_with_brute_force)
+// A rows x columns matrix of values uniform in [-1, 1].
+Eigen::MatrixXd uniform_matrix(Eigen::Index rows, Eigen::Index columns, std::mt19937& random)
 {
-  std::mt19937 random(5);
   std::uniform_real_distribution<double> uniform(-1, 1);
-  Eigen::MatrixXd Q(700, 12), P(600, 12);
-  for (Eigen::Index i = 0; i < Q.size(); ++i) Q.data()[i] = uniform(random);
-  for (Eigen::Index i = 0; i < P.size(); ++i) P.data()[i] = uniform(random);
-  const TS::Point_to_point_map nn = TS::nearest_rows(Q, P);
+  Eigen::MatrixXd m(rows, columns);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = uniform(random);
+  return m;
+}
+
+// The queries whose found row is farther than the brute-force nearest one:
+// single precision may swap two rows at the same distance to 1e-5, no more.
+int nearest_rows_disagreements(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& P, const TS::Point_to_point_map& nn)
+{
   int disagreements = 0;
   for (Eigen::Index i = 0; i < Q.rows(); ++i) {
     Eigen::Index best;
-    (P.rowwise() - Q.row(i)).rowwise().squaredNorm().minCoeff(&best);
-    const double d_best = (P.row(best) - Q.row(i)).squaredNorm();
+    const double d_best = (P.rowwise() - Q.row(i)).rowwise().squaredNorm().minCoeff(&best);
     const double d_found = (P.row(static_cast<Eigen::Index>(nn[static_cast<std::size_t>(i)])) - Q.row(i)).squaredNorm();
-    // Single precision may swap two rows at the same distance to 1e-5, no more.
     if (static_cast<std::size_t>(best) != nn[static_cast<std::size_t>(i)] && d_found > d_best + 1e-5) ++disagreements;
   }
-  BOOST_CHECK_EQUAL(disagreements, 0);
+  return disagreements;
+}
+
+BOOST_AUTO_TEST_CASE(nearest_rows_agree_with_brute_force)
+{
+  std::mt19937 random(5);
+  const Eigen::MatrixXd Q = uniform_matrix(700, 12, random), P = uniform_matrix(600, 12, random);
+  BOOST_CHECK_EQUAL(nearest_rows_disagreements(Q, P, TS::nearest_rows(Q, P)), 0);
 }
 
 BOOST_AUTO_TEST_CASE(nearest_rows_over_several_chunks_of_points)
@@ -303,10 +313,7 @@ BOOST_AUTO_TEST_CASE(nearest_rows_over_several_chunks_of_points)
   // More points than one chunk of nearest_rows (16,384): the minimum is kept
   // across chunks, and an exact tie between two chunks goes to the smaller index.
   std::mt19937 random(11);
-  std::uniform_real_distribution<double> uniform(-1, 1);
-  Eigen::MatrixXd P(40000, 3), Q(300, 3);
-  for (Eigen::Index i = 0; i < P.size(); ++i) P.data()[i] = uniform(random);
-  for (Eigen::Index i = 0; i < Q.size(); ++i) Q.data()[i] = uniform(random);
+  Eigen::MatrixXd P = uniform_matrix(40000, 3, random), Q = uniform_matrix(300, 3, random);
   // Query 0 sits on two identical rows, one in the first chunk, one in the third.
   P.row(39000) = P.row(7);
   Q.row(0) = P.row(7);
@@ -315,14 +322,7 @@ BOOST_AUTO_TEST_CASE(nearest_rows_over_several_chunks_of_points)
   const TS::Point_to_point_map nn = TS::nearest_rows(Q, P);
   BOOST_CHECK_EQUAL(nn[0], 7u);
   BOOST_CHECK_EQUAL(nn[1], 38123u);
-  int disagreements = 0;
-  for (Eigen::Index i = 0; i < Q.rows(); ++i) {
-    Eigen::Index best;
-    const double d_best = (P.rowwise() - Q.row(i)).rowwise().squaredNorm().minCoeff(&best);
-    const double d_found = (P.row(static_cast<Eigen::Index>(nn[static_cast<std::size_t>(i)])) - Q.row(i)).squaredNorm();
-    if (static_cast<std::size_t>(best) != nn[static_cast<std::size_t>(i)] && d_found > d_best + 1e-5) ++disagreements;
-  }
-  BOOST_CHECK_EQUAL(disagreements, 0);
+  BOOST_CHECK_EQUAL(nearest_rows_disagreements(Q, P, nn), 0);
 }
 
 BOOST_AUTO_TEST_CASE(evaluation_agrees_with_direct_distances)
