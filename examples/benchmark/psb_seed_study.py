@@ -11,10 +11,12 @@ prints per category the Rand index error of each seed (most probable label of
 each face, no CRF: the CRF moves the error by less than a point, see
 segmentation.md), their mean, spread, accuracy, and the error of the averaged
 probabilities of all the seeds.  Same classifier settings as `toposig train`
-(multi:softprob, hist trees of depth 6, 60 rounds, eta 0.2, subsampling 0.7,
-6000 faces per training mesh; with --forest those of `train --classifier
-forest`), through XGBoost's Python module (Debian python3-xgboost, not a
-dependency of the package).
+(its default random forest: multi:softprob, one round of 100 hist trees of
+depth 12 per label, 63 % of the rows per tree, sqrt of the columns per split,
+6000 faces per training mesh; with --classifier xgboost those of `train
+--classifier xgboost`: boosted trees of depth 6, 60 rounds, eta 0.2,
+subsampling 0.7), through XGBoost's Python module (Debian python3-xgboost, not
+a dependency of the package).
 
   examples/benchmark/psb_table1.py --toposig build/src/toposig --work build/psb_bench   # data, feature cache
   examples/benchmark/psb_seed_study.py --toposig build/src/toposig --work build/psb_bench --seeds 5 \\
@@ -123,8 +125,9 @@ def main():
     parser.add_argument("--local-radii", default="",
                         help="r1,r2,...: the second pipeline takes local signatures of these radii "
                              "(fractions of the mean eccentricity) instead of the global one")
-    parser.add_argument("--forest", action="store_true",
-                        help="the settings of train --classifier forest (XGBoost's random forest) instead of boosting")
+    parser.add_argument("--classifier", default="forest", choices=["forest", "xgboost"],
+                        help="the settings of train --classifier forest (default, XGBoost's random forest) "
+                             "or xgboost (boosted trees)")
     parser.add_argument("--without-hks", action="store_true",
                         help="leave the heat kernel signature out of both pipelines (psb_table1.py --without-hks)")
     parser.add_argument("--threads", type=int, default=2, help="of toposig diagrams")
@@ -193,7 +196,7 @@ def main():
                 parameters = dict(objective="multi:softprob", num_class=label_count, tree_method="hist", max_depth=6,
                                   eta=0.2, subsample=0.7, colsample_bytree=0.7, nthread=2, seed=seed, verbosity=0)
                 rounds = 60
-                if args.forest:  # train --classifier forest's settings
+                if args.classifier == "forest":  # train --classifier forest's settings
                     parameters.update(max_depth=12, eta=1, subsample=0.63, num_parallel_tree=100, reg_lambda=1e-5,
                                       colsample_bynode=np.sqrt(len(columns)) / len(columns))
                     del parameters["colsample_bytree"]

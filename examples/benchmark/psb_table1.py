@@ -16,7 +16,8 @@ The data are unpacked into the build folder (never into the sources):
   examples/benchmark/psb_table1.py --toposig build/src/toposig --work build/psb_bench
 Options: --categories A,B (a subset), --jobs N (categories run in parallel),
 --threads N (per toposig), --smoothness-grid L1,L2,... (passed to train),
---runs NAME (the subfolder of the results), --segmentations (the CRF weight chosen against
+--runs NAME (the subfolder of the results), --classifier xgboost (boosted trees instead of
+the default random forest for the classical and signature pipelines), --segmentations (the CRF weight chosen against
 the training shapes' human segmentations), --without-hks (no heat kernel signature among the
 features of the XGBoost pipelines), --signature-radii LIST (passed to train for the signature
 pipeline: global by default, or local signatures of geodesic balls; the kNN baseline keeps the
@@ -119,13 +120,13 @@ def category_run(args, category, ids):
                 pairs += [os.path.join(psb, "%s.off" % i), os.path.join(psb, "%s.lab" % i)]
             grid = ["--smoothness-grid", args.smoothness_grid] if args.smoothness_grid and name != "knn" else []
             hks = ["--without-hks"] if args.without_hks and name != "knn" else []
-            forest = ["--classifier", "forest"] if args.forest and name != "knn" else []
+            classifier = ["--classifier", args.classifier] if name != "knn" else []
             # train reads only the segmentations named after its training meshes.
             segs = ["--segmentations", os.path.join(psb, "seg")] if args.segmentations and name != "knn" else []
             # The classical pipeline has no signature: train refuses --signature-dim for it.
             dim = ["--signature-dim", str(args.signature_dim)] if name != "classical" else []
             run([args.toposig, "train", "--output", model] + dim
-                + options + forest + hks + grid + segs + (radii if name == "signature" else []) + common + pairs, log)
+                + options + classifier + hks + grid + segs + (radii if name == "signature" else []) + common + pairs, log)
             train_time = time.time() - t0
             t0 = time.time()
             acc, rie = [], []
@@ -159,8 +160,9 @@ def main():
     parser.add_argument("--segmentations", action="store_true", help="the CRF weight chosen against the human "
                         "segmentations of the training shapes (train --segmentations), not their label segments")
     parser.add_argument("--runs", default="runs", help="subfolder of --work for the models, labels and results")
-    parser.add_argument("--forest", action="store_true", help="train --classifier forest (XGBoost's random forest) "
-                        "for the classical and signature pipelines, instead of boosted trees")
+    parser.add_argument("--classifier", default="forest", choices=["forest", "xgboost"],
+                        help="train --classifier of the classical and signature pipelines: forest (default, "
+                        "XGBoost's random forest) or xgboost (boosted trees; use another --runs folder)")
     parser.add_argument("--without-hks", action="store_true", help="no heat kernel signature among the features of "
                         "the XGBoost pipelines (use another --runs folder)")
     parser.add_argument("--signature-radii", default="", help="of the signature pipeline (toposig train "

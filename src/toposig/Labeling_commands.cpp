@@ -80,28 +80,30 @@ const char* features_help =
 
 const char* train_help =
     "usage: toposig train --output MODEL [--without-signature] [--without-hks]\n"
-    "                     [--classifier xgboost|forest|knn] [--knn-metric M]\n"
+    "                     [--classifier forest|xgboost|knn] [--knn-metric M]\n"
     "                     [--signature-dim D] [--signature-values V] [--signature-radii LIST] [--cache DIR]\n"
     "                     [--samples-per-shape N]\n"
-    "                     [--rounds R | --trees T]\n"
+    "                     [--trees T | --rounds R]\n"
     "                     [--smoothness L | --smoothness-grid L1,L2,...] [--segmentations DIR]\n"
     "                     [--threads N] [--quiet] MESH LABELS [MESH LABELS ...]\n"
     "\n"
     "Trains a face labeler from meshes and their per-face labels (LABELS: one\n"
     "whole number from 0 to 1023 per line and face, in the face order of MESH, as\n"
-    "the .lab files of the Princeton benchmark).  xgboost (default): gradient-boosted trees give\n"
-    "label probabilities from the classical features plus the signature (or the\n"
-    "classical ones alone with --without-signature); `label` then smooths them\n"
-    "with a CRF whose weight is chosen here by leave-one-shape-out on the\n"
-    "training meshes (the weight of the grid with the lowest mean Rand index\n"
-    "error).  forest: the same with a random forest (XGBoost's random-forest\n"
-    "mode) instead of boosting.  knn: the paper's baseline, the majority label of\n"
-    "the 100 nearest training faces in signature space, no smoothing.\n"
+    "the .lab files of the Princeton benchmark).  forest (default): a random\n"
+    "forest (XGBoost's random-forest mode) gives label probabilities from the\n"
+    "classical features plus the signature (or the classical ones alone with\n"
+    "--without-signature); `label` then smooths them with a CRF whose weight is\n"
+    "chosen here by leave-one-shape-out on the training meshes (the weight of\n"
+    "the grid with the lowest mean Rand index error).  xgboost: the same with\n"
+    "gradient-boosted trees instead of the forest.  knn: the paper's baseline,\n"
+    "the majority label of the 100 nearest training faces in signature space, no\n"
+    "smoothing.\n"
     "\n"
     "  --output MODEL  the model file (records labels, features and options)\n"
     "  --without-signature  classical features only\n"
     "  --without-hks   no heat kernel signature (see toposig features --help)\n"
-    "  --classifier C  xgboost (default: boosted trees), forest or knn\n"
+    "  --classifier C  forest (default: a random forest), xgboost (boosted trees)\n"
+    "                  or knn\n"
     "  --knn-metric M  knn only: chebyshev (default: the infinity norm, as in the\n"
     "                  paper) or euclidean\n"
     "  --signature-dim D  signature pair terms (default 10, at most 20)\n"
@@ -111,11 +113,11 @@ const char* train_help =
     "  --cache DIR     folder of cached features (see toposig features)\n"
     "  --samples-per-shape N  training faces drawn per mesh, at random with a fixed\n"
     "                  seed (default 6000; all faces when fewer)\n"
-    "  --rounds R      xgboost only: boosting rounds (default 60; the leave-one-out\n"
-    "                  models: half, at least 10, at most R)\n"
     "  --trees T       forest only: trees per label (default 100, of depth 12, each\n"
     "                  on 63 % of the faces and sqrt(features) features per split;\n"
     "                  the leave-one-out models: half, at least 10, at most T)\n"
+    "  --rounds R      xgboost only: boosting rounds (default 60; the leave-one-out\n"
+    "                  models: half, at least 10, at most R)\n"
     "  --smoothness L  the CRF weight, instead of choosing it\n"
     "  --smoothness-grid L1,...  the weights tried (default 0,0.02,0.05,0.1,0.2,0.5;\n"
     "                  with one training shape: 0, unless --smoothness is given)\n"
@@ -355,17 +357,19 @@ int run_train(const std::vector<std::string>& args)
   const std::vector<std::string>& files = cl.positional();
   if (files.empty() || files.size() % 2 != 0) throw Usage_error("give pairs of MESH LABELS (see --help)");
   Labeling_model model;
-  model.classifier = cl.value("--classifier", "xgboost");
-  if (model.classifier != "xgboost" && model.classifier != "forest" && model.classifier != "knn")
-    throw Usage_error("--classifier must be xgboost, forest or knn, not \"" + model.classifier + "\"");
+  // The forest by default: on the Princeton benchmark it gave the lowest error
+  // (mean Rand index error 11.77 against boosting's 12.54, segmentation.md).
+  model.classifier = cl.value("--classifier", "forest");
+  if (model.classifier != "forest" && model.classifier != "xgboost" && model.classifier != "knn")
+    throw Usage_error("--classifier must be forest, xgboost or knn, not \"" + model.classifier + "\"");
   if (cl.has("--rounds") && model.classifier != "xgboost")
-    throw Usage_error("--rounds is for --classifier xgboost (boosting rounds)");
-  if (cl.has("--trees") && model.classifier != "forest") throw Usage_error("--trees is for --classifier forest");
+    throw Usage_error("--rounds is for --classifier xgboost (boosting rounds: the default forest takes --trees)");
+  if (cl.has("--trees") && model.classifier != "forest") throw Usage_error("--trees is for --classifier forest (the default)");
   model.features = feature_options(cl);
   if (model.classifier == "knn") {
     if (cl.has("--without-signature")) throw Usage_error("the knn classifier works on the signature: no --without-signature");
     if (cl.has("--without-hks"))
-      throw Usage_error("--without-hks is for --classifier xgboost or forest (knn uses the signature alone)");
+      throw Usage_error("--without-hks is for --classifier forest or xgboost (knn uses the signature alone)");
     model.features.with_hks = false;
     model.features.with_classical = false;
     if (cl.has("--smoothness") || cl.has("--smoothness-grid") || cl.has("--segmentations"))
@@ -494,7 +498,7 @@ int run_label(const std::vector<std::string>& args)
   if (model.classifier == "knn")
     for (const char* option : {"--smoothness", "--probabilities", "--no-crf"})
       if (cl.has(option))
-        throw Usage_error(std::string(option) + " is for the xgboost and forest classifiers: a knn model has no "
+        throw Usage_error(std::string(option) + " is for the forest and xgboost classifiers: a knn model has no "
                                                 "probabilities and no CRF");
   const std::string path = cl.positional()[1];
   const Mesh mesh = read_mesh(path);

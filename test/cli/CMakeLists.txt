@@ -351,7 +351,7 @@ cli_test(train_help success "usage: toposig train" ${TOOL} train --help)
 cli_test(label_help success "usage: toposig label" ${TOOL} label --help)
 cli_test(evaluate_help success "usage: toposig evaluate" ${TOOL} evaluate --help)
 cli_test(features_help success "usage: toposig features" ${TOOL} features --help)
-cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nwithout hks accuracy 0\\.9[0-9]*\\nsegmentations accuracy 0\\.9[0-9]*\\nknn accuracy [0-9.]+\\nforest accuracy 0\\.9[0-9]*\\nlocal accuracy 0\\.9[0-9]*\\nlocal model checks passed\\n$"
+cli_test(labeling_end_to_end success "accuracy 0\\.9[0-9]* rand_index_error 0\\.[0-9e-]+\\nwithout hks accuracy 0\\.9[0-9]*\\nsegmentations accuracy 0\\.9[0-9]*\\nknn accuracy [0-9.]+\\nboosting accuracy 0\\.9[0-9]*\\nlocal accuracy 0\\.9[0-9]*\\nlocal model checks passed\\n$"
          bash ${CMAKE_CURRENT_SOURCE_DIR}/labeling_end_to_end.sh ${TOOL} ${TOPOSIG_TEST_DATA}/elephant.off
          ${CMAKE_CURRENT_BINARY_DIR}/labeling)
 set_tests_properties(cli_labeling_end_to_end PROPERTIES TIMEOUT 300)
@@ -371,7 +371,7 @@ cli_test(evaluate_seg_empty failure "--seg needs at least one segmentation file"
 cli_test(evaluate_quad_mesh failure "torus_quad.off: evaluate needs a triangle mesh"
          bash -c "seq 25 > ${OUT}/quad.labels && $<TARGET_FILE:toposig> evaluate ${TOPOSIG_TEST_DATA}/torus_quad.off ${OUT}/quad.labels --truth ${OUT}/quad.labels")
 # Options a kNN model cannot use are refused before the features are computed.
-cli_test(label_knn_no_crf failure "^toposig label: --no-crf is for the xgboost and forest classifiers: a knn model has no probabilities and no CRF\\n$"
+cli_test(label_knn_no_crf failure "^toposig label: --no-crf is for the forest and xgboost classifiers: a knn model has no probabilities and no CRF\\n$"
          ${TOOL} label ${LABELING}/tetrahedron_knn.model ${TETRA} --output ${OUT}/never.lab --no-crf)
 cli_test(features_signature_dim_without_signature failure "--signature-dim and --without-signature both given"
          ${TOOL} features ${TETRA} --without-signature --signature-dim 5 -o ${OUT}/never.npy)
@@ -434,7 +434,7 @@ cli_test(labels_negative failure "line 2: \"-1\" is not a label"
 cli_test(train_odd_arguments failure "give pairs of MESH LABELS" ${TOOL} train --output x.model ${TETRA})
 cli_test(train_no_output failure "--output MODEL is required" ${TOOL} train ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_output_twice failure "--output and -o both given" ${TOOL} train --output x.model -o y.model ${TETRA} ${LABELING}/tetrahedron.labels)
-cli_test(train_bad_classifier failure "--classifier must be xgboost, forest or knn, not \"svm\""
+cli_test(train_bad_classifier failure "--classifier must be forest, xgboost or knn, not \"svm\""
          ${TOOL} train --output x.model --classifier svm ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_bad_knn_metric failure "--knn-metric must be chebyshev or euclidean, not \"manhattan\""
          ${TOOL} train --output x.model --classifier knn --knn-metric manhattan ${TETRA} ${LABELING}/tetrahedron.labels)
@@ -443,16 +443,21 @@ cli_test(train_knn_metric_without_knn failure "--knn-metric is for --classifier 
 foreach(option --rounds --without-hks)
   if(option STREQUAL "--rounds")
     set(value 5)
+    set(classifiers "xgboost")
   else()
     set(value "")
+    set(classifiers "forest or xgboost")
   endif()
-  cli_test(train_knn${option} failure "${option} is for --classifier xgboost"
+  cli_test(train_knn${option} failure "${option} is for --classifier ${classifiers}"
            ${TOOL} train --output x.model --classifier knn ${option} ${value} ${TETRA} ${LABELING}/tetrahedron.labels)
 endforeach()
-cli_test(train_forest_rounds failure "--rounds is for --classifier xgboost \\(boosting rounds\\)"
+cli_test(train_forest_rounds failure "--rounds is for --classifier xgboost \\(boosting rounds: the default forest takes --trees\\)"
          ${TOOL} train --output x.model --classifier forest --rounds 5 ${TETRA} ${LABELING}/tetrahedron.labels)
-cli_test(train_trees_without_forest failure "--trees is for --classifier forest"
-         ${TOOL} train --output x.model --trees 5 ${TETRA} ${LABELING}/tetrahedron.labels)
+# The forest is the default classifier: --rounds alone is refused as with it.
+cli_test(train_default_rounds failure "--rounds is for --classifier xgboost \\(boosting rounds: the default forest takes --trees\\)"
+         ${TOOL} train --output x.model --rounds 5 ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_trees_without_forest failure "--trees is for --classifier forest \\(the default\\)"
+         ${TOOL} train --output x.model --classifier xgboost --trees 5 ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_forest_no_trees failure "option --trees must be between 1 and 10000, not 0"
          ${TOOL} train --output x.model --classifier forest --trees 0 ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_quads failure "the face features need a triangle mesh"
@@ -507,11 +512,11 @@ corrupt_model_test(label_version_2_model_nan "the model's kNN data has a non-fin
 # UBJSON announcing a key longer than the bytes: refused before XGBoost's
 # loader, which would read past them.
 corrupt_model_test(label_version_2_model_key_length "corrupt model file \\(its XGBoost payload is not well-formed UBJSON: a key length of 4294967303 with [0-9]+ bytes left at byte 10\\)"
-                   key-length ${TETRA_OUTWARD} --without-signature)
+                   key-length ${TETRA_OUTWARD} "--classifier xgboost --without-signature")
 # The first tree with a child out of range: refused before XGBoost's
 # predictor, which would follow it.
 corrupt_model_test(label_version_2_model_child_index "corrupt model file \\(its XGBoost payload is not a model XGBoost can use: tree 0, node 0: a child index of 5 for 1 nodes\\)"
-                   child-index ${TETRA_OUTWARD} --without-signature)
+                   child-index ${TETRA_OUTWARD} "--classifier xgboost --without-signature")
 # Version 2 copies of a trained model, corrupted where XGBoost 1.7 trusts the
 # model (a parent, the categories, a char marker read signed): each refused by name.
 cli_test(label_version_2_models_corrupt_trees success "parent: status 2: [^\\n]*tree 0, node 1: its parent is 2147483632, not the node 0 whose child it is\\)\\ncategories: status 2: [^\\n]*tree 0: categories_nodes is not empty[^\\n]*\\nchar-marker: status 2: [^\\n]*not well-formed UBJSON: a marker XGBoost does not read \\('C'\\) at byte [0-9]+\\)\\n"

@@ -1,6 +1,6 @@
 #!/bin/bash
 # usage: corrupt_xgboost_models.sh TOOL MESH WORK_DIR
-# Trains an XGBoost model on MESH (labels: face index modulo 3, so that the
+# Trains a boosted XGBoost model on MESH (labels: face index modulo 3, so that the
 # trees split), then labels MESH with version 2 copies of it (no checksum)
 # corrupted as make_version_2_model.py says: parent, categories, char-marker.
 # Each must be refused by toposig's check of the payload (XGBoost 1.7 would
@@ -11,7 +11,7 @@ TOOL=$1 MESH=$2 WORK=$3
 mkdir -p "$WORK"
 faces=$("$TOOL" info "$MESH" | awk '$1 == "faces:" { print $2 }')
 awk -v n="$faces" 'BEGIN { for (i = 0; i < n; ++i) print i % 3 }' > "$WORK/modulo.lab"
-"$TOOL" train --output "$WORK/model4" --without-signature --rounds 2 --samples-per-shape 1000 --quiet \
+"$TOOL" train --output "$WORK/model4" --classifier xgboost --without-signature --rounds 2 --samples-per-shape 1000 --quiet \
   "$MESH" "$WORK/modulo.lab" || exit 1
 for corruption in parent categories char-marker; do
   /usr/bin/python3 "$(dirname "$0")/make_version_2_model.py" "$WORK/model4" "$WORK/$corruption.model" $corruption || exit 1

@@ -26,8 +26,9 @@ move() {
 }
 move "$WORK/copy1.off" 0.5236 3.0
 move "$WORK/copy2.off" 1.309 0.25
-"$TOOL" train --output "$WORK/model" --cache "$WORK/cache" --quiet --rounds 30 --samples-per-shape 3000 \
+"$TOOL" train --output "$WORK/model" --cache "$WORK/cache" --quiet --trees 30 --samples-per-shape 3000 \
   "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
+grep -a -q '^classifier forest$' "$WORK/model"
 "$TOOL" label "$WORK/model" "$WORK/copy2.off" --output "$WORK/predicted.lab" --cache "$WORK/cache" --quiet
 "$TOOL" evaluate "$WORK/copy2.off" "$WORK/predicted.lab" --truth "$WORK/truth.lab" > "$WORK/evaluation.txt"
 accuracy=$(awk '$1 == "accuracy" { print $2 }' "$WORK/evaluation.txt")
@@ -36,7 +37,7 @@ echo "accuracy $accuracy rand_index_error $error"
 awk -v a="$accuracy" -v e="$error" 'BEGIN { exit !(a >= 0.85 && e <= 0.25) }'
 # Without the heat kernel signature (by default among the features;
 # scale-invariant too: the mesh is scaled to unit area first).
-"$TOOL" train --without-hks --output "$WORK/hks.model" --cache "$WORK/cache" --quiet --rounds 30 --samples-per-shape 3000 \
+"$TOOL" train --without-hks --output "$WORK/hks.model" --cache "$WORK/cache" --quiet --trees 30 --samples-per-shape 3000 \
   "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
 "$TOOL" label "$WORK/hks.model" "$WORK/copy2.off" --output "$WORK/hks.lab" --cache "$WORK/cache" --quiet
 "$TOOL" evaluate "$WORK/copy2.off" "$WORK/hks.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "without hks accuracy " $2; exit !($2 >= 0.85) }'
@@ -45,7 +46,7 @@ awk -v a="$accuracy" -v e="$error" 'BEGIN { exit !(a >= 0.85 && e <= 0.25) }'
 mkdir -p "$WORK/seg"
 cp "$WORK/truth.lab" "$WORK/seg/mesh_0.seg"
 cp "$WORK/truth.lab" "$WORK/seg/copy1.seg"
-"$TOOL" train --output "$WORK/seg.model" --cache "$WORK/cache" --rounds 30 --samples-per-shape 3000 \
+"$TOOL" train --output "$WORK/seg.model" --cache "$WORK/cache" --trees 30 --samples-per-shape 3000 \
   --smoothness-grid 0,0.5 --segmentations "$WORK/seg" "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab" \
   2> "$WORK/seg.log"
 # every_error LOG below|above T: every leave-one-out error that train printed
@@ -62,7 +63,7 @@ every_error "$WORK/seg.log" below 0.25
 mkdir -p "$WORK/seg1"
 sed 's/.*/0/' "$WORK/truth.lab" > "$WORK/seg1/mesh.seg"
 cp "$WORK/seg1/mesh.seg" "$WORK/seg1/copy1.seg"
-"$TOOL" train --output "$WORK/seg1.model" --cache "$WORK/cache" --rounds 30 --samples-per-shape 3000 \
+"$TOOL" train --output "$WORK/seg1.model" --cache "$WORK/cache" --trees 30 --samples-per-shape 3000 \
   --smoothness-grid 0,0.5 --segmentations "$WORK/seg1" "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab" \
   2> "$WORK/seg1.log"
 every_error "$WORK/seg1.log" above 0.4
@@ -72,16 +73,16 @@ every_error "$WORK/seg1.log" above 0.4
 "$TOOL" train --classifier knn --output "$WORK/knn.model" --cache "$WORK/cache" --quiet "$MESH" "$WORK/truth.lab"
 "$TOOL" label "$WORK/knn.model" "$WORK/copy2.off" --output "$WORK/knn.lab" --cache "$WORK/cache" --quiet
 "$TOOL" evaluate "$WORK/copy2.off" "$WORK/knn.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "knn accuracy " $2; exit !($2 >= 0.6) }'
-# A random forest instead of boosted trees: the same features, CRF and model
-# file, its classifier named.
-"$TOOL" train --classifier forest --trees 30 --output "$WORK/forest.model" --cache "$WORK/cache" --quiet \
+# Boosted trees instead of the default random forest: the same features, CRF
+# and model file, its classifier named.
+"$TOOL" train --classifier xgboost --rounds 30 --output "$WORK/boosting.model" --cache "$WORK/cache" --quiet \
   --samples-per-shape 3000 "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
-grep -a -q '^classifier forest$' "$WORK/forest.model"
-"$TOOL" label "$WORK/forest.model" "$WORK/copy2.off" --output "$WORK/forest.lab" --cache "$WORK/cache" --quiet
-"$TOOL" evaluate "$WORK/copy2.off" "$WORK/forest.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "forest accuracy " $2; exit !($2 >= 0.85) }'
+grep -a -q '^classifier xgboost$' "$WORK/boosting.model"
+"$TOOL" label "$WORK/boosting.model" "$WORK/copy2.off" --output "$WORK/boosting.lab" --cache "$WORK/cache" --quiet
+"$TOOL" evaluate "$WORK/copy2.off" "$WORK/boosting.lab" --truth "$WORK/truth.lab" | awk '$1 == "accuracy" { print "boosting accuracy " $2; exit !($2 >= 0.85) }'
 # Local signatures (of geodesic balls of 0.3 times the mean eccentricity)
 # instead of the global one: recorded in the model, which label then follows.
-"$TOOL" train --signature-radii 0.3 --output "$WORK/local.model" --cache "$WORK/cache" --quiet --rounds 30 \
+"$TOOL" train --signature-radii 0.3 --output "$WORK/local.model" --cache "$WORK/cache" --quiet --trees 30 \
   --samples-per-shape 3000 "$MESH" "$WORK/truth.lab" "$WORK/copy1.off" "$WORK/truth.lab"
 grep -a -q '^signature_radii 0.3$' "$WORK/local.model"
 grep -a -q '^features .*,sig@0.3_9_q$' "$WORK/local.model"
