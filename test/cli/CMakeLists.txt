@@ -517,6 +517,9 @@ corrupt_model_test(label_version_2_model_key_length "corrupt model file \\(its X
 # predictor, which would follow it.
 corrupt_model_test(label_version_2_model_child_index "corrupt model file \\(its XGBoost payload is not a model XGBoost can use: tree 0, node 0: a child index of 5 for 1 nodes\\)"
                    child-index ${TETRA_OUTWARD} "--classifier xgboost --without-signature")
+# A forest whose trees are not whole layers of num_parallel_tree trees a label.
+corrupt_model_test(label_version_2_model_layers "corrupt model file \\(its XGBoost payload is not a model XGBoost can use: 60 trees are not whole layers of num_parallel_tree \\(29\\) trees for each of 2 labels\\)"
+                   layers ${TETRA_OUTWARD} "--trees 30 --without-signature")
 # Version 2 copies of a trained model, corrupted where XGBoost 1.7 trusts the
 # model (a parent, the categories, a char marker read signed): each refused by name.
 cli_test(label_version_2_models_corrupt_trees success "parent: status 2: [^\\n]*tree 0, node 1: its parent is 2147483632, not the node 0 whose child it is\\)\\ncategories: status 2: [^\\n]*tree 0: categories_nodes is not empty[^\\n]*\\nchar-marker: status 2: [^\\n]*not well-formed UBJSON: a marker XGBoost does not read \\('C'\\) at byte [0-9]+\\)\\n"

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # Copyright (c) 2026 The Topological_signatures_3 authors.
 # SPDX-License-Identifier: LGPL-3.0-or-later
-"""usage: make_version_2_model.py MODEL OUT nan|key-length|child-index|parent|categories|char-marker
+"""usage: make_version_2_model.py MODEL OUT nan|key-length|child-index|parent|categories|char-marker|layers
 
 Rewrites a model of `toposig train` (version 6) as a version 2 file, which has
 no checksum, with one corruption that such an old file can hold and
@@ -17,20 +17,23 @@ no checksum, with one corruption that such an old file can hold and
   categories  (an XGBoost model) the first tree's categories_nodes [] made [0]
               (XGBoost's loader then reads categories that are not there);
   char-marker (an XGBoost model) the first output group of tree_info written
-              as a UBJSON char 'C' (XGBoost reads it signed, UBJSON unsigned)."""
+              as a UBJSON char 'C' (XGBoost reads it signed, UBJSON unsigned);
+  layers      (a forest model) its num_parallel_tree lowered by one, so that
+              its trees are no longer whole layers of that many trees a label
+              (XGBoost would group them otherwise than they were trained)."""
 import sys
 
 
 def main():
     if len(sys.argv) != 4 or sys.argv[3] not in ("nan", "key-length", "child-index", "parent", "categories",
-                                                  "char-marker"):
+                                                  "char-marker", "layers"):
         sys.exit(__doc__)
     source, target, corruption = sys.argv[1:4]
     data = open(source, "rb").read()
     head, separator, rest = data.partition(b"\npayload ")
     size_line, newline, payload = rest.partition(b"\n")
     lines = head.split(b"\n")
-    classifier = b"knn" if corruption == "nan" else b"xgboost"
+    classifier = {"nan": b"knn", "layers": b"forest"}.get(corruption, b"xgboost")
     if not lines[0].endswith(b" 6") or b"classifier " + classifier not in lines:
         sys.exit("not a version 6 %s model: %s" % (classifier.decode(), source))
     lines[0] = lines[0][:-1] + b"2"
@@ -69,6 +72,16 @@ def main():
             sys.exit("no tree_info array of int8 in the payload: " + source)
         at += len(key) + 8
         payload = payload[:at] + b"C" + payload[at + 1:]
+    elif corruption == "layers":
+        # A UBJSON string: 'S', 'L' and its length (8 bytes, big-endian), then the digits.
+        key = b"num_parallel_treeSL"
+        at = payload.find(key)
+        if at < 0:
+            sys.exit("no num_parallel_tree string in the payload: " + source)
+        at += len(key)
+        length = int.from_bytes(payload[at:at + 8], "big")
+        digits = str(int(payload[at + 8:at + 8 + length]) - 1).encode()
+        payload = payload[:at] + len(digits).to_bytes(8, "big") + digits + payload[at + 8 + length:]
     elif corruption == "key-length":
         # '{', then the first key: 'L' and its length, 8 bytes big-endian.
         if payload[:2] != b"{L":
