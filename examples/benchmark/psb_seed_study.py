@@ -13,10 +13,10 @@ segmentation.md), their mean, spread, accuracy, and the error of the averaged
 probabilities of all the seeds.  Same classifier settings as `toposig train`
 (its default random forest: multi:softprob, one round of 100 hist trees of
 depth 12 per label, 63 % of the rows per tree, sqrt of the columns per split,
-learning rate 1, L2 weight 1e-5, 6000 faces per training mesh; with --classifier xgboost those of `train
---classifier xgboost`: boosted trees of depth 6, 60 rounds, eta 0.2,
-subsampling 0.7), through XGBoost's Python module (Debian python3-xgboost, not
-a dependency of the package).
+learning rate 1, L2 weight 1e-5, 6000 faces per training mesh; with
+--classifier xgboost those of `train --classifier xgboost`: boosted trees of
+depth 6, 60 rounds, eta 0.2, subsampling 0.7), through XGBoost's Python module
+(Debian python3-xgboost, not a dependency of the package).
 
   examples/benchmark/psb_table1.py --toposig build/src/toposig --work build/psb_bench   # data, feature cache
   examples/benchmark/psb_seed_study.py --toposig build/src/toposig --work build/psb_bench --seeds 5 \\

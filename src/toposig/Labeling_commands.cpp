@@ -360,7 +360,7 @@ int run_train(const std::vector<std::string>& args)
   // The forest by default: on the Princeton benchmark it gave the lowest error
   // (mean Rand index error 11.77 against boosting's 12.54, segmentation.md).
   model.classifier = cl.value("--classifier", "forest");
-  if (model.classifier != "forest" && model.classifier != "xgboost" && model.classifier != "knn")
+  if (!known_classifier(model.classifier))
     throw Usage_error("--classifier must be forest, xgboost or knn, not \"" + model.classifier + "\"");
   if (cl.has("--rounds") && model.classifier != "xgboost")
     throw Usage_error("--rounds is for --classifier xgboost (boosting rounds: the default forest takes --trees)");
@@ -429,7 +429,7 @@ int run_train(const std::vector<std::string>& args)
     model.payload = pack_knn_payload(rows, model.feature_names.size(), labels);
   } else {
     // The CRF weight: leave one training shape out, label it with a model of
-    // the others (half the faces and rounds), keep the weight of the grid with the lowest mean Rand index
+    // the others (half the faces and rounds or trees), keep the weight of the grid with the lowest mean Rand index
     // error against its labels' segments (or, with --segmentations, the mean
     // error against its segmentations, as the benchmark scores).
     model.smoothness = grid.front();
@@ -439,9 +439,9 @@ int run_train(const std::vector<std::string>& args)
         std::vector<const Training_shape*> others;
         for (std::size_t i = 0; i < shapes.size(); ++i)
           if (i != out) others.push_back(&shapes[i]);
-        // Half the faces and rounds: the weight is chosen on models a quarter
-        // as costly as the final one, which leaves its choice nearly unchanged.
-        // Half the rounds (or trees), but not below 10 nor above R (or T).
+        // Half the faces and half the rounds or trees (not below 10 nor above
+        // R or T): the weight is chosen on models a quarter as costly as the
+        // final one, which leaves its choice nearly unchanged.
         auto halved = [](int n) { return (std::max)((std::min)(10, n), n / 2); };
         Xgboost_parameters half = xgb;
         half.rounds = halved(xgb.rounds);

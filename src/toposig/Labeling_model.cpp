@@ -128,7 +128,7 @@ Labeling_model read_model(const std::string& path)
     return x;
   };
   m.classifier = field("classifier");
-  if (m.classifier != "xgboost" && m.classifier != "forest" && m.classifier != "knn")
+  if (!known_classifier(m.classifier))
     throw Usage_error(path + ": unknown classifier \"" + m.classifier + "\" in the model");
   m.label_count = static_cast<std::size_t>(number("labels", 1, max_label_count));
   m.features.with_signature = number("with_signature", 0, 1) == 1;

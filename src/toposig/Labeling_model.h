@@ -22,13 +22,17 @@ namespace toposig {
 /// in proportion (part labels are small indices, as in the .lab files).
 constexpr std::size_t max_label_count = 1024;
 
+/// The classifiers of `train --classifier`, which model files name: "forest"
+/// and "xgboost" (boosted trees) are XGBoost models, "knn" the kNN baseline.
+inline bool known_classifier(const std::string& name) { return name == "forest" || name == "xgboost" || name == "knn"; }
+
 struct Labeling_model
 {
   std::string classifier;              // "xgboost" (boosted trees), "forest" (an XGBoost random forest) or "knn"
   std::size_t label_count = 0;
   Feature_options features;            // with_signature, with_classical, with_hks, signature_dim, signature_quantiles
   std::vector<std::string> feature_names;
-  double smoothness = 0;               // CRF weight (xgboost only)
+  double smoothness = 0;               // CRF weight (forest and xgboost only)
   std::size_t neighbours = 100;        // knn only
   std::string knn_metric = "euclidean"; // knn only: "chebyshev" or "euclidean" (the only one of version 1 files)
   std::string payload;                 // XGBoost model bytes, or the kNN training set

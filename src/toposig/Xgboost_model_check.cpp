@@ -378,10 +378,10 @@ void check_model(const Value& root, std::size_t feature_count, std::size_t label
   const long long parallel =
       whole_number_of(need(tree_counts, "num_parallel_tree", "gbtree_model_param"), "num_parallel_tree", 1,
                       std::max<double>(1, count));
-  const long long layer = parallel * std::max<long long>(1, classes);
-  if (parallel > 1 && static_cast<long long>(count) % layer != 0)
+  const long long groups_per_layer = std::max<long long>(1, classes);
+  if (parallel > 1 && static_cast<long long>(count) % (parallel * groups_per_layer) != 0)
     unusable(number_text(count) + " trees are not whole layers of num_parallel_tree (" + std::to_string(parallel) +
-             ") trees for each of " + std::to_string(std::max<long long>(1, classes)) + " labels");
+             ") trees for each of " + std::to_string(groups_per_layer) + " labels");
   const Value& groups = need(model, "tree_info", "the gbtree model");
   if (groups.kind != Value::array || !groups.items.empty() || groups.numbers.size() != trees.items.size())
     unusable("tree_info does not give one output group per tree");

@@ -440,17 +440,10 @@ cli_test(train_bad_knn_metric failure "--knn-metric must be chebyshev or euclide
          ${TOOL} train --output x.model --classifier knn --knn-metric manhattan ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_knn_metric_without_knn failure "--knn-metric is for --classifier knn"
          ${TOOL} train --output x.model --knn-metric euclidean ${TETRA} ${LABELING}/tetrahedron.labels)
-foreach(option --rounds --without-hks)
-  if(option STREQUAL "--rounds")
-    set(value 5)
-    set(classifiers "xgboost")
-  else()
-    set(value "")
-    set(classifiers "forest or xgboost")
-  endif()
-  cli_test(train_knn${option} failure "${option} is for --classifier ${classifiers}"
-           ${TOOL} train --output x.model --classifier knn ${option} ${value} ${TETRA} ${LABELING}/tetrahedron.labels)
-endforeach()
+cli_test(train_knn--rounds failure "--rounds is for --classifier xgboost"
+         ${TOOL} train --output x.model --classifier knn --rounds 5 ${TETRA} ${LABELING}/tetrahedron.labels)
+cli_test(train_knn--without-hks failure "--without-hks is for --classifier forest or xgboost"
+         ${TOOL} train --output x.model --classifier knn --without-hks ${TETRA} ${LABELING}/tetrahedron.labels)
 cli_test(train_forest_rounds failure "--rounds is for --classifier xgboost \\(boosting rounds: the default forest takes --trees\\)"
          ${TOOL} train --output x.model --classifier forest --rounds 5 ${TETRA} ${LABELING}/tetrahedron.labels)
 # The forest is the default classifier: --rounds alone is refused as with it.
