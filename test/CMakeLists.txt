@@ -26,6 +26,36 @@ toposig_add_test_executable(test_matching matching/test_matching.cpp)
 
 add_subdirectory(cli)
 
+# Each public header compiles on its own (it includes what it uses), so that
+# a user can include any of them first: one translation unit per header, built
+# by the test (not by default; about 10 s of CPU a header, and with ccache only
+# the changed ones cost).  The internal headers, which users do not include,
+# are left out, and so are X-macro lists, included several times by their owner.
+file(GLOB_RECURSE TOPOSIG_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/include/CGAL/*.h)
+set(TOPOSIG_HEADER_UNITS)
+foreach(header ${TOPOSIG_HEADERS})
+  file(READ ${PROJECT_SOURCE_DIR}/include/${header} text)
+  if(NOT header MATCHES "/internal/" AND NOT text MATCHES "no include guard on purpose")
+    string(MAKE_C_IDENTIFIER ${header} unit)
+    set(unit ${CMAKE_CURRENT_BINARY_DIR}/headers/${unit}.cpp)
+    set(old "")
+    if(EXISTS ${unit})
+      file(READ ${unit} old)
+    endif()
+    if(NOT old STREQUAL "#include <${header}>\n") # rewritten only when it changes: no rebuild
+      file(WRITE ${unit} "#include <${header}>\n")
+    endif()
+    list(APPEND TOPOSIG_HEADER_UNITS ${unit})
+  endif()
+endforeach()
+add_library(toposig_header_check OBJECT EXCLUDE_FROM_ALL ${TOPOSIG_HEADER_UNITS})
+target_link_libraries(toposig_header_check PRIVATE CGAL::Topological_signatures_3)
+# Only whether they compile matters: no optimisation, no debug information.
+target_compile_options(toposig_header_check PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-O0 -g0>)
+add_test(NAME headers_self_contained
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target toposig_header_check -j 2)
+
 # The independent oracle: GUDHI's persistence on SciPy's Dijkstra distances.
 # Debian's python3 has them (python3-gudhi, python3-scipy); another python3 on
 # the PATH (pyenv, a venv) may not, so each candidate is tried.

@@ -16,7 +16,6 @@
 #include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
 #include <CGAL/Topological_signatures_3/Segmentation/face_area_quantiles.h>
 #include <CGAL/Topological_signatures_3/Segmentation/face_signatures.h>
-#include <CGAL/Topological_signatures_3/internal/connected_components.h>
 
 #include <chrono>
 #include <cmath>
@@ -234,12 +233,12 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
                           ") where the vertex signatures of " + path + " have (" + std::to_string(nv) + ", " +
                           std::to_string(terms) + "): compute them with toposig signatures MESH --dim 21 --ecc --no-log");
       // Raw distances with the eccentricity first, as `toposig signatures --dim 21
-      // --ecc --no-log` writes them: finite and non-negative; each pair term at
-      // most half the eccentricity (a distance to the diagonal), which a file
-      // without --ecc fails; the eccentricity at least the Euclidean distance to
-      // the farthest vertex of its component (a geodesic is no shorter; 5 % margin
-      // for the heat method), which log-scaled values of a mesh larger than about
-      // a unit (log(1 + t) < 0.95 t for t > 0.1), or another mesh's, fail.
+      // --ecc --no-log` writes them: every row finite and non-negative, each pair
+      // term at most half the eccentricity (a distance to the diagonal), which a
+      // file without --ecc fails.  Then a few rows are recomputed here and must
+      // agree to 1e-9 of the eccentricity: a file of other distances (the heat
+      // method, exact geodesics), log-scaled or of another mesh would give the
+      // training and the test shapes signatures of different definitions.
       const std::string advice = ": compute them with toposig signatures MESH --dim 21 --ecc --no-log";
       for (std::size_t v = 0; v < nv; ++v)
         for (std::size_t c = 0; c < terms; ++c) {
@@ -250,20 +249,23 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
             throw Usage_error(vertex_signature_file + ": at vertex " + std::to_string(v) +
                               ", a pair term is above half the eccentricity (the first column)" + advice);
         }
-      std::vector<std::size_t> component; // the farthest vertex of its own component
-      TS::internal::connected_component_labels(mesh, get(boost::vertex_index, mesh), component);
-      const std::size_t probes = std::min<std::size_t>(nv, 16);
+      const std::size_t probes = std::min<std::size_t>(nv, 4);
+      std::vector<double> computed(terms);
       for (std::size_t k = 0; k < probes; ++k) {
         const std::size_t v = k * nv / probes;
-        const auto p = mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(v)));
-        double farthest = 0;
-        for (auto w : mesh.vertices())
-          if (component[static_cast<std::size_t>(w)] == component[v])
-            farthest = std::max(farthest, std::sqrt(CGAL::squared_distance(p, mesh.point(w))));
-        if (vertex_signatures[v * terms] < 0.95 * farthest)
-          throw Usage_error(vertex_signature_file + ": the eccentricity of vertex " + std::to_string(v) + " (" +
-                            std::to_string(vertex_signatures[v * terms]) + ") is below its straight-line distance to the "
-                            "farthest vertex (" + std::to_string(farthest) + "): log-scaled, or not of " + path + "?" + advice);
+        TS::vertex_signature(mesh, Mesh::Vertex_index(static_cast<Mesh::size_type>(v)), computed.begin(),
+                             cached_signature_parameters());
+        const double* row = &vertex_signatures[v * terms];
+        for (std::size_t c = 0; c < terms; ++c)
+          if (!(std::abs(row[c] - computed[c]) <= 1e-9 * computed[0])) {
+            std::ostringstream message;
+            message.precision(17);
+            message << vertex_signature_file << ": at vertex " << v << ", column " << c << " is " << row[c]
+                    << " where its Dijkstra signature has " << computed[c]
+                    << ": of other distances (--distance), log-scaled, or not of " << path
+                    << "? Compute them with toposig signatures MESH --dim 21 --ecc --no-log";
+            throw Usage_error(message.str());
+          }
       }
       if (!file.empty()) write_matrix(file, vertex_signatures, terms);
     } else if (file.empty() || !read_cached(file, nv, terms, vertex_signatures)) {

@@ -469,8 +469,10 @@ cli_test(features_bad_vertex_signatures failure "shape \\(4, 2\\) where the vert
          bash -c "$<TARGET_FILE:toposig> signatures ${TETRA} --dim 2 -o ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy && $<TARGET_FILE:toposig> features ${TETRA_OUTWARD} --vertex-signatures ${CMAKE_CURRENT_BINARY_DIR}/tetra2.npy")
 cli_test(features_vertex_signatures_without_ecc failure "a pair term is above half the eccentricity"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/knot.off --dim 21 --no-log --quiet -o ${OUT}/knot_noecc.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/knot.off --without-hks --quiet --vertex-signatures ${OUT}/knot_noecc.npy")
-cli_test(features_vertex_signatures_log failure "is below its straight-line distance to the farthest vertex"
+cli_test(features_vertex_signatures_log failure "at vertex 0, column 0 is [0-9.e+-]+ where its Dijkstra signature has [0-9.e+-]+: of other distances \\(--distance\\), log-scaled, or not of"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/bunny.off --dim 21 --ecc --quiet -o ${OUT}/bunny_log.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/bunny.off --without-hks --quiet --vertex-signatures ${OUT}/bunny_log.npy")
+cli_test(features_vertex_signatures_heat failure "at vertex 0, column [0-9]+ is [0-9.e+-]+ where its Dijkstra signature has"
+         bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/bunny.off --dim 21 --ecc --no-log --distance heat --quiet -o ${OUT}/bunny_heat.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/bunny.off --without-hks --quiet --vertex-signatures ${OUT}/bunny_heat.npy")
 cli_test(features_vertex_signatures_two_components success "8 faces, 46 features"
          bash -c "$<TARGET_FILE:toposig> signatures ${TOPOSIG_TEST_DATA}/two_tetrahedra.off --dim 21 --ecc --no-log -o ${OUT}/two.npy && $<TARGET_FILE:toposig> features ${TOPOSIG_TEST_DATA}/two_tetrahedra.off --without-hks --vertex-signatures ${OUT}/two.npy -o ${OUT}/two_features.npy")
 cli_test(train_label_too_large failure "big.labels line 4: \"5000\" is not a label \\(a whole number from 0 to 1023\\)"

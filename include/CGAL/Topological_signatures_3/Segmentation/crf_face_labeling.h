@@ -10,6 +10,8 @@
 /// adjacency graph whose weights follow the dihedral angles and the edge
 /// lengths, minimised by alpha-expansion (`CGAL::alpha_expansion_graphcut`).
 
+#include <CGAL/Kernel/global_functions.h>
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/alpha_expansion_graphcut.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -81,7 +83,7 @@ Face_adjacency face_adjacency(const TriangleMesh& mesh)
     if (f == g) continue;
     const Point& p = get(vpm, source(h, mesh));
     const Point& q = get(vpm, target(h, mesh));
-    lengths.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q))));
+    lengths.push_back(std::sqrt(CGAL::to_double((q - p).squared_length())));
     // A zero-area face has no normal: its edges count as flat (the dearest to
     // cut), not as right angles, so that boundaries are not drawn through slivers.
     const bool has_normals = result.face_areas[f] > 0 && result.face_areas[g] > 0;
