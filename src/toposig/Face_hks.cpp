@@ -7,6 +7,7 @@
 
 #include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/spectral_descriptors.h>
+#include <CGAL/Topological_signatures_3/Segmentation/internal/vertex_mean_on_face.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,13 +42,13 @@ std::vector<double> face_heat_kernel_signatures(const Mesh& mesh, const std::str
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": no heat kernel signature (" + e.what() + "; --without-hks leaves it out)");
   }
+  // Row-major, so that a vertex's row is contiguous for the face means.
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> by_vertex = hks;
   std::vector<double> result(nf * columns, 0.);
-  for (auto f : scaled.faces()) {
-    double* row = &result[static_cast<std::size_t>(f) * columns];
-    for (auto v : CGAL::vertices_around_face(scaled.halfedge(f), scaled))
-      for (std::size_t c = 0; c < columns; ++c)
-        row[c] += hks(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(c)) / 3;
-  }
+  for (auto f : scaled.faces())
+    TS::internal::vertex_mean_on_face(
+        scaled, f, columns, [&](Mesh::Vertex_index v) { return by_vertex.row(static_cast<Eigen::Index>(v)).data(); },
+        &result[static_cast<std::size_t>(f) * columns]);
   return result;
 }
 

@@ -14,6 +14,7 @@
 
 #include <CGAL/Topological_signatures_3/geodesic_distances.h>
 #include <CGAL/Topological_signatures_3/Segmentation/internal/Point_grid.h>
+#include <CGAL/Topological_signatures_3/Segmentation/internal/vertex_mean_on_face.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -284,13 +285,9 @@ std::vector<double> classical_face_features(const TriangleMesh& mesh,
     double* row = &features[fi * columns];
     row[0] = sdf[fi];
     row[1] = sdf_high > sdf_low ? (sdf[fi] - sdf_low) / (sdf_high - sdf_low) : 0.;
-    std::size_t corners = 0;
-    for (vertex_descriptor v : vertices_around_face(halfedge(f, mesh), mesh)) {
-      const double* vrow = &per_vertex[get(vertex_index, v) * vertex_columns];
-      for (std::size_t c = 0; c < vertex_columns; ++c) row[2 + c] += vrow[c];
-      ++corners;
-    }
-    for (std::size_t c = 0; c < vertex_columns; ++c) row[2 + c] /= double(corners);
+    internal::vertex_mean_on_face(
+        mesh, f, vertex_columns,
+        [&](vertex_descriptor v) { return &per_vertex[get(vertex_index, v) * vertex_columns]; }, row + 2);
     agd_low = (std::min)(agd_low, row[columns - 2]);
   }
   for (std::size_t fi = 0; fi < nf; ++fi)

@@ -8,6 +8,8 @@
 /// The signature of a face, for labeling faces: the plain mean of the
 /// signature vectors of its vertices.
 
+#include <CGAL/Topological_signatures_3/Segmentation/internal/vertex_mean_on_face.h>
+
 #include <CGAL/boost/graph/iterator.h>
 
 #include <cstddef>
@@ -34,18 +36,15 @@ void face_signatures(const FaceGraph& g, VertexSignatureMap vertex_signature_map
   typedef typename boost::graph_traits<FaceGraph>::face_descriptor face_descriptor;
   typedef typename boost::graph_traits<FaceGraph>::vertex_descriptor vertex_descriptor;
   for (face_descriptor f : faces(g)) {
-    std::vector<double> mean;
-    std::size_t corners = 0;
-    for (vertex_descriptor v : vertices_around_face(halfedge(f, g), g)) {
-      const std::vector<double>& x = get(vertex_signature_map, v);
-      if (corners == 0)
-        mean.assign(x.size(), 0.);
-      else if (x.size() != mean.size())
-        throw std::invalid_argument("face_signatures: vertex signatures of different lengths");
-      for (std::size_t i = 0; i < x.size(); ++i) mean[i] += x[i];
-      ++corners;
-    }
-    for (double& m : mean) m /= double(corners);
+    const std::size_t columns = get(vertex_signature_map, target(halfedge(f, g), g)).size();
+    // By value: a readable property map may return its vectors by value.
+    const auto row = [&](vertex_descriptor v) {
+      std::vector<double> x = get(vertex_signature_map, v);
+      if (x.size() != columns) throw std::invalid_argument("face_signatures: vertex signatures of different lengths");
+      return x;
+    };
+    std::vector<double> mean(columns);
+    internal::vertex_mean_on_face(g, f, columns, row, mean.begin());
     put(face_signature_map, f, mean);
   }
 }
