@@ -29,26 +29,19 @@ add_subdirectory(cli)
 # Each public header compiles on its own (it includes what it uses), so that
 # a user can include any of them first: one translation unit per header, built
 # by the test (not by default; about 10 s of CPU a header, and with ccache only
-# the changed ones cost).  The internal headers, which users do not include,
-# are left out, and so are X-macro lists, included several times by their owner.
+# the changed ones cost).  The internal headers, which users do not include
+# (among them the X-macro list of parameters.h), are left out.
 file(GLOB_RECURSE TOPOSIG_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/include/CGAL/*.h)
+list(FILTER TOPOSIG_HEADERS EXCLUDE REGEX "/internal/")
 set(TOPOSIG_HEADER_UNITS)
 foreach(header ${TOPOSIG_HEADERS})
-  file(READ ${PROJECT_SOURCE_DIR}/include/${header} text)
-  if(NOT header MATCHES "/internal/" AND NOT text MATCHES "no include guard on purpose")
-    string(MAKE_C_IDENTIFIER ${header} unit)
-    set(unit ${CMAKE_CURRENT_BINARY_DIR}/headers/${unit}.cpp)
-    set(old "")
-    if(EXISTS ${unit})
-      file(READ ${unit} old)
-    endif()
-    if(NOT old STREQUAL "#include <${header}>\n") # rewritten only when it changes: no rebuild
-      file(WRITE ${unit} "#include <${header}>\n")
-    endif()
-    list(APPEND TOPOSIG_HEADER_UNITS ${unit})
-  endif()
+  string(MAKE_C_IDENTIFIER ${header} unit)
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/headers/${unit}.cpp)
+  file(GENERATE OUTPUT ${unit} CONTENT "#include <${header}>\n") # rewritten only when it changes
+  list(APPEND TOPOSIG_HEADER_UNITS ${unit})
 endforeach()
+set_source_files_properties(${TOPOSIG_HEADER_UNITS} PROPERTIES GENERATED TRUE)
 add_library(toposig_header_check OBJECT EXCLUDE_FROM_ALL ${TOPOSIG_HEADER_UNITS})
 target_link_libraries(toposig_header_check PRIVATE CGAL::Topological_signatures_3)
 # Only whether they compile matters: no optimisation, no debug information.

@@ -226,12 +226,14 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
     const std::string file =
         options.cache_dir.empty() ? "" : cache_file(options.cache_dir, path, std::string(signature_version) + ".vsig");
     if (!vertex_signature_file.empty()) {
+      const std::string command = "toposig signatures MESH --dim 21 --ecc --no-log";
+      const std::string advice = ": compute them with " + command;
       std::size_t r = 0, c = 0;
       vertex_signatures = read_npy_matrix(vertex_signature_file, r, c);
       if (r != nv || c != terms)
         throw Usage_error(vertex_signature_file + ": shape (" + std::to_string(r) + ", " + std::to_string(c) +
                           ") where the vertex signatures of " + path + " have (" + std::to_string(nv) + ", " +
-                          std::to_string(terms) + "): compute them with toposig signatures MESH --dim 21 --ecc --no-log");
+                          std::to_string(terms) + ")" + advice);
       // Raw distances with the eccentricity first, as `toposig signatures --dim 21
       // --ecc --no-log` writes them: every row finite and non-negative, each pair
       // term at most half the eccentricity (a distance to the diagonal), which a
@@ -239,7 +241,6 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
       // agree to 1e-9 of the eccentricity: a file of other distances (the heat
       // method, exact geodesics), log-scaled or of another mesh would give the
       // training and the test shapes signatures of different definitions.
-      const std::string advice = ": compute them with toposig signatures MESH --dim 21 --ecc --no-log";
       for (std::size_t v = 0; v < nv; ++v)
         for (std::size_t c = 0; c < terms; ++c) {
           const double x = vertex_signatures[v * terms + c];
@@ -263,7 +264,7 @@ Face_features compute_face_features(const Mesh& mesh, const std::string& path, c
             message << vertex_signature_file << ": at vertex " << v << ", column " << c << " is " << row[c]
                     << " where its Dijkstra signature has " << computed[c]
                     << ": of other distances (--distance), log-scaled, or not of " << path
-                    << "? Compute them with toposig signatures MESH --dim 21 --ecc --no-log";
+                    << "? Compute them with " << command;
             throw Usage_error(message.str());
           }
       }

@@ -42,12 +42,10 @@ std::vector<double> face_heat_kernel_signatures(const Mesh& mesh, const std::str
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": no heat kernel signature (" + e.what() + "; --without-hks leaves it out)");
   }
-  // Row-major, so that a vertex's row is contiguous for the face means.
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> by_vertex = hks;
   std::vector<double> result(nf * columns, 0.);
   for (auto f : scaled.faces())
     TS::internal::vertex_mean_on_face(
-        scaled, f, columns, [&](Mesh::Vertex_index v) { return by_vertex.row(static_cast<Eigen::Index>(v)).data(); },
+        scaled, f, columns, [&](Mesh::Vertex_index v) { return hks.row(static_cast<Eigen::Index>(v)); },
         &result[static_cast<std::size_t>(f) * columns]);
   return result;
 }

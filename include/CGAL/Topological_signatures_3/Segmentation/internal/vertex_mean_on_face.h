@@ -18,10 +18,11 @@ namespace internal {
 
 // Writes in out[0], ..., out[columns - 1] the mean of row(v)[c] over the
 // vertices v of face f.  `row(v)` returns anything indexable by the column (a
-// pointer into a row-major array, a vector); it is kept alive while read.
-template <typename FaceGraph, typename VertexRow, typename OutputIterator>
+// pointer into a row-major array, a vector, a matrix row); it is kept alive
+// while read.
+template <typename FaceGraph, typename VertexRow, typename RandomAccessIterator>
 void vertex_mean_on_face(const FaceGraph& g, typename boost::graph_traits<FaceGraph>::face_descriptor f,
-                         std::size_t columns, const VertexRow& row, OutputIterator out)
+                         std::size_t columns, const VertexRow& row, RandomAccessIterator out)
 {
   for (std::size_t c = 0; c < columns; ++c) out[c] = 0.;
   std::size_t corners = 0;
