@@ -58,6 +58,10 @@ set(TOPOSIG_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Topological_signatu
 if(TOPOSIG_BUILD_TESTS)
   enable_testing() # before the examples: some of them are run as tests
 endif()
+if(TOPOSIG_BUILD_FUZZER)
+  # Everything the fuzzers link is instrumented, the tool's static libraries too.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+endif()
 add_subdirectory(src)
 if(TOPOSIG_BUILD_EXAMPLES)
   add_subdirectory(examples)

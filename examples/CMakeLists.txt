@@ -1,4 +1,5 @@
-foreach(example signatures_on_mesh persistence_on_graph pose_stability_tosca match_with_learned_weights)
+foreach(example signatures_on_mesh persistence_on_graph pose_stability_tosca match_with_learned_weights
+                bottleneck_of_two_vertices persistence_one_vertex_after_another match_two_meshes)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Topological_signatures_3)
   target_compile_definitions(${example} PRIVATE TOPOSIG_EXAMPLE_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off")
@@ -14,6 +15,15 @@ if(TOPOSIG_BUILD_TESTS)
   add_test(NAME example_match_with_learned_weights COMMAND match_with_learned_weights ${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off)
   set_tests_properties(example_match_with_learned_weights PROPERTIES
                        PASS_REGULAR_EXPRESSION "60 probe weights learned.*\nunit weights: mean error [0-9.e-]+\nlearned weights: mean error [0-9.e-]+\n")
+  add_test(NAME example_match_two_meshes COMMAND match_two_meshes ${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off)
+  set_tests_properties(example_match_two_meshes PROPERTIES
+                       PASS_REGULAR_EXPRESSION "1197 vertices matched\nmean geodesic error: [0-9.e-]+ .*\nfraction within 0.05: (1|0\\.9[0-9]*)\n")
+  add_test(NAME example_bottleneck_of_two_vertices COMMAND bottleneck_of_two_vertices)
+  set_tests_properties(example_bottleneck_of_two_vertices PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bottleneck distance: [0-9.e-]+\n.*-> .*cost .*Theorem 3.2 holds")
+  add_test(NAME example_persistence_one_vertex_after_another COMMAND persistence_one_vertex_after_another)
+  set_tests_properties(example_persistence_one_vertex_after_another PROPERTIES
+                       PASS_REGULAR_EXPRESSION "^vertex 0: [0-9]+ points, eccentricity [0-9.e-]+ \\(reached at vertex [0-9]+\\), most persistent hole [0-9.e-]+\n.*\nvertex 956: ")
 endif()
 
 # Benchmarks: built with the examples, run by hand (they time, they do not test).

@@ -13,27 +13,16 @@
 #include <CGAL/Topological_signatures_3/Shape_matching/match_shapes.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/probe_weight_learning.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include "example_mesh.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numeric>
 #include <random>
-#include <string>
 #include <vector>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace TS = CGAL::Topological_signatures_3;
-
-// The mesh carried with the package: the build gives its absolute path, so that
-// the program runs from any folder; otherwise it is looked for from examples/.
-#ifndef TOPOSIG_EXAMPLE_MESH
-#define TOPOSIG_EXAMPLE_MESH "data/hand.off"
-#endif
 
 // A rotated, translated copy of `mesh` with its vertices shuffled and moved by
 // up to `jitter` times the mean edge length; `image[i]` is the copy of vertex i.
@@ -68,10 +57,10 @@ Mesh moved_copy(const Mesh& mesh, unsigned seed, double angle, double jitter, st
 
 int main(int argc, char** argv)
 {
-  const std::string path = argc > 1 ? argv[1] : TOPOSIG_EXAMPLE_MESH;
   Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(path, mesh) || mesh.is_empty() || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "cannot read a triangle mesh from " << path << "\n";
+  if (!read_example_mesh(argc, argv, mesh)) return 1;
+  if (!CGAL::is_triangle_mesh(mesh)) {
+    std::cerr << "the functional maps need a triangle mesh\n";
     return 1;
   }
   std::vector<std::size_t> train_truth, test_truth;
@@ -79,12 +68,12 @@ int main(int argc, char** argv)
   const Mesh test_copy = moved_copy(mesh, 2, -1.2, 0.3, test_truth);
 
   // Each shape is prepared once: unit-area scaling, basis, HKS, WKS, signatures.
-  TS::Matching_parameters p;
-  p.basis_size = 60;
-  p.zoomout = false; // compare the estimated maps themselves
-  const TS::Matching_shape source = TS::prepare_matching_shape(mesh, p, true);
-  const TS::Matching_shape train = TS::prepare_matching_shape(train_copy, p, true);
-  const TS::Matching_shape test = TS::prepare_matching_shape(test_copy, p, true);
+  // The same named parameters serve every call: the estimated maps themselves
+  // are compared, without ZoomOut.
+  const auto np = TS::parameters::basis_size(60).use_zoomout(false);
+  const TS::Matching_shape source = TS::prepare_matching_shape(mesh, np);
+  const TS::Matching_shape train = TS::prepare_matching_shape(train_copy, np);
+  const TS::Matching_shape test = TS::prepare_matching_shape(test_copy, np);
 
   // The training pair: the correspondence known at every 4th vertex.
   TS::Matching_training_pair pair;
@@ -94,7 +83,7 @@ int main(int argc, char** argv)
     pair.source_points.push_back(i);
     pair.target_points.push_back(train_truth[i]);
   }
-  const TS::Probe_weight_learning_result learned = TS::learn_probe_weights({pair}, p);
+  const TS::Probe_weight_learning_result learned = TS::learn_probe_weights({pair}, np);
   std::cout << learned.weights.size() << " probe weights learned in " << learned.iterations
             << " iterations (objective " << learned.initial_loss << " -> " << learned.final_loss << ")\n";
 
@@ -102,9 +91,8 @@ int main(int argc, char** argv)
   std::vector<std::size_t> all(mesh.number_of_vertices());
   std::iota(all.begin(), all.end(), std::size_t(0));
   std::vector<TS::Point_to_point_map> maps;
-  maps.push_back(TS::match_shapes(source, test, p).final_map());
-  p.probe_weights = learned.weights;
-  maps.push_back(TS::match_shapes(source, test, p).final_map());
+  maps.push_back(TS::match_prepared_shapes(source, test, np).final_map());
+  maps.push_back(TS::match_prepared_shapes(source, test, np.probe_weights(learned.weights)).final_map());
   const std::vector<TS::Map_errors> errors = TS::evaluate_maps(test_copy, maps, all, test_truth, {});
   const char* names[] = {"unit weights", "learned weights"};
   for (std::size_t m = 0; m < maps.size(); ++m) {

@@ -7,32 +7,17 @@
 
 #include <CGAL/Topological_signatures_3.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include "example_mesh.h"
 
 #include <iostream>
-#include <string>
 #include <vector>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace TS = CGAL::Topological_signatures_3;
-
-// The mesh carried with the package: the build gives its absolute path, so that
-// the program runs from any folder; otherwise it is looked for from examples/.
-#ifndef TOPOSIG_EXAMPLE_MESH
-#define TOPOSIG_EXAMPLE_MESH "data/hand.off"
-#endif
 
 int main(int argc, char** argv)
 {
-  const std::string path = argc > 1 ? argv[1] : TOPOSIG_EXAMPLE_MESH;
   Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(path, mesh) || mesh.is_empty()) {
-    std::cerr << "cannot read a mesh from " << path << "\n";
-    return 1;
-  }
+  if (!read_example_mesh(argc, argv, mesh)) return 1;
 
   // One signature of 10 components per vertex (log scaling on, the default).
   auto signatures = mesh.add_property_map<Mesh::Vertex_index, std::vector<double> >("v:signature").first;

@@ -18,12 +18,31 @@ endfunction()
 
 toposig_add_test_executable(test_persistence persistence/test_persistence.cpp persistence/test_bottleneck.cpp)
 # test_mesh_signatures also holds the command line's mesh builder against CGAL's.
-toposig_add_test_executable(test_mesh_signatures meshes/test_mesh_signatures.cpp meshes/test_mesh_builder.cpp
-                            ${PROJECT_SOURCE_DIR}/src/toposig/Mesh_builder.cpp)
-target_include_directories(test_mesh_signatures PRIVATE ${PROJECT_SOURCE_DIR}/src/toposig)
+toposig_add_test_executable(test_mesh_signatures meshes/test_mesh_signatures.cpp meshes/test_mesh_builder.cpp)
+target_link_libraries(test_mesh_signatures PRIVATE toposig_io)
 toposig_add_test_executable(test_segmentation segmentation/test_segmentation.cpp)
 toposig_add_test_executable(test_matching matching/test_matching.cpp)
 
+# toposig_find_python(VARIABLE MODULE...): the first python3 that imports the modules, or "".
+# Debian's python3 has them (python3-pytest, python3-gudhi, ...); another python3 on the PATH
+# (pyenv, a venv) may not, so each candidate is tried.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+function(toposig_find_python variable)
+  list(JOIN ARGN ", " modules)
+  set(found "")
+  foreach(candidate /usr/bin/python3 ${Python3_EXECUTABLE})
+    if(NOT found AND EXISTS ${candidate})
+      execute_process(COMMAND ${candidate} -c "import ${modules}" RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
+      if(NOT missing)
+        set(found ${candidate})
+      endif()
+    endif()
+  endforeach()
+  set(${variable} "${found}" PARENT_SCOPE)
+endfunction()
+
+# The CLI cases (test/cli) and the sanitized runs below: pytest, and numpy for their checkers.
+toposig_find_python(TOPOSIG_TEST_PYTHON pytest numpy)
 add_subdirectory(cli)
 
 # Each public header compiles on its own (it includes what it uses), so that
@@ -50,20 +69,8 @@ add_test(NAME headers_self_contained
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target toposig_header_check -j 2)
 
 # The independent oracle: GUDHI's persistence on SciPy's Dijkstra distances.
-# Debian's python3 has them (python3-gudhi, python3-scipy); another python3 on
-# the PATH (pyenv, a venv) may not, so each candidate is tried.
 option(TOPOSIG_REQUIRE_ORACLE "Fail the tests when GUDHI and SciPy are missing" ON)
-find_package(Python3 COMPONENTS Interpreter QUIET)
-set(TOPOSIG_ORACLE_PYTHON "")
-foreach(candidate /usr/bin/python3 ${Python3_EXECUTABLE})
-  if(NOT TOPOSIG_ORACLE_PYTHON AND EXISTS ${candidate})
-    execute_process(COMMAND ${candidate} -c "import gudhi, scipy, numpy"
-                    RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
-    if(NOT missing)
-      set(TOPOSIG_ORACLE_PYTHON ${candidate})
-    endif()
-  endif()
-endforeach()
+toposig_find_python(TOPOSIG_ORACLE_PYTHON gudhi scipy numpy)
 if(TOPOSIG_ORACLE_PYTHON)
   add_test(NAME oracle_gudhi_scipy
     COMMAND ${TOPOSIG_ORACLE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/oracle/gudhi_oracle.py $<TARGET_FILE:toposig>
@@ -91,9 +98,9 @@ add_test(NAME find_package_consumer
 set_tests_properties(find_package_consumer PROPERTIES FIXTURES_REQUIRED installed_package)
 
 # The bad-input corpus and a few good runs through a toposig built with
-# AddressSanitizer and UndefinedBehaviorSanitizer: every bad file must give a
-# clear message and a non-zero exit with no sanitizer report (a report aborts,
-# which expect.sh counts as a crash).
+# AddressSanitizer and UndefinedBehaviorSanitizer: the table `sanitized` of
+# test/cli/cases, every bad file a clear message and a failure with no sanitizer
+# report (a report aborts, which the runner counts as a crash).
 option(TOPOSIG_SANITIZER_TESTS "Run the CLI corpus through an ASan/UBSan build of toposig" ON)
 if(TOPOSIG_SANITIZER_TESTS)
   set(TOPOSIG_SANITIZED_DIR ${CMAKE_BINARY_DIR}/sanitized)
@@ -103,31 +110,11 @@ if(TOPOSIG_SANITIZER_TESTS)
             -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
             -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
   set_tests_properties(sanitizer_build PROPERTIES FIXTURES_SETUP sanitized_toposig TIMEOUT 2400)
-  set(SANITIZED_TOOL ${TOPOSIG_SANITIZED_DIR}/src/toposig)
-  set(SANITIZER_ENVIRONMENT
-      "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1"
-      "UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_suppressions.txt")
-  function(sanitized_test name want regex)
-    add_test(NAME sanitized_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${want} ${regex} ${ARGN})
-    set_tests_properties(sanitized_${name} PROPERTIES FIXTURES_REQUIRED sanitized_toposig TIMEOUT 300
-                         ENVIRONMENT "${SANITIZER_ENVIRONMENT}")
-  endfunction()
-  file(GLOB TOPOSIG_BAD_FILES ${TOPOSIG_TEST_DATA}/bad/*)
-  foreach(bad ${TOPOSIG_BAD_FILES})
-    get_filename_component(bad_name ${bad} NAME_WE)
-    sanitized_test(bad_${bad_name} failure "toposig signatures: " ${SANITIZED_TOOL} signatures ${bad} --distance exact)
-    if(NOT bad_name STREQUAL "zero_area_face") # a valid mesh: info reports its defect
-      sanitized_test(info_bad_${bad_name} failure "toposig info: " ${SANITIZED_TOOL} info ${bad})
-    endif()
-  endforeach()
-  sanitized_test(signatures success "^vertex,s0" ${SANITIZED_TOOL} signatures --vertices 0-99)
-  sanitized_test(exact success " inf\\n$" ${SANITIZED_TOOL} diagrams ${TOPOSIG_TEST_DATA}/sphere.off --distance exact --vertices 0-3)
-  sanitized_test(heat success " inf\\n$" ${SANITIZED_TOOL} diagrams ${TOPOSIG_TEST_DATA}/sphere.off --distance heat --vertices 0-3)
-  sanitized_test(stability success "both ratios <= 1" ${SANITIZED_TOOL} stability --vertices 0-49)
-  sanitized_test(info success "genus: 3" ${SANITIZED_TOOL} info ${TOPOSIG_TEST_DATA}/elephant.off)
-  sanitized_test(one_vertex_info success "vertices: 1" ${SANITIZED_TOOL} info ${TOPOSIG_TEST_DATA}/one_vertex.off)
-  sanitized_test(info_zero_area success "degenerate faces: 1 \\(zero-area triangles\\)" ${SANITIZED_TOOL} info ${TOPOSIG_TEST_DATA}/bad/zero_area_face.off)
-  sanitized_test(quads success " inf\\n$" ${SANITIZED_TOOL} diagrams ${TOPOSIG_TEST_DATA}/torus_quad.off --vertices 0-3)
+  set(UBSAN_SUPPRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_suppressions.txt)
+  toposig_add_cli_cases(sanitized TOPOSIG_SANITIZED_TOOL=${TOPOSIG_SANITIZED_DIR}/src/toposig
+    "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1"
+    "UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1:suppressions=${UBSAN_SUPPRESSIONS}")
+  set_tests_properties(${TOPOSIG_CLI_TESTS} PROPERTIES FIXTURES_REQUIRED sanitized_toposig)
 endif()
 
 # Short libFuzzer runs of the mesh readers (and the signature of what they

@@ -4,26 +4,36 @@
 #ifndef TOPOSIG_COMMANDS_H
 #define TOPOSIG_COMMANDS_H
 
-#include <string>
-#include <vector>
+#include <CLI/CLI.hpp>
+
+#include <functional>
 
 namespace toposig {
 
-// Each subcommand takes the arguments after its name and returns the exit code.
-int run_info(const std::vector<std::string>& args);
-int run_signatures(const std::vector<std::string>& args);
-int run_diagrams(const std::vector<std::string>& args);
-int run_bottleneck(const std::vector<std::string>& args);
-int run_stability(const std::vector<std::string>& args);
-int run_plot_diagram(const std::vector<std::string>& args);
-int run_render(const std::vector<std::string>& args); // an error when built without cairo
-int run_features(const std::vector<std::string>& args);
-int run_train(const std::vector<std::string>& args);
-int run_label(const std::vector<std::string>& args);
-int run_evaluate(const std::vector<std::string>& args);
-int run_match(const std::vector<std::string>& args);
-int run_evaluate_map(const std::vector<std::string>& args);
-int run_learn_weights(const std::vector<std::string>& args);
+/// A command of the tool: its options, declared on the subcommand `app`, and
+/// `run`, called once the command line is parsed, which returns the exit status
+/// (or throws: see main.cpp for the statuses of the errors).
+struct Command
+{
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+// Each declares its command on `toposig`.
+Command add_info_command(CLI::App& toposig);
+Command add_signatures_command(CLI::App& toposig);
+Command add_diagrams_command(CLI::App& toposig);
+Command add_bottleneck_command(CLI::App& toposig);
+Command add_stability_command(CLI::App& toposig);
+Command add_plot_diagram_command(CLI::App& toposig);
+Command add_render_command(CLI::App& toposig); // refuses to run when built without cairo
+Command add_features_command(CLI::App& toposig);
+Command add_train_command(CLI::App& toposig);
+Command add_label_command(CLI::App& toposig);
+Command add_evaluate_command(CLI::App& toposig);
+Command add_match_command(CLI::App& toposig);
+Command add_evaluate_map_command(CLI::App& toposig);
+Command add_learn_weights_command(CLI::App& toposig);
 
 } // namespace toposig
 

@@ -4,11 +4,13 @@
 // `toposig info`: what a mesh is made of, and what the signature computation
 // will do with it.
 
-#include "Command_line.h"
 #include "Commands.h"
 #include "Mesh_io.h"
+#include "Options.h"
+#include "Text_input.h"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Topological_signatures_3/internal/connected_components.h>
 #include <CGAL/Topological_signatures_3/internal/euclidean_length.h>
 #include <CGAL/Topological_signatures_3/internal/mesh_checks.h>
 
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -27,17 +30,6 @@ namespace toposig {
 namespace {
 
 namespace TS = CGAL::Topological_signatures_3;
-
-const char* info_help =
-    "usage: toposig info [MESH]\n"
-    "\n"
-    "Describes a mesh: counts of vertices, edges and faces, connected components,\n"
-    "boundary loops, Euler characteristic and genus, isolated vertices,\n"
-    "degenerate faces, zero-length edges, bounding box, mean edge length; then\n"
-    "what the signature computation will do with it.  (A mesh that is not a\n"
-    "manifold surface is refused when it is read, as by every command.)\n"
-    "\n"
-    "  MESH            OFF, OBJ, PLY or STL file (default: the mesh carried with the package)\n";
 
 // The largest components listed one by one; the others are only counted.
 const std::size_t listed_components = 5;
@@ -51,17 +43,6 @@ struct Component
   }
 };
 
-// Union-find over vertex indices: components as the distances see them, through
-// the edges (an isolated vertex is a component of its own).
-std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
-{
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
 /// "(2 - chi - b)/2", or the reason it is not a genus.
 std::string genus_of(const Component& c)
 {
@@ -71,46 +52,31 @@ std::string genus_of(const Component& c)
   return std::to_string(twice / 2);
 }
 
-} // namespace
-
-int run_info(const std::vector<std::string>& args)
+int run_info(const std::string& path)
 {
-  Command_line cl(args, {}, {"--help", "-h"});
-  if (print_help_if_asked(cl, info_help)) return 0;
-  const std::string path = mesh_path_argument(cl);
   const Mesh mesh = read_mesh(path);
   const Kernel::Collinear_3 collinear;
 
   const std::size_t nv = mesh.number_of_vertices();
-  std::vector<std::size_t> parent(nv);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
   std::size_t zero_length_edges = 0;
   double total_length = 0, shortest_edge = std::numeric_limits<double>::infinity(), longest_edge = 0;
   for (auto e : mesh.edges()) {
     const auto h = mesh.halfedge(e);
-    const std::size_t a = mesh.source(h), b = mesh.target(h);
     const double length = TS::internal::euclidean_length(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)));
     total_length += length;
     if (length > 0) shortest_edge = (std::min)(shortest_edge, length);
     longest_edge = (std::max)(longest_edge, length);
     if (mesh.point(mesh.source(h)) == mesh.point(mesh.target(h))) ++zero_length_edges;
-    parent[find_root(parent, a)] = find_root(parent, b);
   }
 
   // Components numbered by decreasing size (then by smallest vertex), so that
   // "component 0" is the largest whatever the file order.
-  std::vector<std::size_t> root_component(nv, nv);
-  std::vector<Component> components;
-  std::vector<std::size_t> component_of(nv);
-  for (std::size_t i = 0; i < nv; ++i) {
-    const std::size_t r = find_root(parent, i);
-    if (root_component[r] == nv) {
-      root_component[r] = components.size();
-      components.emplace_back();
-    }
-    component_of[i] = root_component[r];
-    ++components[component_of[i]].vertices;
-  }
+  // Components as the distances see them, through the edges (an isolated
+  // vertex is a component of its own).
+  std::vector<std::size_t> component_of;
+  std::vector<Component> components(
+      TS::internal::connected_component_labels(mesh, get(boost::vertex_index, mesh), component_of));
+  for (std::size_t i = 0; i < nv; ++i) ++components[component_of[i]].vertices;
   std::vector<std::size_t> order(components.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(),
@@ -239,6 +205,20 @@ int run_info(const std::vector<std::string>& args)
     out << "  a closed connected triangle mesh: every backend (dijkstra, exact, heat, boost-dijkstra) accepts it\n"
            "  (heat can still fail where its solution is flat, as on small symmetric meshes)\n";
   return 0;
+}
+
+} // namespace
+
+Command add_info_command(CLI::App& toposig)
+{
+  CLI::App* app = add_command(toposig, "info", "what a mesh is made of (components, boundary, genus, defects)");
+  app->footer("Counts of vertices, edges and faces, connected components, boundary loops, Euler characteristic "
+              "and genus, isolated vertices, degenerate faces, zero-length edges, bounding box, mean edge length; "
+              "then what the signature computation will do with the mesh.  A mesh that is not a manifold surface "
+              "is refused when it is read, as by every command.");
+  auto mesh = std::make_shared<Mesh_argument>();
+  mesh->add_to(app);
+  return {app, [mesh] { return run_info(mesh->path()); }};
 }
 
 } // namespace toposig

@@ -5,8 +5,9 @@
 // picture, in the style of the paper's figures.
 
 #include "Array_io.h"
-#include "Command_line.h"
 #include "Commands.h"
+#include "Options.h"
+#include "Text_input.h"
 #include "Mesh_io.h"
 #include "Output_file.h"
 
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,20 +28,6 @@ namespace toposig {
 namespace TS = CGAL::Topological_signatures_3;
 
 namespace {
-
-const char* plot_help =
-    "usage: toposig plot-diagram [MESH] --vertex I [--distance dijkstra|exact|heat] [--log] -o FILE.svg\n"
-    "\n"
-    "Draws the persistence diagram of base vertex I as an SVG picture: birth on x,\n"
-    "death on y (same scale), the diagonal, the finite points coloured by their\n"
-    "persistence (death - birth), and the essential point on a dashed line \"+inf\"\n"
-    "above the plot.\n"
-    "\n"
-    "  MESH            OFF, OBJ, PLY or STL file (default: the mesh carried with the package)\n"
-    "  --vertex I      the base vertex (0-based index in the file's vertex order)\n"
-    "  --distance B    dijkstra (default), exact or heat\n"
-    "  --log           plot log(1 + t), the scaling of the signatures, instead of t\n"
-    "  -o FILE.svg     the output picture\n";
 
 std::string xml_escaped(const std::string& text)
 {
@@ -207,22 +195,24 @@ void write_svg(std::ostream& out, const TS::Persistence_diagram& diagram, bool u
       << "</svg>\n";
 }
 
-} // namespace
-
-int run_plot_diagram(const std::vector<std::string>& args)
+struct Plot_options
 {
-  Command_line cl(args, {"--vertex", "--distance", "-o"}, {"--log", "--help", "-h"});
-  if (print_help_if_asked(cl, plot_help)) return 0;
-  // The command line is checked before the mesh is read and the distances computed.
-  if (!cl.has("--vertex")) throw Usage_error("--vertex I is needed: the base vertex whose diagram to draw");
-  const std::string output_path = picture_output_path(cl, ".svg");
-  const std::string distance = distance_option(cl, {"dijkstra", "exact", "heat"});
-  const bool use_log = cl.has("--log");
+  Mesh_argument mesh;
+  std::string vertex, distance = "dijkstra", output;
+  bool log = false;
+};
 
-  const std::string path = mesh_path_argument(cl);
+int run_plot_diagram(const Plot_options& o)
+{
+  // The command line is checked before the mesh is read and the distances computed.
+  const std::string output_path = picture_output_path(o.output, ".svg");
+  const std::string& distance = o.distance;
+  const bool use_log = o.log;
+
+  const std::string path = o.mesh.path();
   const Mesh mesh = read_mesh(path);
   require_vertices_and_edges(mesh, path);
-  const std::vector<std::size_t> index = parse_index_list(cl.value("--vertex", ""), mesh.number_of_vertices(), "--vertex");
+  const std::vector<std::size_t> index = parse_index_list(o.vertex, mesh.number_of_vertices(), "--vertex");
   if (index.size() != 1) throw Usage_error("--vertex takes one vertex index, not a list");
   const Mesh::Vertex_index v(static_cast<Mesh::size_type>(index[0]));
 
@@ -241,6 +231,25 @@ int run_plot_diagram(const std::vector<std::string>& args)
   write_svg(output.stream(), diagram, use_log, title);
   output.commit();
   return 0;
+}
+
+} // namespace
+
+Command add_plot_diagram_command(CLI::App& toposig)
+{
+  CLI::App* app =
+      add_command(toposig, "plot-diagram", "the persistence diagram of one base vertex as an SVG picture");
+  app->footer("Birth on x, death on y (same scale), the diagonal, the finite points coloured by their persistence "
+              "(death - birth), and the essential point on a dashed line \"+inf\" above the plot.");
+  auto o = std::make_shared<Plot_options>();
+  o->mesh.add_to(app);
+  add_value(app, "--vertex", o->vertex, "the base vertex (0-based index in the file's vertex order)")
+      ->type_name("I")
+      ->required();
+  add_distance(app, o->distance, {"dijkstra", "exact", "heat"}, "dijkstra, exact or heat");
+  app->add_flag("--log", o->log, "plot log(1 + t), the scaling of the signatures, instead of t");
+  add_value(app, "-o,--output", o->output, "the output picture")->type_name("FILE.svg");
+  return {app, [o] { return run_plot_diagram(*o); }};
 }
 
 } // namespace toposig

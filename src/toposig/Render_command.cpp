@@ -5,17 +5,38 @@
 // vertex signatures, drawn with cairo (orthographic view, painter's algorithm).
 
 #include "Commands.h"
+#include "Options.h"
 
+#include <CGAL/Topological_signatures_3/signature_vector.h>
+
+#include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+namespace toposig {
+namespace {
+
+struct Render_options
+{
+  Mesh_argument mesh;
+  long long color_by = 0, dim = static_cast<long long>(CGAL::Topological_signatures_3::default_signature_dimension);
+  std::string distance = "dijkstra", view = "0,0,-1", size = "600,600", output;
+  bool no_log = false, edges = false;
+};
+
+int run_render(const Render_options& o);
+
+} // namespace
+} // namespace toposig
+
 #ifdef TOPOSIG_WITH_CAIRO
 
 #include "Array_io.h"
-#include "Command_line.h"
 #include "Mesh_io.h"
 #include "Output_file.h"
+#include "Text_input.h"
 
 #include <CGAL/Topological_signatures_3.h>
 
@@ -34,38 +55,12 @@ namespace TS = CGAL::Topological_signatures_3;
 
 namespace {
 
-const char* render_help =
-    "usage: toposig render [MESH] [--color-by K] [--dim D] [--distance dijkstra|exact|heat] [--no-log]\n"
-    "                      [--view x,y,z] [--size W,H] [--edges] -o FILE.png\n"
-    "\n"
-    "Computes the signature of every vertex and draws the mesh coloured by\n"
-    "component K (viridis over its minimum..maximum, with a colour bar), shaded by\n"
-    "the face normals, in an orthographic view of the whole mesh.\n"
-    "\n"
-    "  MESH            OFF, OBJ, PLY or STL file (default: the mesh carried with the package)\n"
-    "  --color-by K    the component that colours the mesh (default 0)\n"
-    "  --dim D         number of components computed (default 10)\n"
-    "  --distance B    dijkstra (default), exact or heat\n"
-    "  --no-log        raw distances instead of the log(1 + t) scaling\n"
-    "  --view x,y,z    the viewing direction, from the eye into the scene\n"
-    "                  (default 0,0,-1: looking down the z axis)\n"
-    "  --size W,H      picture size in pixels (default 600,600)\n"
-    "  --edges         draw the mesh edges as thin lines\n"
-    "  -o FILE.png     the output picture\n";
+typedef Kernel::Vector_3 Vec;
 
-struct Vec
-{
-  double x, y, z;
-};
-
-Vec operator+(const Vec& a, const Vec& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-Vec operator*(double s, const Vec& a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot(const Vec& a, const Vec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec cross(const Vec& a, const Vec& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 Vec normalized(const Vec& a)
 {
-  const double n = std::sqrt(dot(a, a));
-  return n > 0 ? (1 / n) * a : a;
+  const double n = std::sqrt(a.squared_length());
+  return n > 0 ? a / n : a;
 }
 
 /// Splits "a,b,c" at the commas, checking there are `count` parts.
@@ -101,8 +96,7 @@ Vec parse_view(const std::string& text)
   // the squared length neither overflows (1e308) nor underflows (1e-200).
   const double scale = std::max({std::abs(c[0]), std::abs(c[1]), std::abs(c[2])});
   if (!(scale > 0)) throw Usage_error("--view must be a nonzero direction, not \"" + text + "\"");
-  const Vec d = {c[0] / scale, c[1] / scale, c[2] / scale};
-  return d;
+  return Vec(c[0] / scale, c[1] / scale, c[2] / scale);
 }
 
 /// An orthonormal frame seen from the eye: `right` and `up` span the picture,
@@ -115,11 +109,11 @@ struct Camera
 Camera camera_looking_along(const Vec& direction)
 {
   Camera c;
-  c.toward = normalized(-1 * direction);
+  c.toward = normalized(-direction);
   // y up when possible; looking along y, z takes its place.
-  const Vec hint = std::abs(c.toward.y) > 0.99 ? Vec{0, 0, c.toward.y > 0 ? -1.0 : 1.0} : Vec{0, 1, 0};
-  c.right = normalized(cross(hint, c.toward));
-  c.up = cross(c.toward, c.right);
+  const Vec hint = std::abs(c.toward.y()) > 0.99 ? Vec(0, 0, c.toward.y() > 0 ? -1.0 : 1.0) : Vec(0, 1, 0);
+  c.right = normalized(CGAL::cross_product(hint, c.toward));
+  c.up = CGAL::cross_product(c.toward, c.right);
   return c;
 }
 
@@ -169,12 +163,12 @@ void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const
   double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x, min_y = min_x, max_y = -min_x;
   for (auto v : mesh.vertices()) {
     const auto& p = mesh.point(v);
-    const Vec q = {p.x(), p.y(), p.z()};
-    projected[v] = {dot(q, camera.right), dot(q, camera.up), dot(q, camera.toward)};
-    min_x = (std::min)(min_x, projected[v].x);
-    max_x = (std::max)(max_x, projected[v].x);
-    min_y = (std::min)(min_y, projected[v].y);
-    max_y = (std::max)(max_y, projected[v].y);
+    const Vec q = p - CGAL::ORIGIN;
+    projected[v] = Vec(q * camera.right, q * camera.up, q * camera.toward);
+    min_x = (std::min)(min_x, projected[v].x());
+    max_x = (std::max)(max_x, projected[v].x());
+    min_y = (std::min)(min_y, projected[v].y());
+    max_y = (std::max)(max_y, projected[v].y());
   }
 
   // Layout: the title on top, the colour bar on the right, the mesh centred in
@@ -186,12 +180,12 @@ void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const
                                   area_h / (std::max)(max_y - min_y, extent * 1e-6));
   const double centre_x = margin + area_w / 2, centre_y = title_band + margin + area_h / 2;
   const double mid_x = (min_x + max_x) / 2, mid_y = (min_y + max_y) / 2;
-  auto px = [&](std::size_t v) { return centre_x + (projected[v].x - mid_x) * scale; };
-  auto py = [&](std::size_t v) { return centre_y - (projected[v].y - mid_y) * scale; };
+  auto px = [&](std::size_t v) { return centre_x + (projected[v].x() - mid_x) * scale; };
+  auto py = [&](std::size_t v) { return centre_y - (projected[v].y() - mid_y) * scale; };
 
   // Lambertian shading, two-sided (the orientation of the faces is not trusted),
   // from a light above left of the eye; the ambient term keeps dark sides readable.
-  const Vec light = normalized(camera.toward + 0.5 * camera.up + -0.35 * camera.right);
+  const Vec light = normalized(camera.toward + 0.5 * camera.up - 0.35 * camera.right);
   std::vector<Triangle> triangles;
   triangles.reserve(2 * mesh.number_of_faces());
   for (auto f : mesh.faces()) {
@@ -199,21 +193,21 @@ void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const
     for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corner.push_back(v);
     if (corner.size() < 3) continue;
     // Newell's normal: the face's own, also for a polygon that is not planar.
-    Vec normal = {0, 0, 0};
+    Vec normal = CGAL::NULL_VECTOR;
     for (std::size_t i = 0; i < corner.size(); ++i) {
       const auto& a = mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(corner[i])));
       const auto& b = mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(corner[(i + 1) % corner.size()])));
-      normal = normal + Vec{(a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
-                            (a.x() - b.x()) * (a.y() + b.y())};
+      normal = normal + Vec((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                            (a.x() - b.x()) * (a.y() + b.y()));
     }
-    const double shade = 0.35 + 0.65 * std::abs(dot(normalized(normal), light));
+    const double shade = 0.35 + 0.65 * std::abs(normalized(normal) * light);
     const std::size_t n = corner.size();
     for (std::size_t i = 1; i + 1 < n; ++i) {
       Triangle t;
       t.v[0] = corner[0];
       t.v[1] = corner[i];
       t.v[2] = corner[i + 1];
-      t.depth = (projected[t.v[0]].z + projected[t.v[1]].z + projected[t.v[2]].z) / 3;
+      t.depth = (projected[t.v[0]].z() + projected[t.v[1]].z() + projected[t.v[2]].z()) / 3;
       t.shade = shade;
       t.real_edges = static_cast<unsigned char>((i == 1 ? 1 : 0) | 2 | (i + 2 == n ? 4 : 0));
       triangles.push_back(t);
@@ -301,35 +295,27 @@ void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const
   cairo_show_text(cr, label(low).c_str());
 }
 
-} // namespace
-
-int run_render(const std::vector<std::string>& args)
+int run_render(const Render_options& o)
 {
-  Command_line cl(args, {"--color-by", "--dim", "--distance", "--view", "--size", "-o"},
-                  {"--no-log", "--edges", "--help", "-h"});
-  if (print_help_if_asked(cl, render_help)) return 0;
   // The command line is checked before the (long) computation.
-  const std::string output_path = picture_output_path(cl, ".png");
-  const std::string distance = distance_option(cl, {"dijkstra", "exact", "heat"});
-  const long long dim = cl.integer("--dim", static_cast<long long>(TS::default_signature_dimension), 1, 100000);
-  const long long color_by = cl.integer("--color-by", 0, 0, std::numeric_limits<long long>::max());
+  const std::string output_path = picture_output_path(o.output, ".png");
+  const std::string& distance = o.distance;
+  const long long dim = o.dim, color_by = o.color_by;
   if (color_by >= dim)
     throw Usage_error("--color-by " + std::to_string(color_by) + " is out of range: the signatures have " +
                       std::to_string(dim) + " components, 0 to " + std::to_string(dim - 1));
-  const bool use_log = !cl.has("--no-log");
-  const Camera camera = camera_looking_along(parse_view(cl.value("--view", "0,0,-1")));
+  const bool use_log = !o.no_log;
+  const Camera camera = camera_looking_along(parse_view(o.view));
   int size[2] = {600, 600};
-  if (cl.has("--size")) {
-    const std::vector<std::string> parts = split(cl.value("--size", ""), 2, "--size");
-    for (int i = 0; i < 2; ++i) {
-      const long long s = parse_integer(parts[i], "--size");
-      // Below 200 pixels the colour bar and the title leave no room for the mesh.
-      if (s < 200 || s > 8192) throw Usage_error("--size must be between 200 and 8192 pixels, not " + parts[i]);
-      size[i] = static_cast<int>(s);
-    }
+  const std::vector<std::string> parts = split(o.size, 2, "--size");
+  for (int i = 0; i < 2; ++i) {
+    const long long s = parse_integer(parts[i], "--size");
+    // Below 200 pixels the colour bar and the title leave no room for the mesh.
+    if (s < 200 || s > 8192) throw Usage_error("--size must be between 200 and 8192 pixels, not " + parts[i]);
+    size[i] = static_cast<int>(s);
   }
 
-  const std::string path = mesh_path_argument(cl);
+  const std::string path = o.mesh.path();
   const Mesh mesh = read_mesh(path);
   require_vertices_and_edges(mesh, path);
   if (mesh.number_of_faces() == 0) throw Usage_error(path + " has no faces to draw");
@@ -359,7 +345,7 @@ int run_render(const std::vector<std::string>& args)
     std::unique_ptr<cairo_t, Cairo_deleter> cr(cairo_create(surface.get()));
     const std::string name = path.substr(path.find_last_of('/') + 1);
     const std::string component = "s" + std::to_string(color_by);
-    draw(cr.get(), mesh, value, camera, size[0], size[1], cl.has("--edges"),
+    draw(cr.get(), mesh, value, camera, size[0], size[1], o.edges,
          name + ", signature component " + component + " (" + distance + (use_log ? ", log(1 + t))" : ", raw)"),
          component);
   }
@@ -370,18 +356,50 @@ int run_render(const std::vector<std::string>& args)
   return 0;
 }
 
+} // namespace
 } // namespace toposig
 
 #else // TOPOSIG_WITH_CAIRO
 
 namespace toposig {
+namespace {
 
-int run_render(const std::vector<std::string>&)
+int run_render(const Render_options&)
 {
   // An error, not a usage error: the command line may be right, the build lacks it.
   throw std::runtime_error("this toposig was built without cairo: install libcairo2-dev and rebuild to render");
 }
 
+} // namespace
 } // namespace toposig
 
 #endif // TOPOSIG_WITH_CAIRO
+
+namespace toposig {
+
+Command add_render_command(CLI::App& toposig)
+{
+  CLI::App* app = add_command(toposig, "render", "the mesh coloured by a signature component, as a PNG picture");
+  app->footer("Computes the signature of every vertex and draws the mesh coloured by component K (viridis over "
+              "its minimum..maximum, with a colour bar), shaded by the face normals, in an orthographic view of "
+              "the whole mesh.");
+  auto o = std::make_shared<Render_options>();
+  o->mesh.add_to(app);
+  add_integer(app, "--color-by", o->color_by, 0, std::numeric_limits<long long>::max(),
+              "the component that colours the mesh")
+      ->type_name("K");
+  add_integer(app, "--dim", o->dim, 1, 100000, "number of components computed")->type_name("D");
+  add_distance(app, o->distance, {"dijkstra", "exact", "heat"}, "dijkstra, exact or heat");
+  app->add_flag("--no-log", o->no_log, "raw distances instead of the log(1 + t) scaling");
+  add_value(app, "--view", o->view, "the viewing direction, from the eye into the scene (0,0,-1: down the z axis)")
+      ->type_name("x,y,z")
+      ->capture_default_str();
+  add_value(app, "--size", o->size, "picture size in pixels, each from 200 to 8192")
+      ->type_name("W,H")
+      ->capture_default_str();
+  app->add_flag("--edges", o->edges, "draw the mesh edges as thin lines");
+  add_value(app, "-o,--output", o->output, "the output picture")->type_name("FILE.png");
+  return {app, [o] { return run_render(*o); }};
+}
+
+} // namespace toposig

@@ -3,45 +3,19 @@
 
 // toposig: stable topological signatures for points on 3D shapes, from the command line.
 
-#include "Command_line.h"
 #include "Commands.h"
+#include "Options.h"
 #include "Output_file.h"
+#include "Text_input.h"
 
+#include <cstdio>
 #include <exception>
 #include <iostream>
-#include <map>
 #include <new>
 #include <string>
 #include <vector>
 
 namespace {
-
-const char* general_help =
-    "usage: toposig COMMAND [ARGS]   (toposig COMMAND --help for each)\n"
-    "\n"
-    "Stable topological signatures for points on 3D shapes (Carriere, Oudot,\n"
-    "Ovsjanikov, SGP 2015), on the CGAL package Topological_signatures_3.\n"
-    "\n"
-    "commands:\n"
-    "  info         what a mesh is made of (components, boundary, genus, defects)\n"
-    "  signatures   the vector signature of each base vertex (CSV, NPY or PLY)\n"
-    "  diagrams     the persistence diagram of each base vertex\n"
-    "  bottleneck   the exact bottleneck distance between two diagram files\n"
-    "  stability    checks the stability theorems on a mesh and a perturbed copy\n"
-    "  plot-diagram the persistence diagram of one base vertex as an SVG picture\n"
-    "  render       the mesh coloured by a signature component, as a PNG picture\n"
-    "  features     the per-face features of train and label, cached per mesh\n"
-    "  train        trains a face labeler from meshes and their per-face labels\n"
-    "  label        labels the faces of a mesh with a trained model (CRF-smoothed)\n"
-    "  evaluate     accuracy and Rand index error of a face labeling\n"
-    "  match        a point-to-point map between two meshes (functional maps with\n"
-    "               the signature, HKS and WKS as probe functions, ZoomOut)\n"
-    "  evaluate-map geodesic errors of a map against a ground truth (TOSCA .vts)\n"
-    "  learn-weights the weights of match's probe functions, learned on pairs of\n"
-    "               meshes with a known correspondence (TOSCA .vts)\n"
-    "\n"
-    "With no mesh argument, info, signatures, diagrams, plot-diagram, render and\n"
-    "stability run on the mesh carried with the package.\n";
 
 // What a command wrote to standard output must have reached it: a full disk
 // or a closed pipe is an error, not a success (status 2, as for an output file
@@ -54,56 +28,99 @@ int finish(int status, const std::string& who)
   return status == 0 ? 2 : status;
 }
 
+// The arguments CLI11 left over: an option no declaration knows, or a
+// positional argument too many.
+void refuse_extra_arguments(const CLI::App& app)
+{
+  for (const std::string& extra : app.remaining()) {
+    if (extra == "--") continue;
+    if (extra.size() > 1 && extra[0] == '-')
+      throw toposig::Usage_error("unknown option " + extra.substr(0, extra.find('=')) + " (see --help)");
+    throw toposig::Usage_error("unexpected argument \"" + extra + "\" (see --help)");
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+  using namespace toposig;
   // Ctrl-C leaves no temporary output file behind, and exits with status 130.
-  toposig::install_interrupt_handler();
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty()) { // a usage error: the help goes with the other errors
-    std::cerr << general_help;
+  install_interrupt_handler();
+
+  CLI::App toposig("Stable topological signatures for points on 3D shapes (Carriere, Oudot, Ovsjanikov, SGP "
+                   "2015), on the CGAL package Topological_signatures_3.",
+                   "toposig");
+  set_help_layout(toposig);
+  toposig.footer("toposig COMMAND --help gives the options of each command.  With no mesh argument, info, "
+                 "signatures, diagrams, plot-diagram, render and stability run on the mesh carried with the "
+                 "package.");
+  std::vector<Command> commands = {
+      add_info_command(toposig),       add_signatures_command(toposig), add_diagrams_command(toposig),
+      add_bottleneck_command(toposig), add_stability_command(toposig),  add_plot_diagram_command(toposig),
+      add_render_command(toposig),     add_features_command(toposig),   add_train_command(toposig),
+      add_label_command(toposig),      add_evaluate_command(toposig),   add_match_command(toposig),
+      add_evaluate_map_command(toposig), add_learn_weights_command(toposig)};
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (argc < 2) { // a usage error: the help goes with the other errors
+    std::cerr << toposig.help();
     return 2;
   }
-  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::cout << general_help;
+  if (first == "--help" || first == "-h" || first == "help") {
+    std::cout << toposig.help();
     return finish(0, "toposig");
   }
-  const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
-      {"info", toposig::run_info},
-      {"signatures", toposig::run_signatures},
-      {"diagrams", toposig::run_diagrams},
-      {"bottleneck", toposig::run_bottleneck},
-      {"stability", toposig::run_stability},
-      {"plot-diagram", toposig::run_plot_diagram},
-      {"render", toposig::run_render},
-      {"features", toposig::run_features},
-      {"train", toposig::run_train},
-      {"label", toposig::run_label},
-      {"evaluate", toposig::run_evaluate},
-      {"match", toposig::run_match},
-      {"evaluate-map", toposig::run_evaluate_map},
-      {"learn-weights", toposig::run_learn_weights},
-  };
-  auto command = commands.find(args[0]);
-  if (command == commands.end()) {
-    std::cerr << "toposig: unknown command \"" << args[0] << "\" (see toposig --help)\n";
+  const Command* chosen = nullptr;
+  for (const Command& command : commands)
+    if (command.app->get_name() == first) chosen = &command;
+  if (!chosen) {
+    std::cerr << "toposig: unknown command \"" << toposig::printable(first) << "\" (see toposig --help)\n";
     return 2;
   }
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  const std::string who = "toposig " + first;
   try {
-    return finish(command->second(rest), "toposig " + args[0]);
-  } catch (const toposig::Usage_error& e) {
-    std::cerr << "toposig " << args[0] << ": " << e.what() << '\n';
+    toposig.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << chosen->app->help("toposig");
+    return finish(0, who);
+  } catch (const CLI::ParseError& e) {
+    std::string message = e.what();
+    const std::size_t colon = message.find(": ");
+    const std::string option = message.substr(0, colon);
+    // CLI11 writes "--dim: must be ..." where the tool's messages read
+    // "--dim must be ..." (the validators of Options.h are worded for that),
+    // and its counts of values where the tool says what is wrong.
+    if (dynamic_cast<const CLI::ValidationError*>(&e) && colon != std::string::npos) {
+      message.erase(colon, 1);
+    } else if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) && colon != std::string::npos) {
+      unsigned long expected = 0, received = 0;
+      if (std::sscanf(message.c_str() + colon, ": At Most %lu required but received %lu", &expected, &received) == 2)
+        message = expected == 1 ? "option " + option + " given more than once"
+                                : "option " + option + " takes " + std::to_string(expected) + " values, not " +
+                                      std::to_string(received);
+      else if (std::sscanf(message.c_str() + colon, ": At least %lu required but received %lu", &expected,
+                           &received) == 2)
+        message = "option " + option + " needs " + std::to_string(expected) + " values, not " + std::to_string(received);
+      else if (message.size() > 8 && message.compare(message.size() - 8, 8, " missing") == 0)
+        message = "option " + option + " needs a value";
+    }
+    std::cerr << who << ": " << printable(message) << '\n';
+    return 2;
+  }
+  try {
+    refuse_extra_arguments(*chosen->app);
+    return finish(chosen->run(), who);
+  } catch (const Usage_error& e) {
+    std::cerr << who << ": " << e.what() << '\n';
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "toposig " << args[0] << ": invalid input: " << e.what() << '\n';
+    std::cerr << who << ": invalid input: " << e.what() << '\n';
     return 1;
   } catch (const std::bad_alloc&) {
-    std::cerr << "toposig " << args[0] << ": out of memory\n";
+    std::cerr << who << ": out of memory\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "toposig " << args[0] << ": error: " << e.what() << '\n';
+    std::cerr << who << ": error: " << e.what() << '\n';
     return 1;
   }
 }

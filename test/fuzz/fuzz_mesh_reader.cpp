@@ -7,8 +7,8 @@
 // sanitizer report or a hang.  The first byte picks the format (the readers are
 // chosen by file extension), the rest is the file.
 
-#include "../../src/toposig/Command_line.h"
-#include "../../src/toposig/Mesh_io.h"
+#include "Text_input.h"
+#include "Mesh_io.h"
 #include "fuzz_input_file.h"
 
 #include <CGAL/Topological_signatures_3.h>

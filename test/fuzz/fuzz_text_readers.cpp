@@ -11,10 +11,10 @@
 // run (it is not built with the sanitizers): what reaches it is what
 // `xgboost_model_problem()` accepts.
 
-#include "../../src/toposig/Array_io.h"
-#include "../../src/toposig/Command_line.h"
-#include "../../src/toposig/Diagram_io.h"
-#include "../../src/toposig/Labeling_model.h"
+#include "Array_io.h"
+#include "Text_input.h"
+#include "Diagram_io.h"
+#include "Labeling_model.h"
 #include "fuzz_input_file.h"
 
 #include <CGAL/Topological_signatures_3/bottleneck_distance.h>

@@ -7,7 +7,9 @@
 // brute force, the evaluation against direct distances, and the whole pipeline
 // on a mesh and a rigidly moved, re-indexed copy, where the true map is known;
 // the learned probe weights: the objective's gradient against finite
-// differences, and a probe the true map does not preserve weighted down.
+// differences, and a probe the true map does not preserve weighted down; the
+// interface: the named parameters checked by name, the images in a vertex
+// property map, any triangle mesh type and its maps, the concurrency tags.
 
 #define BOOST_TEST_MODULE matching
 #include <boost/test/included/unit_test.hpp>
@@ -20,8 +22,14 @@
 
 #include "test_meshes.h"
 
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/generators.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
 #include <CGAL/subdivision_method_3.h>
+
+#include <boost/property_map/property_map.hpp>
 
 #include <Eigen/Dense>
 
@@ -335,6 +343,12 @@ BOOST_AUTO_TEST_CASE(evaluation_agrees_with_direct_distances)
   const std::vector<std::size_t> src = {0, 10, 200, 1500}, tgt = {0, 10, 200, 1500}, sym = {5, 10, 100, 1600};
   const auto errors = TS::evaluate_maps(m, {identity, shifted}, src, tgt, sym,
                                         TS::parameters::distance_backend(TS::Dijkstra_distance()));
+  const auto parallel_errors = TS::evaluate_maps<CGAL::Parallel_if_available_tag>(
+      m, {identity, shifted}, src, tgt, sym, TS::parameters::distance_backend(TS::Dijkstra_distance()));
+  for (std::size_t i = 0; i < 2; ++i) {
+    BOOST_CHECK(parallel_errors[i].strict == errors[i].strict);
+    BOOST_CHECK(parallel_errors[i].symmetry_aware == errors[i].symmetry_aware);
+  }
   const double unit = std::sqrt(TS::cotangent_laplacian(m).area);
   for (std::size_t k = 0; k < src.size(); ++k) {
     BOOST_CHECK_EQUAL(errors[0].strict[k], 0.);
@@ -354,6 +368,8 @@ BOOST_AUTO_TEST_CASE(evaluation_agrees_with_direct_distances)
   std::vector<std::size_t> everything(corners), from_centre(corners, centre);
   std::iota(everything.begin(), everything.end(), std::size_t(0));
   const auto unfolded = TS::evaluate_maps(square, {everything}, everything, from_centre, {});
+  BOOST_CHECK(TS::evaluate_maps<CGAL::Parallel_if_available_tag>(square, {everything}, everything, from_centre, {})[0]
+                  .strict == unfolded[0].strict);
   const auto edges = TS::evaluate_maps(square, {everything}, everything, from_centre, {},
                                        TS::parameters::distance_backend(TS::Dijkstra_distance()));
   double excess_unfolded = 0, excess_edges = 0;
@@ -378,16 +394,12 @@ BOOST_AUTO_TEST_CASE(pipeline_recovers_the_map_of_a_moved_reindexed_copy)
   const Mesh m = read(data("elephant.off"));
   std::vector<std::size_t> truth;
   const Mesh copy = moved_reindexed_copy(m, truth, 7);
-  TS::Matching_parameters p;
-  p.basis_size = 60;
-  p.fmap_size = 30;
-  p.zoomout_start = 20;
-  p.icp_iterations = 5;
-  const TS::Matching_shape s = TS::prepare_matching_shape(m, p, true);
-  const TS::Matching_shape t = TS::prepare_matching_shape(copy, p, true);
+  const auto np = TS::parameters::basis_size(60).functional_map_size(30).zoomout_start(20).icp_iterations(5);
+  const TS::Matching_shape s = TS::prepare_matching_shape(m, np);
+  const TS::Matching_shape t = TS::prepare_matching_shape(copy, np);
   BOOST_CHECK_CLOSE(s.original_area, t.original_area, 1e-9);
   BOOST_CHECK_CLOSE(s.basis.area, 1.0, 1e-9);
-  const TS::Matching_result r = TS::match_shapes(s, t, p);
+  const TS::Matching_result r = TS::match_prepared_shapes(s, t, np);
   auto exact_fraction = [&](const TS::Point_to_point_map& map) {
     std::size_t exact = 0;
     for (std::size_t i = 0; i < map.size(); ++i) exact += map[i] == truth[i];
@@ -403,6 +415,118 @@ BOOST_AUTO_TEST_CASE(pipeline_recovers_the_map_of_a_moved_reindexed_copy)
   const double mean = std::accumulate(errors[0].strict.begin(), errors[0].strict.end(), 0.) / double(all.size());
   BOOST_TEST_MESSAGE("mean error of the recovered map: " << mean);
   BOOST_CHECK_LT(mean, 1e-3);
+
+  // The one-call form: the same final map, as vertex descriptors in a vertex
+  // property map, whatever the concurrency tag.
+  std::vector<Vertex> images(m.number_of_vertices()), parallel_images(m.number_of_vertices());
+  TS::match_shapes(m, copy, boost::make_iterator_property_map(images.begin(), get(boost::vertex_index, m)), np);
+  TS::match_shapes<CGAL::Parallel_if_available_tag>(
+      m, copy, boost::make_iterator_property_map(parallel_images.begin(), get(boost::vertex_index, m)), np);
+  std::size_t same = 0;
+  for (Vertex v : m.vertices()) same += images[v.idx()] == Vertex(static_cast<Mesh::size_type>(r.refined[v.idx()]));
+  BOOST_CHECK_EQUAL(same, m.number_of_vertices());
+  BOOST_CHECK(parallel_images == images);
+}
+
+BOOST_AUTO_TEST_CASE(match_shapes_takes_any_triangle_mesh_and_its_vertex_maps)
+{
+  const Mesh m = read(data("elephant.off"));
+  std::vector<std::size_t> truth;
+  const Mesh copy = moved_reindexed_copy(m, truth, 5);
+  const auto np = TS::parameters::basis_size(60).use_signature(false);
+
+  // Polyhedron_3, with its default (automatically indexed) vertex index map.
+  typedef CGAL::Polyhedron_3<K> Polyhedron;
+  typedef boost::graph_traits<Polyhedron>::vertex_descriptor Polyhedron_vertex;
+  Polyhedron source, target;
+  std::vector<std::pair<Vertex, Polyhedron_vertex>> source_copy, target_copy;
+  CGAL::copy_face_graph(m, source, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(source_copy)));
+  CGAL::copy_face_graph(copy, target, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(target_copy)));
+  auto image = get(CGAL::dynamic_vertex_property_t<Polyhedron_vertex>(), source);
+  TS::match_shapes(source, target, image, np);
+  auto index_in_copy = get(CGAL::dynamic_vertex_property_t<std::size_t>(), target);
+  for (const auto& [v, w] : target_copy) put(index_in_copy, w, v.idx());
+  std::size_t exact = 0;
+  for (const auto& [v, w] : source_copy) exact += get(index_in_copy, get(image, w)) == truth[v.idx()];
+  BOOST_TEST_MESSAGE("Polyhedron_3: " << exact << " of " << source_copy.size() << " vertices sent to their copy");
+  BOOST_CHECK_GE(double(exact), 0.99 * double(source_copy.size()));
+
+  // Surface_mesh with the target's points and indices from the named parameters:
+  // the copy scaled by 3 (the unit-area scaling removes it) and its indices reversed.
+  const std::size_t n = copy.number_of_vertices();
+  std::vector<Point> scaled(n);
+  for (Vertex v : copy.vertices()) scaled[v.idx()] = CGAL::ORIGIN + 3 * (copy.point(v) - CGAL::ORIGIN);
+  std::vector<std::size_t> reversed(n);
+  for (std::size_t i = 0; i < n; ++i) reversed[i] = n - 1 - i;
+  const auto identity = get(boost::vertex_index, copy);
+  std::vector<Vertex> images(m.number_of_vertices());
+  TS::match_shapes(m, copy, boost::make_iterator_property_map(images.begin(), get(boost::vertex_index, m)), np,
+                   TS::parameters::vertex_point_map(boost::make_iterator_property_map(scaled.begin(), identity))
+                       .vertex_index_map(boost::make_iterator_property_map(reversed.begin(), identity)));
+  exact = 0;
+  for (Vertex v : m.vertices()) exact += images[v.idx()].idx() == truth[v.idx()];
+  BOOST_TEST_MESSAGE("given point and index maps: " << exact << " of " << m.number_of_vertices());
+  BOOST_CHECK_GE(double(exact), 0.99 * double(m.number_of_vertices()));
+}
+
+BOOST_AUTO_TEST_CASE(bad_named_parameters_are_refused_by_name_before_any_work)
+{
+  // The tetrahedron is too small for the default basis: a parameter refused
+  // with its own name shows that the parameters are checked first.
+  const Mesh tetrahedron = read(data("tetrahedron.off"));
+  std::vector<Vertex> images(tetrahedron.number_of_vertices());
+  const auto image_map = boost::make_iterator_property_map(images.begin(), get(boost::vertex_index, tetrahedron));
+  auto refused = [&](const auto& np, const std::string& name) {
+    for (int form = 0; form < 3; ++form) {
+      try {
+        if (form == 0) TS::match_shapes(tetrahedron, tetrahedron, image_map, np);
+        if (form == 1) TS::prepare_matching_shape(tetrahedron, np);
+        if (form == 2) TS::probe_function_counts(np);
+        BOOST_ERROR(name << " accepted");
+      } catch (const std::invalid_argument& e) {
+        BOOST_CHECK_MESSAGE(std::string(e.what()).find(name) != std::string::npos, "\"" << e.what() << "\" does not name " << name);
+      }
+    }
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  refused(TS::parameters::basis_size(0), "basis_size");
+  refused(TS::parameters::basis_size(std::size_t(1) << 40), "basis_size");
+  refused(TS::parameters::hks_times(0), "hks_times");
+  refused(TS::parameters::wks_energies(-3), "wks_energies");
+  refused(TS::parameters::descriptor_stride(0), "descriptor_stride");
+  refused(TS::parameters::signature_dimension(0), "signature_dimension");
+  refused(TS::parameters::signature_weight(nan), "signature_weight");
+  refused(TS::parameters::functional_map_size(1), "functional_map_size");
+  refused(TS::parameters::basis_size(20).functional_map_size(21), "functional_map_size");
+  refused(TS::parameters::commutativity_weight(-1), "commutativity_weight");
+  refused(TS::parameters::commutativity_weight(nan), "commutativity_weight");
+  refused(TS::parameters::descriptor_commutativity_weight(inf), "descriptor_commutativity_weight");
+  refused(TS::parameters::operator_stride(0), "operator_stride");
+  refused(TS::parameters::icp_iterations(-1), "icp_iterations");
+  refused(TS::parameters::zoomout_start(0), "zoomout_start");
+  refused(TS::parameters::zoomout_step(0), "zoomout_step");
+  refused(TS::parameters::probe_weights(std::vector<double>(59, 1.)), "probe_weights");
+  std::vector<double> weights(60, 1.);
+  weights[3] = -2;
+  refused(TS::parameters::probe_weights(weights), "probe_weights[3]");
+  weights[3] = nan;
+  refused(TS::parameters::probe_weights(std::cref(weights)), "probe_weights[3]");
+  // Without the signature there are 50 probe functions, and its parameters do not matter.
+  BOOST_CHECK_NO_THROW(TS::probe_function_counts(
+      TS::parameters::use_signature(false).signature_dimension(0).probe_weights(std::vector<double>(50, 1.))));
+  const std::array<std::size_t, 3> defaults = TS::probe_function_counts();
+  BOOST_CHECK(defaults == (std::array<std::size_t, 3>{25, 25, 10}));
+  // The default map size is cut to a smaller basis.
+  BOOST_CHECK_NO_THROW(TS::probe_function_counts(TS::parameters::basis_size(20)));
+  // The learning's own parameters.
+  BOOST_CHECK_EXCEPTION(TS::learn_probe_weights({}, TS::parameters::probe_weight_regularization(-1)),
+                        std::invalid_argument, [](const std::invalid_argument& e) {
+                          return std::string(e.what()).find("probe_weight_regularization") != std::string::npos;
+                        });
+  BOOST_CHECK_EXCEPTION(TS::learn_probe_weights({}, TS::parameters::number_of_iterations(-1)), std::invalid_argument,
+                        [](const std::invalid_argument& e) {
+                          return std::string(e.what()).find("number_of_iterations") != std::string::npos;
+                        });
 }
 
 BOOST_AUTO_TEST_CASE(probe_learning_gradient_matches_finite_differences)
@@ -438,25 +562,24 @@ BOOST_AUTO_TEST_CASE(learned_weights_turn_down_a_probe_the_true_map_does_not_pre
   const Mesh m = read(data("elephant.off"));
   std::vector<std::size_t> truth;
   const Mesh copy = moved_reindexed_copy(m, truth, 9);
-  TS::Matching_parameters p;
-  p.basis_size = 40;
-  p.fmap_size = 20;
-  const TS::Matching_shape s = TS::prepare_matching_shape(m, p, true);
-  TS::Matching_shape t = TS::prepare_matching_shape(copy, p, true);
+  const int basis_size = 40, k = 20;
+  const auto np = TS::parameters::basis_size(basis_size).functional_map_size(k);
+  const TS::Matching_shape s = TS::prepare_matching_shape(m, np);
+  TS::Matching_shape t = TS::prepare_matching_shape(copy, np);
   // The least-squares map of the whole correspondence is the map's own
   // functional map (the copy is isometric: both are the same orthogonal matrix).
   std::vector<std::size_t> all(m.number_of_vertices());
   std::iota(all.begin(), all.end(), std::size_t(0));
-  const Eigen::MatrixXd C = TS::functional_map_of_correspondence(s.basis, t.basis, all, truth, p.fmap_size);
-  BOOST_CHECK_SMALL((C - TS::functional_map_of(s.basis, t.basis, truth, p.fmap_size)).norm(), 1e-6);
-  BOOST_CHECK_SMALL((C.transpose() * C - Eigen::MatrixXd::Identity(p.fmap_size, p.fmap_size)).norm(), 1e-6);
-  BOOST_CHECK_THROW(TS::functional_map_of_correspondence(s.basis, t.basis, {0, 1, 2}, {0, 1, 2}, p.fmap_size),
+  const Eigen::MatrixXd C = TS::functional_map_of_correspondence(s.basis, t.basis, all, truth, k);
+  BOOST_CHECK_SMALL((C - TS::functional_map_of(s.basis, t.basis, truth, k)).norm(), 1e-6);
+  BOOST_CHECK_SMALL((C.transpose() * C - Eigen::MatrixXd::Identity(k, k)).norm(), 1e-6);
+  BOOST_CHECK_THROW(TS::functional_map_of_correspondence(s.basis, t.basis, {0, 1, 2}, {0, 1, 2}, k),
                     std::invalid_argument);
   // A map to a vertex the target does not have, or a size beyond the bases: refused, not read out of bounds.
   std::vector<std::size_t> outside = truth;
   outside[7] = copy.number_of_vertices();
-  BOOST_CHECK_THROW(TS::functional_map_of(s.basis, t.basis, outside, p.fmap_size), std::invalid_argument);
-  BOOST_CHECK_THROW(TS::functional_map_of(s.basis, t.basis, truth, p.basis_size + 1), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::functional_map_of(s.basis, t.basis, outside, k), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::functional_map_of(s.basis, t.basis, truth, basis_size + 1), std::invalid_argument);
   BOOST_CHECK_THROW(TS::functional_map_of(s.basis, t.basis, truth, 0), std::invalid_argument);
 
   // Signature component 3 of the target replaced by noise.
@@ -467,7 +590,7 @@ BOOST_AUTO_TEST_CASE(learned_weights_turn_down_a_probe_the_true_map_does_not_pre
   pair.source = &s;
   pair.target = &t;
   for (std::size_t i = 0; i < all.size(); i += 3) pair.source_points.push_back(i), pair.target_points.push_back(truth[i]);
-  const TS::Probe_weight_learning_result r = TS::learn_probe_weights({pair}, p);
+  const TS::Probe_weight_learning_result r = TS::learn_probe_weights({pair}, np);
   const std::size_t corrupted = 25 + 25 + 3;
   BOOST_REQUIRE_EQUAL(r.weights.size(), corrupted + 7);
   double lowest_other = std::numeric_limits<double>::infinity();
@@ -483,10 +606,10 @@ BOOST_AUTO_TEST_CASE(learned_weights_turn_down_a_probe_the_true_map_does_not_pre
   BOOST_CHECK_CLOSE(mean_square, 1.0, 1e-9);
 
   // The weights are used as they come, and must be one per probe.
-  p.probe_weights = r.weights;
-  BOOST_CHECK_NO_THROW(TS::match_shapes(s, t, p));
-  p.probe_weights.pop_back();
-  BOOST_CHECK_THROW(TS::match_shapes(s, t, p), std::invalid_argument);
+  BOOST_CHECK_NO_THROW(TS::match_prepared_shapes(s, t, np.probe_weights(r.weights)));
+  std::vector<double> fewer = r.weights;
+  fewer.pop_back();
+  BOOST_CHECK_THROW(TS::match_prepared_shapes(s, t, np.probe_weights(fewer)), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -17,6 +17,7 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -489,6 +490,64 @@ BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_number_of_threads)
     run(CGAL::Sequential_tag(), a);
     run(CGAL::Parallel_if_available_tag(), b);
     BOOST_TEST((a == b));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(progress_callback_counts_and_stops)
+{
+  // The callback sees the count of base vertices done grow to the total, one
+  // call at a time, and does not change the results; returning false stops the
+  // run, which then writes only part of the map and returns false.
+  Mesh m = read(data("elephant.off"));
+  const std::size_t n = m.number_of_vertices();
+  auto vim = get(boost::vertex_index, m);
+  std::vector<std::vector<double> > plain(n);
+  BOOST_TEST(TS::compute_vertex_signatures(m, boost::make_iterator_property_map(plain.begin(), vim)));
+  for (int parallel = 0; parallel < 2; ++parallel) {
+    std::vector<std::vector<double> > with_callback(n), stopped(n);
+    std::atomic<int> inside(0);
+    bool overlapped = false, increasing = true, right_total = true;
+    std::size_t calls = 0, last = 0;
+    auto count = [&](std::size_t done, std::size_t total) {
+      if (inside.fetch_add(1) != 0) overlapped = true;
+      increasing = increasing && done > last;
+      right_total = right_total && total == n;
+      last = done;
+      ++calls;
+      inside.fetch_sub(1);
+      return true;
+    };
+    std::size_t calls_before_stop = 0;
+    auto stop_early = [&](std::size_t, std::size_t) { return ++calls_before_stop < 3; };
+    auto map = boost::make_iterator_property_map(with_callback.begin(), vim);
+    auto stopped_map = boost::make_iterator_property_map(stopped.begin(), vim);
+    bool completed, stop_completed;
+    if (parallel) {
+      completed = TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(
+          m, map, TS::parameters::progress_callback(count).number_of_threads(2));
+      stop_completed = TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(
+          m, stopped_map, TS::parameters::progress_callback(stop_early).number_of_threads(2));
+    } else {
+      completed = TS::compute_vertex_signatures(m, map, TS::parameters::progress_callback(count));
+      stop_completed = TS::compute_vertex_signatures(m, stopped_map, TS::parameters::progress_callback(stop_early));
+    }
+    BOOST_TEST(completed);
+    BOOST_TEST((with_callback == plain));
+    BOOST_TEST(!overlapped);
+    BOOST_TEST(increasing);
+    BOOST_TEST(right_total);
+    BOOST_TEST(last == n);
+    BOOST_TEST(calls > 10u); // after each group, not once at the end
+    BOOST_TEST(!stop_completed);
+    BOOST_TEST(calls_before_stop == 3u); // no call once it said stop
+    std::size_t written = 0;
+    for (std::size_t v = 0; v < n; ++v)
+      if (!stopped[v].empty()) {
+        ++written;
+        BOOST_TEST((stopped[v] == plain[v]));
+      }
+    BOOST_TEST(written > 0u);
+    BOOST_TEST(written < n / 2);
   }
 }
 

@@ -35,14 +35,21 @@ namespace Topological_signatures_3 {
 /// \tparam Visitor callable as `visitor(vertex_descriptor, const Persistence_diagram&)`.
 /// \param np optional named parameters: those of `geodesic_distances()`;
 ///        `base_vertices`, a range of vertex descriptors; `number_of_threads`
-///        (`Parallel_tag` only; 0, the default, for all cores).
+///        (`Parallel_tag` only; 0, the default, for all cores);
+///        `progress_callback`, a callable as `bool callback(std::size_t done,
+///        std::size_t total)`, called after each group of base vertices (never
+///        from two threads at once, with `Parallel_tag` from any of them):
+///        `done` of the `total` base vertices are visited; returning `false`
+///        stops the run (the groups under way are finished, none is started).
+/// \return `true` when every base vertex was visited, `false` when the
+///         callback stopped the run.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Graph, typename Visitor,
           typename CGAL_NP_TEMPLATE_PARAMETERS>
-void visit_vertex_persistence_diagrams(const Graph& g, Visitor visitor,
+bool visit_vertex_persistence_diagrams(const Graph& g, Visitor visitor,
                                        const CGAL_NP_CLASS& np = parameters::default_values())
 {
   typedef internal::Base_vertex_pipeline<Graph, CGAL_NP_CLASS> Pipeline;
-  internal::for_each_base_vertex<ConcurrencyTag>(g, np, [&visitor](Pipeline& pipeline, std::size_t, auto v) {
+  return internal::for_each_base_vertex<ConcurrencyTag>(g, np, [&visitor](Pipeline& pipeline, std::size_t, auto v) {
     visitor(v, pipeline.diagram(pipeline.index_of(v)));
   });
 }
@@ -58,13 +65,16 @@ void visit_vertex_persistence_diagrams(const Graph& g, Visitor visitor,
 ///         for instance `get(CGAL::dynamic_vertex_property_t<Persistence_diagram>(), g)`.
 /// \param np optional named parameters: those of `geodesic_distances()`,
 ///        `base_vertices` (all vertices by default; only their entries are
-///        written) and `number_of_threads`.
+///        written), `number_of_threads` and `progress_callback` (see
+///        `visit_vertex_persistence_diagrams()`).
+/// \return `true` when every base vertex was done, `false` when the callback
+///         stopped the run (some entries are then not written).
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Graph, typename VertexDiagramMap,
           typename CGAL_NP_TEMPLATE_PARAMETERS>
-void compute_vertex_persistence_diagrams(const Graph& g, VertexDiagramMap diagrams,
+bool compute_vertex_persistence_diagrams(const Graph& g, VertexDiagramMap diagrams,
                                          const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  visit_vertex_persistence_diagrams<ConcurrencyTag>(
+  return visit_vertex_persistence_diagrams<ConcurrencyTag>(
       g, [&](auto v, const Persistence_diagram& d) { put(diagrams, v, d); }, np);
 }
 
@@ -75,14 +85,17 @@ void compute_vertex_persistence_diagrams(const Graph& g, VertexDiagramMap diagra
 /// \tparam ConcurrencyTag as for `compute_vertex_persistence_diagrams()`.
 /// \tparam VertexSignatureMap a `WritablePropertyMap` from vertices to `std::vector<double>`.
 /// \param np optional named parameters: those of `geodesic_distances()`, of
-///        `signature_vector()`, `base_vertices` and `number_of_threads`.
+///        `signature_vector()`, `base_vertices`, `number_of_threads` and
+///        `progress_callback` (see `visit_vertex_persistence_diagrams()`).
+/// \return `true` when every base vertex was done, `false` when the callback
+///         stopped the run (some entries are then not written).
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Graph, typename VertexSignatureMap,
           typename CGAL_NP_TEMPLATE_PARAMETERS>
-void compute_vertex_signatures(const Graph& g, VertexSignatureMap signatures,
+bool compute_vertex_signatures(const Graph& g, VertexSignatureMap signatures,
                                const CGAL_NP_CLASS& np = parameters::default_values())
 {
   internal::signature_parameters(np); // refuses bad parameters before any distance
-  visit_vertex_persistence_diagrams<ConcurrencyTag>(
+  return visit_vertex_persistence_diagrams<ConcurrencyTag>(
       g,
       [&](auto v, const Persistence_diagram& d) {
         std::vector<double> signature;

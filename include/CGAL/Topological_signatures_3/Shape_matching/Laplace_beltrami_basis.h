@@ -72,8 +72,10 @@ inline double triangle_area_from_lengths(double a, double b, double c)
 
 /// \ingroup PkgTopologicalSignatures3Matching
 /// A copy of `mesh` with every point multiplied by `factor` (a scaling about the
-/// origin).  The spectral descriptors are computed on the copy of unit area,
-/// `factor = 1 / sqrt(area)`, so that they do not depend on the scale of the mesh.
+/// origin), for descriptors computed on the copy of unit area,
+/// `factor = 1 / sqrt(area)`, so that they do not depend on the scale of the
+/// mesh (`prepare_matching_shape()` scales through the vertex point map instead,
+/// to the same coordinates).
 template <typename TriangleMesh>
 TriangleMesh scaled_copy(const TriangleMesh& mesh, double factor)
 {
@@ -99,7 +101,26 @@ TriangleMesh scaled_copy(const TriangleMesh& mesh, double factor)
 /// `M` stays positive definite, and is listed in `massless_vertices`.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
-/// \param np `vertex_point_map`, `vertex_index_map` (CGAL's defaults).
+/// \tparam NamedParameters a sequence of named parameters.
+/// \param mesh the mesh.
+/// \param np an optional sequence of named parameters among the ones listed below.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `mesh`}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `mesh` a unique index between `0` and
+///                           `num_vertices(mesh) - 1`: its row and column in the matrices}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \throws std::invalid_argument for a face that is not a triangle, a mesh
 ///         without a non-degenerate triangle, or one whose edge lengths or area
 ///         overflow a double.

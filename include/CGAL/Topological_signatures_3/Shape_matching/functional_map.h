@@ -14,6 +14,8 @@
 
 #include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
 
+#include <CGAL/tags.h>
+
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 
@@ -27,12 +29,16 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Topological_signatures_3 {
 
-/// A point-to-point map: entry `x` is the index of the image of source vertex `x`.
+/// \ingroup PkgTopologicalSignatures3Matching
+/// A point-to-point map by vertex indices: entry `x` is the index of the image
+/// of the source vertex of index `x` (the indices of the vertex index maps the
+/// shapes were prepared with).
 typedef std::vector<std::size_t> Point_to_point_map;
 
 namespace internal {
@@ -193,11 +199,15 @@ inline Eigen::MatrixXd multiplication_operator(const Laplace_beltrami_basis& bas
 /// \ingroup PkgTopologicalSignatures3Matching
 /// For each row of `query`, the index of the nearest row of `points`
 /// (Euclidean), ties to the smallest index.  Brute force by blocks of matrix
-/// products in single precision (`|q|^2 - 2 q.p + |p|^2`), in parallel with TBB:
-/// in 30 to 200 dimensions a kd-tree prunes little.  A block is 256 query rows
-/// against at most 16,384 rows of `points` (16 MB per thread), whatever the size
-/// of `points`.
-inline Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen::MatrixXd& points)
+/// products in single precision (`|q|^2 - 2 q.p + |p|^2`): in 30 to 200
+/// dimensions a kd-tree prunes little.  A block is 256 query rows against at
+/// most 16,384 rows of `points` (16 MB per thread), whatever the size of
+/// `points`.
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), or
+///         `CGAL::Parallel_tag` for the blocks in parallel (needs TBB); the result
+///         does not depend on it.
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen::MatrixXd& points)
 {
   if (query.cols() != points.cols()) throw std::invalid_argument("nearest_rows: dimensions differ");
   if (points.rows() == 0 && query.rows() > 0) throw std::invalid_argument("nearest_rows: no point to be nearest");
@@ -224,14 +234,20 @@ inline Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen
       }
     }
   };
+  // The same blocks whatever the tag: a row's distances do not depend on it.
   const Eigen::Index blocks = (n + block - 1) / block;
-#ifdef CGAL_LINKED_WITH_TBB
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, blocks), [&](const tbb::blocked_range<Eigen::Index>& r) {
-    for (Eigen::Index b = r.begin(); b != r.end(); ++b) run(b * block, std::min(n, (b + 1) * block));
-  });
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag is enabled but TBB is unavailable.");
 #else
-  for (Eigen::Index b = 0; b < blocks; ++b) run(b * block, std::min(n, (b + 1) * block));
+  if constexpr (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, blocks), [&](const tbb::blocked_range<Eigen::Index>& r) {
+      for (Eigen::Index b = r.begin(); b != r.end(); ++b) run(b * block, std::min(n, (b + 1) * block));
+    });
+    return result;
+  }
 #endif
+  for (Eigen::Index b = 0; b < blocks; ++b) run(b * block, std::min(n, (b + 1) * block));
   return result;
 }
 
@@ -239,14 +255,17 @@ inline Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen
 /// The point-to-point map `S -> T` of a functional map `C` (`k_S x k_T`):
 /// `pi(x)` is the target vertex whose row of `Phi_T C^T` is nearest to the row `x`
 /// of `Phi_S`.  Throws `std::invalid_argument` when `C` is larger than the bases.
-inline Point_to_point_map point_to_point_map(const Laplace_beltrami_basis& source,
-                                             const Laplace_beltrami_basis& target, const Eigen::MatrixXd& C)
+/// \tparam ConcurrencyTag as for `nearest_rows()`.
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+Point_to_point_map point_to_point_map(const Laplace_beltrami_basis& source, const Laplace_beltrami_basis& target,
+                                      const Eigen::MatrixXd& C)
 {
   if (C.rows() > source.eigenvectors.cols() || C.cols() > target.eigenvectors.cols())
     throw std::invalid_argument("point_to_point_map: a " + std::to_string(C.rows()) + " x " + std::to_string(C.cols()) +
                                 " functional map for bases of " + std::to_string(source.eigenvectors.cols()) + " and " +
                                 std::to_string(target.eigenvectors.cols()) + " functions");
-  return nearest_rows(source.eigenvectors.leftCols(C.rows()), target.eigenvectors.leftCols(C.cols()) * C.transpose());
+  return nearest_rows<ConcurrencyTag>(source.eigenvectors.leftCols(C.rows()),
+                                      target.eigenvectors.leftCols(C.cols()) * C.transpose());
 }
 
 /// \ingroup PkgTopologicalSignatures3Matching
@@ -275,13 +294,15 @@ inline Eigen::MatrixXd functional_map_of(const Laplace_beltrami_basis& source, c
 /// Section 6.1): alternates the point-to-point map of `C` and the orthogonal `C`
 /// nearest to it (Procrustes: `C^T = U V^T` for `Phi_T[pi]^T M_S Phi_S = U S V^T`),
 /// `iterations` times or until the map stops changing.  `C` is square.
-inline Eigen::MatrixXd icp_refine(const Laplace_beltrami_basis& source, const Laplace_beltrami_basis& target,
-                                  Eigen::MatrixXd C, int iterations)
+/// \tparam ConcurrencyTag as for `nearest_rows()`.
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+Eigen::MatrixXd icp_refine(const Laplace_beltrami_basis& source, const Laplace_beltrami_basis& target,
+                           Eigen::MatrixXd C, int iterations)
 {
   const Eigen::Index k = C.rows();
   Point_to_point_map previous;
   for (int it = 0; it < iterations; ++it) {
-    const Point_to_point_map map = point_to_point_map(source, target, C);
+    const Point_to_point_map map = point_to_point_map<ConcurrencyTag>(source, target, C);
     if (map == previous) break;
     const Eigen::MatrixXd cross = functional_map_of(source, target, map, k).transpose(); // Phi_T[pi]^T M_S Phi_S
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(cross, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -296,20 +317,21 @@ inline Eigen::MatrixXd icp_refine(const Laplace_beltrami_basis& source, const La
 /// (the top-left block of `C`), alternately takes the point-to-point map and the
 /// functional map of that map one `step` larger, up to `k_max`; returns the
 /// point-to-point map of the last, `k_max x k_max`, functional map.
-inline Point_to_point_map zoomout_refine(const Laplace_beltrami_basis& source, const Laplace_beltrami_basis& target,
-                                         const Eigen::MatrixXd& C, Eigen::Index k0, Eigen::Index k_max,
-                                         Eigen::Index step)
+/// \tparam ConcurrencyTag as for `nearest_rows()`.
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+Point_to_point_map zoomout_refine(const Laplace_beltrami_basis& source, const Laplace_beltrami_basis& target,
+                                  const Eigen::MatrixXd& C, Eigen::Index k0, Eigen::Index k_max, Eigen::Index step)
 {
   if (k0 < 1 || k0 > std::min(C.rows(), C.cols()) || step < 1 ||
       k_max > std::min<Eigen::Index>(source.eigenvectors.cols(), target.eigenvectors.cols()))
     throw std::invalid_argument("zoomout_refine: sizes out of range");
   Eigen::MatrixXd current = C.topLeftCorner(k0, k0);
   for (Eigen::Index k = k0; k < k_max;) {
-    const Point_to_point_map map = point_to_point_map(source, target, current);
+    const Point_to_point_map map = point_to_point_map<ConcurrencyTag>(source, target, current);
     k = std::min(k_max, k + step);
     current = functional_map_of(source, target, map, k);
   }
-  return point_to_point_map(source, target, current);
+  return point_to_point_map<ConcurrencyTag>(source, target, current);
 }
 
 } // namespace Topological_signatures_3

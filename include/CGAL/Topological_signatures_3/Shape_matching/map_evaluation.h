@@ -26,11 +26,13 @@
 #include <utility>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Topological_signatures_3 {
 
+/// \ingroup PkgTopologicalSignatures3Matching
 /// The errors of one map at the ground-truth points, in units of `sqrt(area)`
 /// of the target.
 struct Map_errors
@@ -98,13 +100,60 @@ std::shared_ptr<const Compact_graph> unfolded_edge_graph(const TriangleMesh& mes
 /// left-right symmetry of the target (empty: the symmetry-aware errors are the
 /// strict ones).  The error is the distance on the target from the computed image
 /// to the true one, divided by `sqrt(area(T))`.  Distances: one single-source
-/// run from each distinct true image, in parallel, of Dijkstra on the edges and
-/// the unfolded diagonals of the target by default (exact geodesics cost about a
-/// second per source on 5,000 vertices; Dijkstra on the edges alone
-/// overestimates the mean error by about 12 %, the unfolded graph by about 5 %,
-/// measured on cat0 -> cat2 of TOSCA, see matching.md), or of the package's
-/// backend given by the named parameter `distance_backend`.  Several maps are evaluated with the same runs.
-template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+/// run from each distinct true image, of Dijkstra on the edges and the unfolded
+/// diagonals of the target by default (exact geodesics cost about a second per
+/// source on 5,000 vertices; Dijkstra on the edges alone overestimates the mean
+/// error by about 12 %, the unfolded graph by about 5 %, measured on cat0 -> cat2
+/// of TOSCA, see matching.md), or of the package's backend given by the named
+/// parameter `distance_backend`.  Several maps are evaluated with the same runs.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), or `CGAL::Parallel_tag`
+///         (needs TBB) for the runs on all cores; the result does not depend on it.
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
+/// \tparam NamedParameters a sequence of named parameters.
+///
+/// \param target the target mesh.
+/// \param maps point-to-point maps by vertex indices (see `Point_to_point_map`):
+///        entry `x` of a map is the target index of the image of source vertex `x`.
+/// \param source_points, target_points, symmetric_points vertex indices on the
+///        source and on the target (in `vertex_index_map`), the same number of each.
+/// \param np an optional sequence of named parameters among the ones listed below.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{distance_backend}
+///     \cgalParamDescription{the distances on the target, as for `geodesic_distances()`}
+///     \cgalParamType{`Dijkstra_distance`, `Boost_dijkstra_distance`, `Exact_geodesic_distance` or
+///                    `Heat_method_distance<Mode>`}
+///     \cgalParamDefault{Dijkstra on the edges and the unfolded diagonals, described above}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{the largest number of threads, with `CGAL::Parallel_tag` and a `distance_backend`}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{0 (all cores)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `target`}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, target)`}
+///     \cgalParamExtra{If this parameter is omitted, an internal property map for `CGAL::vertex_point_t`
+///                     must be available in `TriangleMesh`.}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `target` a unique index between `0` and
+///                           `num_vertices(target) - 1`: the indices of the maps and of the ground truth}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \return one `Map_errors` per map, in the order of `maps`; an image on another
+///         component of the target than its true image has an infinite error.
+/// \throws std::invalid_argument when the ground-truth lists differ in size or
+///         a vertex index is out of range of the maps or of the target.
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
 std::vector<Map_errors> evaluate_maps(const TriangleMesh& target, const std::vector<Point_to_point_map>& maps,
                                       const std::vector<std::size_t>& source_points,
                                       const std::vector<std::size_t>& target_points,
@@ -160,16 +209,21 @@ std::vector<Map_errors> evaluate_maps(const TriangleMesh& target, const std::vec
         record(s, d);
       }
     };
-#ifdef CGAL_LINKED_WITH_TBB
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 16),
-                      [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
-#else
+#ifndef CGAL_LINKED_WITH_TBB
+    static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                  "Parallel_tag is enabled but TBB is unavailable.");
     run(0, sources.size());
+#else
+    if constexpr (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 16),
+                        [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
+    else
+      run(0, sources.size());
 #endif
   } else {
     auto np_sources = np.base_vertices(sources);
     typedef internal::Base_vertex_pipeline<TriangleMesh, decltype(np_sources)> Pipeline;
-    internal::for_each_base_vertex<CGAL::Parallel_if_available_tag>(
+    internal::for_each_base_vertex<ConcurrencyTag>(
         target, np_sources, [&](Pipeline& pipeline, std::size_t, vertex_descriptor v) {
           const std::size_t s = pipeline.index_of(v);
           record(s, pipeline.distances(s));

@@ -10,13 +10,18 @@
 
 #include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/functional_map.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/internal/Scaled_point_map.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/internal/matching_parameters.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/spectral_descriptors.h>
 #include <CGAL/Topological_signatures_3/compute_vertex_signatures.h>
+#include <CGAL/Topological_signatures_3/internal/vertices_by_index.h>
 #include <CGAL/Topological_signatures_3/parameters.h>
 
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
 #include <CGAL/tags.h>
+
+#include <boost/property_map/property_map.hpp>
 
 #include <Eigen/Dense>
 
@@ -25,40 +30,18 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Topological_signatures_3 {
 
 /// \ingroup PkgTopologicalSignatures3Matching
-/// The parameters of the matching pipeline (defaults: those measured in
-/// `doc/Topological_signatures_3/matching.md`).
-struct Matching_parameters
-{
-  int basis_size = 120;        ///< eigenpairs computed per shape (the ZoomOut end size)
-  int hks_times = 100;         ///< HKS times computed ...
-  int wks_energies = 100;      ///< ... and WKS energies
-  int descriptor_stride = 4;   ///< every stride-th HKS and WKS column is a probe function
-  int signature_dimension = 10; ///< D of the topological signature
-  bool use_signature = true;   ///< the signature components as probe functions
-  double signature_weight = 1; ///< weight of each signature probe (each probe has M-norm 1 before it)
-  /// One multiplier per probe function (HKS, WKS, then signature columns, as
-  /// `learn_probe_weights()` returns them), on top of `signature_weight`; empty: all 1.
-  std::vector<double> probe_weights;
-  int fmap_size = 30;          ///< k of the estimated functional map
-  double commutativity_weight = 1; ///< alpha of estimate_functional_map()
-  double descriptor_commutativity_weight = 0.1; ///< beta of estimate_functional_map()
-  int operator_stride = 2;     ///< every stride-th probe gives a multiplication operator
-  int icp_iterations = 0;      ///< spectral ICP on the estimated map before ZoomOut
-  int zoomout_start = 20;      ///< ZoomOut starts from this top-left block (at most `fmap_size`: the smaller is used)
-  int zoomout_step = 5;
-  bool zoomout = true;
-};
-
-/// \ingroup PkgTopologicalSignatures3Matching
-/// What the pipeline needs of one shape, computed once per shape (it may be
-/// cached): the mesh scaled to unit area (so that the descriptors of shapes of
-/// different sizes compare), its basis and its probe functions.
+/// What the matching needs of one shape, computed once per shape by
+/// `prepare_matching_shape()` (it may be cached): the basis and the probe
+/// functions of the mesh scaled to unit area (so that the descriptors of shapes
+/// of different sizes compare).  Row `i` of every matrix is the vertex of index
+/// `i` in the vertex index map the shape was prepared with.
 struct Matching_shape
 {
   Laplace_beltrami_basis basis;  ///< of the unit-area mesh
@@ -68,25 +51,82 @@ struct Matching_shape
 };
 
 /// \ingroup PkgTopologicalSignatures3Matching
-/// Computes the `Matching_shape` of a triangle mesh (`CGAL::Surface_mesh`): scales
-/// it to unit area, builds its basis, HKS, WKS and, if `with_signature`, the
-/// topological signatures (Dijkstra backend, all vertices, `ConcurrencyTag`).
-template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename Point>
-Matching_shape prepare_matching_shape(const CGAL::Surface_mesh<Point>& mesh, const Matching_parameters& p,
-                                      bool with_signature)
+/// The maps of one pair, by vertex indices (see `Point_to_point_map`).
+struct Matching_result
+{
+  Eigen::MatrixXd functional_map; ///< the estimated one, `functional_map_size` squared (after ICP if any)
+  Point_to_point_map initial;     ///< of the estimated functional map (before ICP)
+  Point_to_point_map icp;         ///< after ICP (empty without ICP)
+  Point_to_point_map refined;     ///< after ZoomOut (empty without ZoomOut)
+  /// The last map computed: ZoomOut's, else ICP's, else the initial one.
+  const Point_to_point_map& final_map() const { return !refined.empty() ? refined : !icp.empty() ? icp : initial; }
+};
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// The numbers of HKS, WKS and signature probe functions that the named
+/// parameters ask, in the order of the `probe_weights` named parameter (the
+/// weights that `learn_probe_weights()` returns).
+///
+/// \param np an optional sequence of named parameters among the ones listed
+///        below, whose defaults give {25, 25, 10}; the other named parameters
+///        of `match_shapes()` are checked but not used.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{hks_times}
+///     \cgalParamDescription{the number of times of the heat kernel signature, log-spaced (see `heat_kernel_signatures()`)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{wks_energies}
+///     \cgalParamDescription{the number of energies of the wave kernel signature (see `wave_kernel_signatures()`)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{descriptor_stride}
+///     \cgalParamDescription{every `descriptor_stride`-th HKS and WKS column is a probe function}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_signature}
+///     \cgalParamDescription{whether the components of the topological signature of the vertices
+///                           (`compute_vertex_signatures()` on the unit-area mesh, Dijkstra backend) are probe functions}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_dimension}
+///     \cgalParamDescription{the number of components of the signature, each a probe function}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{10}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <typename NamedParameters = parameters::Default_named_parameters>
+std::array<std::size_t, 3> probe_function_counts(const NamedParameters& np = parameters::default_values())
+{
+  return internal::probe_function_counts(internal::matching_parameters(np));
+}
+
+namespace internal {
+
+/// The shape of `mesh` under the points of `vpm` and the indices of `vim`.
+template <typename ConcurrencyTag, typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap>
+Matching_shape prepare_matching_shape(const TriangleMesh& mesh, const Matching_parameters& p, VertexPointMap vpm,
+                                      VertexIndexMap vim)
 {
   Matching_shape shape;
-  const Laplace_beltrami_operator original = cotangent_laplacian(mesh);
+  const Laplace_beltrami_operator original =
+      cotangent_laplacian(mesh, parameters::vertex_point_map(vpm).vertex_index_map(vim));
   shape.original_area = original.area;
-  const CGAL::Surface_mesh<Point> scaled = scaled_copy(mesh, 1 / std::sqrt(original.area));
-  shape.basis = laplace_beltrami_basis(cotangent_laplacian(scaled), static_cast<std::size_t>(p.basis_size));
+  const Scaled_point_map<VertexPointMap> scaled(vpm, 1 / std::sqrt(original.area));
+  shape.basis = laplace_beltrami_basis(cotangent_laplacian(mesh, parameters::vertex_point_map(scaled).vertex_index_map(vim)),
+                                       static_cast<std::size_t>(p.basis_size));
   shape.hks = heat_kernel_signatures(shape.basis, p.hks_times);
   shape.wks = wave_kernel_signatures(shape.basis, p.wks_energies);
-  if (with_signature) {
-    const std::size_t n = scaled.number_of_vertices();
+  if (p.use_signature) {
+    const std::size_t n = static_cast<std::size_t>(num_vertices(mesh));
     std::vector<std::vector<double>> rows(n);
-    auto map = boost::make_iterator_property_map(rows.begin(), get(boost::vertex_index, scaled));
-    compute_vertex_signatures<ConcurrencyTag>(scaled, map, parameters::signature_dimension(p.signature_dimension));
+    compute_vertex_signatures<ConcurrencyTag>(
+        mesh, boost::make_iterator_property_map(rows.begin(), vim),
+        parameters::signature_dimension(p.signature_dimension).vertex_point_map(scaled).vertex_index_map(vim));
     shape.signatures.resize(static_cast<Eigen::Index>(n), p.signature_dimension);
     for (std::size_t i = 0; i < n; ++i)
       for (int j = 0; j < p.signature_dimension; ++j) {
@@ -98,48 +138,39 @@ Matching_shape prepare_matching_shape(const CGAL::Surface_mesh<Point>& mesh, con
   return shape;
 }
 
-namespace internal {
-
-/// The numbers of HKS, WKS and signature probe functions that `p` asks, in the
-/// order of the columns of `probe_functions()`.
-inline std::array<int, 3> probe_function_counts(const Matching_parameters& p)
-{
-  const int stride = std::max(1, p.descriptor_stride);
-  return {(p.hks_times + stride - 1) / stride, (p.wks_energies + stride - 1) / stride,
-          p.use_signature ? p.signature_dimension : 0};
-}
-
-/// Throws unless `k` (the size of an estimated functional map) is between 2 and
-/// the basis size of both shapes; `who` prefixes the message.
+/// Throws unless `k` (the size of an estimated functional map) is at most the
+/// basis size of both shapes; `who` prefixes the message.
 inline void check_functional_map_size(const Matching_shape& source, const Matching_shape& target, Eigen::Index k,
                                       const std::string& who)
 {
   if (k < 2 || k > static_cast<Eigen::Index>(source.basis.size()) || k > static_cast<Eigen::Index>(target.basis.size()))
-    throw std::invalid_argument(who + "the functional map size must be between 2 and the basis size");
+    throw std::invalid_argument(who + "functional_map_size is " + std::to_string(k) +
+                                ": it must be between 2 and the basis size of both shapes (" +
+                                std::to_string(source.basis.size()) + ", " + std::to_string(target.basis.size()) + ")");
 }
 
 /// The probe functions of a shape as columns, each of `M`-norm 1 (weighted after).
 inline Eigen::MatrixXd probe_functions(const Matching_shape& shape, const Matching_parameters& p)
 {
   std::vector<std::pair<Eigen::VectorXd, double>> columns;
-  const int stride = std::max(1, p.descriptor_stride);
+  const int stride = p.descriptor_stride;
   for (Eigen::Index j = 0; j < shape.hks.cols(); j += stride) columns.emplace_back(shape.hks.col(j), 1.);
   for (Eigen::Index j = 0; j < shape.wks.cols(); j += stride) columns.emplace_back(shape.wks.col(j), 1.);
   if (p.use_signature) {
     if (shape.signatures.cols() < p.signature_dimension)
-      throw std::invalid_argument("the shape was prepared without the signature");
+      throw std::invalid_argument("use_signature: the shape was prepared without the signature, or with a smaller "
+                                  "signature_dimension");
     for (Eigen::Index j = 0; j < p.signature_dimension; ++j)
       columns.emplace_back(shape.signatures.col(j), p.signature_weight);
   }
   if (!p.probe_weights.empty()) {
+    // matching_parameters() counted them from the named parameters; the shape
+    // may have been prepared with others.
     if (p.probe_weights.size() != columns.size())
-      throw std::invalid_argument(std::to_string(p.probe_weights.size()) + " probe weights for " +
-                                  std::to_string(columns.size()) + " probe functions");
-    for (std::size_t j = 0; j < columns.size(); ++j) {
-      if (!(p.probe_weights[j] > 0) || !std::isfinite(p.probe_weights[j]))
-        throw std::invalid_argument("probe weight " + std::to_string(j) + " is not a positive number");
-      columns[j].second *= p.probe_weights[j];
-    }
+      throw std::invalid_argument("probe_weights has " + std::to_string(p.probe_weights.size()) + " weights for the " +
+                                  std::to_string(columns.size()) + " probe functions of the shape (prepared with "
+                                  "other hks_times or wks_energies?)");
+    for (std::size_t j = 0; j < columns.size(); ++j) columns[j].second *= p.probe_weights[j];
   }
   Eigen::MatrixXd f(shape.basis.eigenvectors.rows(), static_cast<Eigen::Index>(columns.size()));
   for (std::size_t j = 0; j < columns.size(); ++j) {
@@ -150,74 +181,489 @@ inline Eigen::MatrixXd probe_functions(const Matching_shape& shape, const Matchi
   return f;
 }
 
-} // namespace internal
-
-/// The maps of one pair.
-struct Matching_result
-{
-  Eigen::MatrixXd functional_map; ///< the estimated one, fmap_size x fmap_size (after ICP if any)
-  Point_to_point_map initial;     ///< of the estimated functional map (before ICP)
-  Point_to_point_map icp;         ///< after ICP (empty without ICP)
-  Point_to_point_map refined;     ///< after ZoomOut (empty without ZoomOut)
-  const Point_to_point_map& final_map() const { return !refined.empty() ? refined : !icp.empty() ? icp : initial; }
-};
-
-namespace internal {
-
 // Spectral ICP then ZoomOut on `result.functional_map`, as `p` asks.
-inline void refine(const Matching_shape& source, const Matching_shape& target, const Matching_parameters& p,
-                   Matching_result& result)
+template <typename ConcurrencyTag>
+void refine(const Matching_shape& source, const Matching_shape& target, const Matching_parameters& p,
+            Matching_result& result)
 {
   const Eigen::Index k = result.functional_map.rows();
   if (p.icp_iterations > 0) {
-    result.functional_map = icp_refine(source.basis, target.basis, result.functional_map, p.icp_iterations);
-    result.icp = point_to_point_map(source.basis, target.basis, result.functional_map);
+    result.functional_map =
+        icp_refine<ConcurrencyTag>(source.basis, target.basis, result.functional_map, p.icp_iterations);
+    result.icp = point_to_point_map<ConcurrencyTag>(source.basis, target.basis, result.functional_map);
   }
-  if (p.zoomout) {
-    const Eigen::Index k_max = std::min<Eigen::Index>(p.basis_size, std::min(source.basis.size(), target.basis.size()));
-    result.refined = zoomout_refine(source.basis, target.basis, result.functional_map,
-                                    std::min<Eigen::Index>(p.zoomout_start, k), k_max, p.zoomout_step);
+  if (p.use_zoomout) {
+    const Eigen::Index k_max =
+        std::min<Eigen::Index>(p.basis_size, std::min(source.basis.size(), target.basis.size()));
+    result.refined = zoomout_refine<ConcurrencyTag>(source.basis, target.basis, result.functional_map,
+                                                    std::min<Eigen::Index>(p.zoomout_start, k), k_max, p.zoomout_step);
   }
 }
 
-} // namespace internal
-
-/// \ingroup PkgTopologicalSignatures3Matching
-/// Matches `source` to `target`: the functional map of the probe functions, its
-/// point-to-point map, then spectral ICP and ZoomOut as `p` asks.
-inline Matching_result match_shapes(const Matching_shape& source, const Matching_shape& target,
-                                    const Matching_parameters& p)
+// The estimated functional map of the weighted probes, its point-to-point map, refined.
+template <typename ConcurrencyTag>
+Matching_result match_prepared_shapes(const Matching_shape& source, const Matching_shape& target,
+                                      const Matching_parameters& p)
 {
-  const Eigen::Index k = p.fmap_size;
-  internal::check_functional_map_size(source, target, k, "");
-  const Eigen::MatrixXd FS = internal::probe_functions(source, p), FT = internal::probe_functions(target, p);
+  const Eigen::Index k = p.functional_map_size;
+  check_functional_map_size(source, target, k, "");
+  const Eigen::MatrixXd FS = probe_functions(source, p), FT = probe_functions(target, p);
   const Eigen::MatrixXd A = spectral_coefficients(source.basis, k, FS);
   const Eigen::MatrixXd B = spectral_coefficients(target.basis, k, FT);
   std::vector<Eigen::MatrixXd> X, Y;
   if (p.descriptor_commutativity_weight > 0)
-    for (Eigen::Index j = 0; j < FS.cols(); j += std::max(1, p.operator_stride)) {
+    for (Eigen::Index j = 0; j < FS.cols(); j += p.operator_stride) {
       X.push_back(multiplication_operator(source.basis, k, FS.col(j)));
       Y.push_back(multiplication_operator(target.basis, k, FT.col(j)));
     }
   Matching_result result;
   result.functional_map = estimate_functional_map(A, B, source.basis.eigenvalues, target.basis.eigenvalues,
                                                   p.commutativity_weight, X, Y, p.descriptor_commutativity_weight);
-  result.initial = point_to_point_map(source.basis, target.basis, result.functional_map);
-  internal::refine(source, target, p, result);
+  result.initial = point_to_point_map<ConcurrencyTag>(source.basis, target.basis, result.functional_map);
+  refine<ConcurrencyTag>(source, target, p, result);
+  return result;
+}
+
+} // namespace internal
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// Computes the `Matching_shape` of a triangle mesh: scales it to unit area
+/// (through its vertex point map: the mesh is not copied), builds its
+/// Laplace-Beltrami basis, its HKS and WKS and, with `use_signature`, the
+/// topological signatures of all its vertices (`compute_vertex_signatures()`,
+/// Dijkstra backend).  With `match_prepared_shapes()`, the two stages of
+/// `match_shapes()`, for a caller that prepares each shape once and matches it
+/// several times.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), or `CGAL::Parallel_tag`
+///         (needs TBB) to compute the signatures on all cores; the result does
+///         not depend on it.
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
+/// \tparam NamedParameters a sequence of named parameters.
+///
+/// \param mesh the mesh; its connected components and degenerate triangles are
+///        handled as by `cotangent_laplacian()`.
+/// \param np an optional sequence of named parameters among the ones listed
+///        below; the other named parameters of `match_shapes()` are checked
+///        (the same sequence may be given to both functions) but not used.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{basis_size}
+///     \cgalParamDescription{the number of Laplace-Beltrami eigenpairs computed}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{120}
+///     \cgalParamExtra{at least 1, and below the number of vertices on a non-degenerate triangle}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{hks_times}
+///     \cgalParamDescription{the number of times of the heat kernel signature (see `heat_kernel_signatures()`)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{wks_energies}
+///     \cgalParamDescription{the number of energies of the wave kernel signature (see `wave_kernel_signatures()`)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_signature}
+///     \cgalParamDescription{whether the topological signatures are computed}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_dimension}
+///     \cgalParamDescription{the number of components of the signatures}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{10}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `mesh`}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
+///     \cgalParamExtra{If this parameter is omitted, an internal property map for `CGAL::vertex_point_t`
+///                     must be available in `TriangleMesh`.}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `mesh` a unique index between `0` and
+///                           `num_vertices(mesh) - 1`: the row of the vertex in the matrices of the shape}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws std::invalid_argument for a bad named parameter (naming it), before
+///         any computation; for a face that is not a triangle, a basis size not
+///         below the number of vertices, or a vertex index map that does not
+///         number the vertices from 0 without gaps.
+/// \throws std::runtime_error when the eigensolver does not converge.
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
+Matching_shape prepare_matching_shape(const TriangleMesh& mesh, const NamedParameters& np = parameters::default_values())
+{
+  const internal::Matching_parameters p = internal::matching_parameters(np);
+  const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, ::CGAL::internal_np::vertex_point),
+                                                get_const_property_map(vertex_point, mesh));
+  const auto vim = CGAL::get_initialized_vertex_index_map(mesh, np);
+  internal::vertices_by_index(mesh, vim); // refuses gaps and repeats before any work
+  return internal::prepare_matching_shape<ConcurrencyTag>(mesh, p, vpm, vim);
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// Matches two prepared shapes, `source` to `target`: the functional map that
+/// preserves the probe functions (HKS, WKS and signature components, each of
+/// `M`-norm 1 then weighted) and commutes with the Laplacians and the
+/// multiplication operators of the probes (`estimate_functional_map()`), its
+/// point-to-point map, then spectral ICP and ZoomOut as the named parameters ask.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), or `CGAL::Parallel_tag`
+///         (needs TBB) for the nearest-neighbour searches on all cores; the
+///         result does not depend on it.
+/// \tparam NamedParameters a sequence of named parameters.
+///
+/// \param source, target shapes prepared by `prepare_matching_shape()` with the
+///        same `hks_times`, `wks_energies` and, with `use_signature`, a
+///        `signature_dimension` at least the one given here.
+/// \param np an optional sequence of named parameters among the ones listed
+///        below (those of `match_shapes()` but its vertex maps).
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{basis_size}
+///     \cgalParamDescription{where ZoomOut ends (at most the size of the prepared bases: the smaller is used)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{120}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{hks_times}
+///     \cgalParamDescription{the number of HKS times the shapes were prepared with (it counts the probe weights)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{wks_energies}
+///     \cgalParamDescription{the number of WKS energies the shapes were prepared with (it counts the probe weights)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{descriptor_stride}
+///     \cgalParamDescription{every `descriptor_stride`-th HKS and WKS column is a probe function}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_signature}
+///     \cgalParamDescription{whether the components of the topological signature of the vertices
+///                           (`compute_vertex_signatures()` on the unit-area mesh, Dijkstra backend) are probe functions}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_dimension}
+///     \cgalParamDescription{the number of components of the signature, each a probe function}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{10}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_weight}
+///     \cgalParamDescription{the weight of each signature probe (each probe has `M`-norm 1 before it)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{1}
+///     \cgalParamExtra{finite and non-negative}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{probe_weights}
+///     \cgalParamDescription{one multiplier per probe function, HKS then WKS then signature columns
+///                           (as `probe_function_counts()` counts them and `learn_probe_weights()` returns them),
+///                           on top of `signature_weight`}
+///     \cgalParamType{a range of `double`, e.g. `std::vector<double>` (copied; `std::cref()` avoids the copy)}
+///     \cgalParamDefault{empty: all 1}
+///     \cgalParamExtra{one finite positive weight per probe function}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{functional_map_size}
+///     \cgalParamDescription{the size `k` of the estimated functional map}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{30, or `basis_size` if smaller}
+///     \cgalParamExtra{from 2 to `basis_size`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{commutativity_weight}
+///     \cgalParamDescription{the weight `alpha` of the commutativity with the Laplacians, on eigenvalues divided by
+///                           the `k`-th of the source (see `estimate_functional_map()`)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{1}
+///     \cgalParamExtra{finite and non-negative}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{descriptor_commutativity_weight}
+///     \cgalParamDescription{the weight `beta` of the commutativity with the multiplication operators of the probes;
+///                           0 leaves that term out}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.1}
+///     \cgalParamExtra{finite and non-negative}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{operator_stride}
+///     \cgalParamDescription{every `operator_stride`-th probe function gives a multiplication operator}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{2}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{icp_iterations}
+///     \cgalParamDescription{the number of spectral ICP iterations on the estimated map, before ZoomOut}
+///     \cgalParamType{a non-negative integer}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_zoomout}
+///     \cgalParamDescription{whether the map is refined by ZoomOut}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{zoomout_start}
+///     \cgalParamDescription{ZoomOut starts from this top-left block of the estimated functional map}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{20}
+///     \cgalParamExtra{the smaller of it and `functional_map_size` is used}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{zoomout_step}
+///     \cgalParamDescription{the growth of the functional map at each ZoomOut step}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{5}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \return the maps by vertex indices: entry `i` of each is the index of the
+///         image of source vertex `i`, in the vertex index maps the shapes were
+///         prepared with.
+/// \throws std::invalid_argument for a bad named parameter (naming it), a
+///         functional map larger than a basis, probe weights that do not fit
+///         the shapes' probe functions, or a shape prepared without the signature
+///         when `use_signature` is `true`.
+/// \throws std::overflow_error when the estimated functional map is not finite
+///         (descriptors or weights whose squares overflow).
+template <typename ConcurrencyTag = CGAL::Sequential_tag,
+          typename NamedParameters = parameters::Default_named_parameters>
+Matching_result match_prepared_shapes(const Matching_shape& source, const Matching_shape& target,
+                                      const NamedParameters& np = parameters::default_values())
+{
+  return internal::match_prepared_shapes<ConcurrencyTag>(source, target, internal::matching_parameters(np));
+}
+
+/// \ingroup PkgTopologicalSignatures3Matching
+/// Refines a given point-to-point map `source -> target` as
+/// `match_prepared_shapes()` refines its estimated one: from the functional map
+/// of `map` (`functional_map_of()`, of size `functional_map_size`), spectral ICP
+/// then ZoomOut.  `initial` of the result is `map`.
+///
+/// \tparam ConcurrencyTag as for `match_prepared_shapes()`.
+/// \param source, target prepared shapes (the signatures are not used).
+/// \param map by vertex indices, one target index per source vertex.
+/// \param np an optional sequence of named parameters among the ones listed
+///        below; the other named parameters of `match_shapes()` are checked but
+///        not used.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{basis_size}
+///     \cgalParamDescription{where ZoomOut ends (at most the size of the prepared bases: the smaller is used)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{120}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{functional_map_size}
+///     \cgalParamDescription{the size `k` of the estimated functional map}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{30, or `basis_size` if smaller}
+///     \cgalParamExtra{from 2 to `basis_size`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{icp_iterations}
+///     \cgalParamDescription{the number of spectral ICP iterations on the estimated map, before ZoomOut}
+///     \cgalParamType{a non-negative integer}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_zoomout}
+///     \cgalParamDescription{whether the map is refined by ZoomOut}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{zoomout_start}
+///     \cgalParamDescription{ZoomOut starts from this top-left block of the estimated functional map}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{20}
+///     \cgalParamExtra{the smaller of it and `functional_map_size` is used}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{zoomout_step}
+///     \cgalParamDescription{the growth of the functional map at each ZoomOut step}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{5}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws std::invalid_argument for a bad named parameter, or a map that does
+///         not send each source vertex to a target vertex.
+template <typename ConcurrencyTag = CGAL::Sequential_tag,
+          typename NamedParameters = parameters::Default_named_parameters>
+Matching_result refine_point_to_point_map(const Matching_shape& source, const Matching_shape& target,
+                                          const Point_to_point_map& map,
+                                          const NamedParameters& np = parameters::default_values())
+{
+  const internal::Matching_parameters p = internal::matching_parameters(np);
+  Matching_result result;
+  result.initial = map;
+  result.functional_map = functional_map_of(source.basis, target.basis, map, p.functional_map_size);
+  internal::refine<ConcurrencyTag>(source, target, p, result);
   return result;
 }
 
 /// \ingroup PkgTopologicalSignatures3Matching
-/// Refines a given point-to-point map `S -> T` as `match_shapes()` refines its
-/// estimated one, from the functional map of `map` of size `p.fmap_size`.
-inline Matching_result refine_point_to_point_map(const Matching_shape& source, const Matching_shape& target,
-                                                 const Point_to_point_map& map, const Matching_parameters& p)
+/// Computes a point-to-point map from `source` to `target` with functional maps
+/// (Ovsjanikov et al. 2012) whose probe functions are the heat and wave kernel
+/// signatures and the topological signature of the vertices: both meshes are
+/// scaled to unit area, the functional map of the probes is estimated, turned
+/// into a point-to-point map and refined by spectral ICP and ZoomOut (Melzi et
+/// al. 2019).  `prepare_matching_shape()` then `match_prepared_shapes()` do the
+/// same in two stages.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), or `CGAL::Parallel_tag`
+///         (needs TBB) for the signatures and the nearest-neighbour searches on
+///         all cores; the result does not depend on it.
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
+/// \tparam VertexImageMap a model of `WritablePropertyMap` with
+///         `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type (a
+///         vertex of `source`) and as value type (a vertex of `target`).
+/// \tparam NamedParameters1, NamedParameters2 sequences of named parameters.
+///
+/// \param source, target the meshes.
+/// \param images receives, for each vertex of `source`, its image on `target`.
+/// \param np1 an optional sequence of named parameters among the ones listed
+///        below: the parameters of the matching, and the maps of `source`.
+/// \param np2 an optional sequence of named parameters among `vertex_point_map`
+///        and `vertex_index_map`: those of `target`.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{basis_size}
+///     \cgalParamDescription{the number of Laplace-Beltrami eigenpairs computed per shape; ZoomOut ends at this size}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{120}
+///     \cgalParamExtra{at least 1, and below the number of vertices of each mesh (on a non-degenerate triangle)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{hks_times}
+///     \cgalParamDescription{the number of times of the heat kernel signature, log-spaced (see `heat_kernel_signatures()`)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{wks_energies}
+///     \cgalParamDescription{the number of energies of the wave kernel signature (see `wave_kernel_signatures()`)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{descriptor_stride}
+///     \cgalParamDescription{every `descriptor_stride`-th HKS and WKS column is a probe function}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_signature}
+///     \cgalParamDescription{whether the components of the topological signature of the vertices
+///                           (`compute_vertex_signatures()` on the unit-area mesh, Dijkstra backend) are probe functions}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_dimension}
+///     \cgalParamDescription{the number of components of the signature, each a probe function}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{10}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_weight}
+///     \cgalParamDescription{the weight of each signature probe (each probe has `M`-norm 1 before it)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{1}
+///     \cgalParamExtra{finite and non-negative}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{probe_weights}
+///     \cgalParamDescription{one multiplier per probe function, HKS then WKS then signature columns
+///                           (as `probe_function_counts()` counts them and `learn_probe_weights()` returns them),
+///                           on top of `signature_weight`}
+///     \cgalParamType{a range of `double`, e.g. `std::vector<double>` (copied; `std::cref()` avoids the copy)}
+///     \cgalParamDefault{empty: all 1}
+///     \cgalParamExtra{one finite positive weight per probe function}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{functional_map_size}
+///     \cgalParamDescription{the size `k` of the estimated functional map}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{30, or `basis_size` if smaller}
+///     \cgalParamExtra{from 2 to `basis_size`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{commutativity_weight}
+///     \cgalParamDescription{the weight `alpha` of the commutativity with the Laplacians, on eigenvalues divided by
+///                           the `k`-th of the source (see `estimate_functional_map()`)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{1}
+///     \cgalParamExtra{finite and non-negative}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{descriptor_commutativity_weight}
+///     \cgalParamDescription{the weight `beta` of the commutativity with the multiplication operators of the probes;
+///                           0 leaves that term out}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.1}
+///     \cgalParamExtra{finite and non-negative}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{operator_stride}
+///     \cgalParamDescription{every `operator_stride`-th probe function gives a multiplication operator}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{2}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{icp_iterations}
+///     \cgalParamDescription{the number of spectral ICP iterations on the estimated map, before ZoomOut}
+///     \cgalParamType{a non-negative integer}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_zoomout}
+///     \cgalParamDescription{whether the map is refined by ZoomOut}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{zoomout_start}
+///     \cgalParamDescription{ZoomOut starts from this top-left block of the estimated functional map}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{20}
+///     \cgalParamExtra{the smaller of it and `functional_map_size` is used}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{zoomout_step}
+///     \cgalParamDescription{the growth of the functional map at each ZoomOut step}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of the mesh}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
+///     \cgalParamExtra{If this parameter is omitted, an internal property map for `CGAL::vertex_point_t`
+///                     must be available in `TriangleMesh`.}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of the mesh a unique index between `0` and
+///                           `num_vertices(mesh) - 1`}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws std::invalid_argument for a bad named parameter (naming it), before
+///         any computation; for a face that is not a triangle, a basis size not
+///         below the number of vertices, or a vertex index map that does not
+///         number the vertices from 0 without gaps.
+/// \throws std::overflow_error when the estimated functional map is not finite.
+/// \throws std::runtime_error when the eigensolver does not converge.
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh, typename VertexImageMap,
+          typename NamedParameters1 = parameters::Default_named_parameters,
+          typename NamedParameters2 = parameters::Default_named_parameters>
+void match_shapes(const TriangleMesh& source, const TriangleMesh& target, VertexImageMap images,
+                  const NamedParameters1& np1 = parameters::default_values(),
+                  const NamedParameters2& np2 = parameters::default_values())
 {
-  Matching_result result;
-  result.initial = map;
-  result.functional_map = functional_map_of(source.basis, target.basis, map, p.fmap_size);
-  internal::refine(source, target, p, result);
-  return result;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const internal::Matching_parameters p = internal::matching_parameters(np1);
+  const auto source_vpm =
+      choose_parameter(get_parameter(np1, ::CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, source));
+  const auto target_vpm =
+      choose_parameter(get_parameter(np2, ::CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, target));
+  const auto source_vim = CGAL::get_initialized_vertex_index_map(source, np1);
+  const auto target_vim = CGAL::get_initialized_vertex_index_map(target, np2);
+  const auto source_vertices = internal::vertices_by_index(source, source_vim);
+  const auto target_vertices = internal::vertices_by_index(target, target_vim);
+  const Matching_shape s = internal::prepare_matching_shape<ConcurrencyTag>(source, p, source_vpm, source_vim);
+  const Matching_shape t = internal::prepare_matching_shape<ConcurrencyTag>(target, p, target_vpm, target_vim);
+  const Point_to_point_map map = internal::match_prepared_shapes<ConcurrencyTag>(s, t, p).final_map();
+  for (std::size_t i = 0; i < map.size(); ++i) put(images, source_vertices[i], target_vertices[map[i]]);
 }
 
 } // namespace Topological_signatures_3

@@ -10,7 +10,9 @@
 // closest to the true functional maps of the training pairs.
 
 #include <CGAL/Topological_signatures_3/Shape_matching/functional_map.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/internal/matching_parameters.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/match_shapes.h>
+#include <CGAL/Topological_signatures_3/parameters.h>
 
 #include <Eigen/Dense>
 
@@ -65,7 +67,7 @@ inline Eigen::MatrixXd functional_map_of_correspondence(const Laplace_beltrami_b
 /// \ingroup PkgTopologicalSignatures3Matching
 /// A training pair for `learn_probe_weights()`: two prepared shapes and their
 /// correspondence at some points (`source_points[i]` to `target_points[i]`,
-/// 0-based vertex indices).  The shapes are not copied: they must outlive the call.
+/// vertex indices as in `Point_to_point_map`).  The shapes are not copied: they must outlive the call.
 struct Matching_training_pair
 {
   const Matching_shape* source = nullptr;
@@ -77,7 +79,7 @@ struct Matching_training_pair
 /// What `learn_probe_weights()` found.
 struct Probe_weight_learning_result
 {
-  std::vector<double> weights;  ///< one per probe function, in the order of `match_shapes()` (HKS, WKS, signature)
+  std::vector<double> weights;  ///< one per probe function, in the order of `probe_weights` (HKS, WKS, signature)
   double initial_loss = 0;      ///< the objective at unit weights ...
   double final_loss = 0;        ///< ... and at the learned ones
   int iterations = 0;           ///< quasi-Newton iterations taken
@@ -198,33 +200,104 @@ int minimize_lbfgs(const Objective& objective, Eigen::VectorXd& x, int max_itera
 } // namespace internal
 
 /// \ingroup PkgTopologicalSignatures3Matching
-/// Learns one weight per probe function of `match_shapes()` (HKS, WKS and, if
-/// `p.use_signature`, signature components; `p.probe_weights` and
-/// `p.signature_weight` are ignored) from training pairs with a known
-/// correspondence.  Objective: the mean over the pairs of
+/// Learns one weight per probe function of `match_prepared_shapes()` (HKS, WKS
+/// and, with `use_signature`, signature components) from training pairs with a
+/// known correspondence.  Objective: the mean over the pairs of
 /// `||C(w) - C_true||_F^2`, where `C_true` is `functional_map_of_correspondence()`
-/// of the pair (`p.fmap_size`) and `C(w)` the map estimated from the probes
-/// multiplied by `w` with the descriptor preservation and Laplacian
-/// commutativity terms (`p.commutativity_weight`; the descriptor-commutativity
+/// of the pair (of size `functional_map_size`) and `C(w)` the map estimated from
+/// the probes multiplied by `w` with the descriptor preservation and Laplacian
+/// commutativity terms (`commutativity_weight`; the descriptor-commutativity
 /// term is left out: without it the map and its derivatives are exact and
-/// cheap), plus `regularization * sum_j (ln s_j)^2` on the squared weights
-/// `s_j`, which keeps them near 1 when the pairs say little.  Minimized over
-/// `ln s` by L-BFGS.  In that model the common scale of `s` is free (it sets the
-/// balance of the two terms); the weights returned keep the learned ratios and
-/// are rescaled so that their squares have mean 1: in `match_shapes()` the
-/// balance with the Laplacian and descriptor-commutativity terms stays that of
-/// unit probes.  `final_loss` is the objective at the optimum, before that rescaling.
-inline Probe_weight_learning_result learn_probe_weights(const std::vector<Matching_training_pair>& pairs,
-                                                        const Matching_parameters& p, double regularization = 0.02,
-                                                        int max_iterations = 200)
+/// cheap), plus `probe_weight_regularization * sum_j (ln s_j)^2` on the squared
+/// weights `s_j`, which keeps them near 1 when the pairs say little.  Minimized
+/// over `ln s` by L-BFGS.  In that model the common scale of `s` is free (it
+/// sets the balance of the two terms); the weights returned keep the learned
+/// ratios and are rescaled so that their squares have mean 1: in the matching
+/// the balance with the Laplacian and descriptor-commutativity terms stays that
+/// of unit probes.  `final_loss` is the objective at the optimum, before that
+/// rescaling.
+///
+/// \tparam NamedParameters a sequence of named parameters.
+/// \param pairs the training pairs, their shapes prepared with the same
+///        parameters.
+/// \param np an optional sequence of named parameters among the ones listed
+///        below; the first five choose the probe functions as in
+///        `match_shapes()`, whose other named parameters are checked but not
+///        used (the weights start at 1, whatever `signature_weight` and
+///        `probe_weights`).
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{hks_times}
+///     \cgalParamDescription{the number of times of the heat kernel signature, log-spaced (see `heat_kernel_signatures()`)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{wks_energies}
+///     \cgalParamDescription{the number of energies of the wave kernel signature (see `wave_kernel_signatures()`)}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{descriptor_stride}
+///     \cgalParamDescription{every `descriptor_stride`-th HKS and WKS column is a probe function}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_signature}
+///     \cgalParamDescription{whether the components of the topological signature of the vertices
+///                           (`compute_vertex_signatures()` on the unit-area mesh, Dijkstra backend) are probe functions}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_dimension}
+///     \cgalParamDescription{the number of components of the signature, each a probe function}
+///     \cgalParamType{a positive integer}
+///     \cgalParamDefault{10}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{functional_map_size}
+///     \cgalParamDescription{the size of the functional maps compared}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{30, or `basis_size` if smaller}
+///     \cgalParamExtra{from 2 to the basis size of every shape}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{commutativity_weight}
+///     \cgalParamDescription{the weight `alpha` of the commutativity with the Laplacians, as in `match_shapes()`}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{probe_weight_regularization}
+///     \cgalParamDescription{the weight `rho` of the penalty `sum_j (ln s_j)^2` on the squared weights}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.02}
+///     \cgalParamExtra{finite and non-negative}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{the largest number of L-BFGS iterations}
+///     \cgalParamType{a non-negative integer}
+///     \cgalParamDefault{200}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws std::invalid_argument for a bad named parameter (naming it), no
+///          pair, a pair without its shapes or whose shapes do not have the
+///          probe functions of the others, a correspondence that does not
+///          determine the map, or an objective that is not finite.
+template <typename NamedParameters = parameters::Default_named_parameters>
+Probe_weight_learning_result learn_probe_weights(const std::vector<Matching_training_pair>& pairs,
+                                                 const NamedParameters& np = parameters::default_values())
 {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const internal::Matching_parameters p = internal::matching_parameters(np);
+  const double regularization = internal::checked_weight(
+      choose_parameter(get_parameter(np, internal_np::probe_weight_regularization), 0.02),
+      "probe_weight_regularization");
+  const int max_iterations = internal::checked_integer(
+      choose_parameter(get_parameter(np, ::CGAL::internal_np::number_of_iterations), 200), "number_of_iterations", 0);
   if (pairs.empty()) throw std::invalid_argument("learn_probe_weights: no training pair");
-  if (!(regularization >= 0) || !std::isfinite(regularization))
-    throw std::invalid_argument("learn_probe_weights: the regularization must be a non-negative number");
-  Matching_parameters unit = p;
+  internal::Matching_parameters unit = p;
   unit.probe_weights.clear();
   unit.signature_weight = 1;
-  const Eigen::Index k = p.fmap_size;
+  const Eigen::Index k = p.functional_map_size;
   std::vector<internal::Probe_learning_pair_data> data;
   for (const Matching_training_pair& pair : pairs) {
     if (pair.source == nullptr || pair.target == nullptr)

@@ -19,8 +19,10 @@
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <memory>
+#include <mutex>
 #include <type_traits>
 #include <vector>
 
@@ -53,8 +55,13 @@ std::vector<typename boost::graph_traits<Graph>::vertex_descriptor> base_vertex_
 /// parts of the distance solver).  Each base vertex's results are those of a
 /// single run by deterministic code, so they do not depend on the groups or on
 /// the number of threads.
+/// The `progress_callback` named parameter, if given, is called as
+/// `callback(done, total)` after each group, never from two threads at once;
+/// when it returns `false`, no group starts any more and the function returns
+/// `false` once the groups under way are finished.  Returns `true` when every
+/// base vertex was done.
 template <typename ConcurrencyTag, typename Graph, typename NamedParameters, typename Body>
-void for_each_base_vertex(const Graph& g, const NamedParameters& np, Body body)
+bool for_each_base_vertex(const Graph& g, const NamedParameters& np, Body body)
 {
   typedef Base_vertex_pipeline<Graph, NamedParameters> Pipeline;
   const auto base = base_vertex_list(g, np);
@@ -63,7 +70,17 @@ void for_each_base_vertex(const Graph& g, const NamedParameters& np, Body body)
   for (std::size_t k = 0; k < base.size(); ++k)
     index[k] = first.index_of(base[k]); // refuses a bad base vertex before any work
   const Base_vertex_groups groups = group_base_vertices(*first.compact_graph(), index, Pipeline::batch_size);
+  // The callback's state: the count of base vertices done and whether it asked
+  // to stop.  A group costs one shortest-path tree a lane, so one lock a group
+  // is nothing beside it.
+  constexpr bool has_callback =
+      !parameters::is_default_parameter<NamedParameters, internal_np::progress_callback_t>::value;
+  [[maybe_unused]] auto callback = parameters::get_parameter(np, internal_np::progress_callback);
+  std::mutex callback_mutex;
+  std::size_t done = 0;
+  std::atomic<bool> stopped(false);
   auto run_group = [&](Pipeline& pipeline, std::size_t i) {
+    if (stopped.load(std::memory_order_relaxed)) return;
     const std::size_t begin = groups.offsets[i], count = groups.offsets[i + 1] - begin;
     std::size_t sources[Pipeline::batch_size];
     for (std::size_t j = 0; j < count; ++j) sources[j] = index[groups.positions[begin + j]];
@@ -71,6 +88,12 @@ void for_each_base_vertex(const Graph& g, const NamedParameters& np, Body body)
     for (std::size_t j = 0; j < count; ++j) {
       const std::size_t k = groups.positions[begin + j];
       body(pipeline, k, base[k]);
+    }
+    if constexpr (has_callback) {
+      std::lock_guard<std::mutex> lock(callback_mutex);
+      done += count;
+      if (!stopped.load(std::memory_order_relaxed) && !callback(done, base.size()))
+        stopped.store(true, std::memory_order_relaxed);
     }
   };
 
@@ -92,10 +115,11 @@ void for_each_base_vertex(const Graph& g, const NamedParameters& np, Body body)
                           for (std::size_t i = r.begin(); i != r.end(); ++i) run_group(*local, i);
                         });
     });
-    return;
+    return !stopped.load();
   }
 #endif
-  for (std::size_t i = 0; i < groups.size(); ++i) run_group(first, i);
+  for (std::size_t i = 0; i < groups.size() && !stopped.load(std::memory_order_relaxed); ++i) run_group(first, i);
+  return !stopped.load();
 }
 
 } // namespace internal

@@ -1,0 +1,89 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef TOPOSIG_BASE_VERTEX_JOB_H
+#define TOPOSIG_BASE_VERTEX_JOB_H
+
+// What `signatures` and `diagrams` share: the mesh, the base vertices, the
+// backend, the threads, the output and the progress.
+
+#include "Mesh_io.h"
+#include "Options.h"
+#include "Progress.h"
+
+#include <CGAL/Topological_signatures_3.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace toposig {
+
+/// The options that choose the mesh, the base vertices and the backend.
+struct Base_vertex_options
+{
+  Mesh_argument mesh;
+  std::string vertices, vertices_file;
+  long long sample = 0, seed = 0;
+  std::string distance = "dijkstra";
+  long long threads = 0;
+  std::string output;
+  bool quiet = false;
+  CLI::Option* vertices_option = nullptr;
+  CLI::Option* vertices_file_option = nullptr;
+  CLI::Option* sample_option = nullptr;
+
+  void add_to(CLI::App* app);
+};
+
+/// The mesh read and the base vertices chosen.
+struct Base_vertex_job
+{
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> base_vertices;
+  std::string distance;
+  std::size_t threads = 0;
+  std::string output;
+  bool chosen_vertices = false; // --vertices, --vertices-file or --sample
+  bool sampled = false;
+  bool quiet = false;
+
+  explicit Base_vertex_job(const Base_vertex_options& options);
+
+  /// With -o FILE and chosen vertices, FILE.vertices.txt lists them, one per line.
+  void write_vertex_ids() const;
+
+  /// Calls `run(np)` with the named parameters of the base vertices and of the
+  /// chosen backend, with progress on standard error (for more than 100 base
+  /// vertices, unless --quiet) through the library's callback.
+  template <typename Run>
+  void run_with_progress(const std::string& label, Run run) const;
+};
+
+template <typename Run>
+void Base_vertex_job::run_with_progress(const std::string& label, Run run) const
+{
+  namespace TS = CGAL::Topological_signatures_3;
+  // Small runs are over in a moment, and their output is often read with their
+  // standard error (a terminal, a test): no progress for them.
+  Progress progress(label, base_vertices.size(), !quiet && base_vertices.size() > 100);
+  auto np = TS::parameters::base_vertices(std::cref(base_vertices))
+                .number_of_threads(threads)
+                .progress_callback([&progress](std::size_t done, std::size_t) {
+                  progress.update(done);
+                  return true;
+                });
+  if (distance == "boost-dijkstra")
+    run(np.distance_backend(TS::Boost_dijkstra_distance()));
+  else if (distance == "exact")
+    run(np.distance_backend(TS::Exact_geodesic_distance()));
+  else if (distance == "heat")
+    run(np.distance_backend(TS::Heat_method_distance<>()));
+  else
+    run(np.distance_backend(TS::Dijkstra_distance()));
+  progress.finish();
+}
+
+} // namespace toposig
+
+#endif // TOPOSIG_BASE_VERTEX_JOB_H

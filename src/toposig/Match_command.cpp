@@ -1,0 +1,122 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// `toposig match`: a point-to-point map between two meshes by functional maps,
+// with the signature among the probe functions.
+
+#include "Commands.h"
+#include "Matching_options.h"
+#include "Output_file.h"
+#include "Progress.h"
+#include "Text_input.h"
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+namespace toposig {
+
+namespace TS = CGAL::Topological_signatures_3;
+
+namespace {
+
+struct Match_options
+{
+  std::string source, target, output, initial_output, refine_map, probe_weights;
+  Matching_options matching;
+  CLI::Option *zoomout_start_option = nullptr, *refine_option = nullptr;
+};
+
+void write_map(Output_file& file, const TS::Point_to_point_map& map)
+{
+  for (std::size_t t : map) file.stream() << t << '\n';
+  file.commit();
+}
+
+int run_match(Match_options& o)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Matching_options& p = o.matching;
+  p.check();
+  if (p.zoomout_start > p.basis_size || p.zoomout_step > p.basis_size)
+    throw Usage_error("--zoomout-start and --zoomout-step must be at most --basis-size " + std::to_string(p.basis_size));
+  if (o.zoomout_start_option->count() > 0 && p.zoomout_start > p.functional_map_size)
+    throw Usage_error("--zoomout-start " + std::to_string(p.zoomout_start) + " is above --fmap-size " +
+                      std::to_string(p.functional_map_size) + ": ZoomOut starts from a block of the estimated map");
+  if (!o.probe_weights.empty())
+    p.probe_weights = read_probe_weights(o.probe_weights, probe_layout(p), probe_count(p));
+
+  const Mesh source_mesh = read_matching_mesh(o.source, p), target_mesh = read_matching_mesh(o.target, p);
+  // Opened before the computation: an unwritable path fails at once.
+  Output_file map_file(o.output);
+  std::unique_ptr<Output_file> initial_file;
+  if (!o.initial_output.empty()) initial_file = std::make_unique<Output_file>(o.initial_output);
+  // A map to refine is read before the shapes are prepared, so that a bad file
+  // fails at once; refining uses the bases only, not the signatures.
+  const bool refine = !o.refine_map.empty();
+  const TS::Point_to_point_map given =
+      refine ? read_vertex_map(o.refine_map, source_mesh.number_of_vertices(), target_mesh.number_of_vertices())
+             : TS::Point_to_point_map();
+  const TS::Matching_shape source = shape_of(o.source, source_mesh, p, !refine, "source");
+  const TS::Matching_shape target = shape_of(o.target, target_mesh, p, !refine, "target");
+  const bool quiet = p.quiet;
+  const auto matching = std::chrono::steady_clock::now();
+  const TS::Matching_result result =
+      refine ? TS::refine_point_to_point_map<Matching_concurrency_tag>(source, target, given, named_parameters(p))
+             : TS::match_prepared_shapes<Matching_concurrency_tag>(source, target, named_parameters(p));
+  if (!quiet) std::cout << "functional map and refinement in " << seconds_since(matching) << " s\n";
+  if (initial_file) write_map(*initial_file, result.initial);
+  write_map(map_file, result.final_map());
+  if (!quiet) std::cout << "total " << seconds_since(start) << " s\n";
+  return 0;
+}
+
+} // namespace
+
+Command add_match_command(CLI::App& toposig)
+{
+  CLI::App* app = add_command(toposig, "match",
+                              "a point-to-point map between two meshes (functional maps with the signature, HKS "
+                              "and WKS as probe functions, ZoomOut)");
+  app->footer("Computes a point-to-point map from SOURCE to TARGET (triangle meshes) with a functional map: both "
+              "meshes are scaled to unit area; the probe functions are the heat and wave kernel signatures (every "
+              "4th of 100 times / energies) and the D components of the topological signature, each of unit L2 "
+              "norm; the map of size --fmap-size preserves them and commutes with the Laplace-Beltrami operators; "
+              "its point-to-point map is refined by spectral ICP (--icp N iterations) and ZoomOut (from "
+              "--zoomout-start up to --basis-size by --zoomout-step).  MAP: one line per source vertex, the "
+              "0-based index of its image on TARGET.  Timings go to standard output.");
+  auto o = std::make_shared<Match_options>();
+  app->add_option("SOURCE", o->source, "the source mesh")->required()->type_name("");
+  app->add_option("TARGET", o->target, "the target mesh")->required()->type_name("");
+  add_value(app, "-o,--output", o->output, "the refined map")->type_name("MAP")->required();
+  add_value(app, "--initial-output", o->initial_output, "also the map before refinement (ICP and ZoomOut)")
+      ->type_name("F");
+  Matching_options& m = o->matching;
+  m.add_to(app, true);
+  CLI::Option* weights =
+      add_value(app, "--probe-weights", o->probe_weights,
+                "one weight per probe function, from learn-weights (learned with the same --signature-dim, and "
+                "with or without the signature as here; the other options may differ from learn-weights'); "
+                "default: all 1")
+          ->type_name("W")
+          ->excludes(m.signature_weight_option);
+  add_integer(app, "--icp", m.icp_iterations, 0, 1000, "spectral ICP iterations before ZoomOut")->type_name("N");
+  CLI::Option* no_zoomout = app->add_flag("--no-zoomout", m.no_zoomout, "no ZoomOut");
+  o->zoomout_start_option = add_integer(app, "--zoomout-start", m.zoomout_start, 2, 1000,
+                                        "ZoomOut starts from the K x K block, at most --fmap-size (default 20, or "
+                                        "--fmap-size if smaller)")
+                                ->type_name("K")
+                                ->excludes(no_zoomout);
+  o->zoomout_start_option->default_str("");
+  add_integer(app, "--zoomout-step", m.zoomout_step, 1, 1000, "ZoomOut step")->type_name("S")->excludes(no_zoomout);
+  CLI::Option* refine = add_value(app, "--refine-map", o->refine_map,
+                                  "no estimation: refine the map in file F (as written by match) from its "
+                                  "functional map of size --fmap-size")
+                            ->type_name("F")
+                            ->excludes(weights);
+  for (const char* estimation : {"--alpha", "--beta", "--signature-weight", "--signature-dim"})
+    refine->excludes(estimation);
+  return {app, [o] { return run_match(*o); }};
+}
+
+} // namespace toposig
