@@ -17,14 +17,14 @@ namespace toposig {
 
 Command add_bottleneck_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "bottleneck", "the exact bottleneck distance between two diagram files");
-  app->footer("Prints the distance with 17 significant digits: essential points matched by sorted births (+inf "
+  CLI::App* app = add_command(toposig, "bottleneck", "the exact bottleneck distance between two diagram files",
+"Prints the distance with 17 significant digits: essential points matched by sorted births (+inf "
               "when their numbers differ), finite points matched in l-infinity or to the diagonal.  A and B: lines "
               "`birth death` (`inf` allowed, `#` comments), or the output of `toposig diagrams` for one base "
               "vertex (lines `vertex birth death`).");
   auto files = std::make_shared<std::array<std::string, 2> >();
-  app->add_option("A", (*files)[0], "the first diagram file")->required()->type_name("");
-  app->add_option("B", (*files)[1], "the second diagram file")->required()->type_name("");
+  add_argument(app, "A", (*files)[0], "the first diagram file");
+  add_argument(app, "B", (*files)[1], "the second diagram file");
   return {app, [files] {
             const auto a = read_diagram((*files)[0]);
             const auto b = read_diagram((*files)[1]);

@@ -78,11 +78,12 @@ int run_diagrams(const Diagrams_options& o)
 
 Command add_diagrams_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "diagrams", "the persistence diagram of each base vertex");
-  app->footer("One line per point: `vertex birth death`, in raw distance units (no scaling), 17 significant "
-              "digits; the essential point (eccentricity, inf) last for each vertex.  With --npy PREFIX, one NumPy "
-              "file PREFIX<vertex>.npy per base vertex instead (float64, shape (points, 2), death inf for the "
-              "essential point), and the text only with -o.");
+  CLI::App* app =
+      add_command(toposig, "diagrams", "the persistence diagram of each base vertex",
+                  "One line per point: `vertex birth death`, in raw distance units (no scaling), 17 significant "
+                  "digits; the essential point (eccentricity, inf) last for each vertex.  With --npy PREFIX, one NumPy "
+                  "file PREFIX<vertex>.npy per base vertex instead (float64, shape (points, 2), death inf for the "
+                  "essential point), and the text only with -o.");
   auto o = std::make_shared<Diagrams_options>();
   o->base.add_to(app);
   o->npy_option = add_value(app, "--npy", o->npy_prefix, "one NumPy file PREFIX<vertex>.npy per base vertex")

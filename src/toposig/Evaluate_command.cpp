@@ -65,14 +65,15 @@ int run_evaluate(const Evaluate_options& o)
 
 Command add_evaluate_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "evaluate", "accuracy and Rand index error of a face labeling");
-  app->footer("`accuracy`, the area-weighted fraction of faces whose label is the --truth one; "
-              "`rand_index_error`, 1 - Rand index (Chen et al. 2009) between the segments of LABELS (connected "
-              "components of equal label) and each --seg segmentation (one segment id per face and line), their "
-              "mean; with --truth and no --seg, against the segments of the truth.");
+  CLI::App* app =
+      add_command(toposig, "evaluate", "accuracy and Rand index error of a face labeling",
+                  "`accuracy`, the area-weighted fraction of faces whose label is the --truth one; "
+                  "`rand_index_error`, 1 - Rand index (Chen et al. 2009) between the segments of LABELS (connected "
+                  "components of equal label) and each --seg segmentation (one segment id per face and line), their "
+                  "mean; with --truth and no --seg, against the segments of the truth.");
   auto o = std::make_shared<Evaluate_options>();
-  app->add_option("MESH", o->mesh, "the mesh")->required()->type_name("");
-  app->add_option("LABELS", o->labels, "its face labels")->required()->type_name("");
+  add_argument(app, "MESH", o->mesh, "the mesh");
+  add_argument(app, "LABELS", o->labels, "its face labels");
   add_value(app, "--truth", o->truth, "the true labels")->type_name("LABELS");
   o->segmentations_option =
       add_value(app, "--seg", o->segmentations, "segmentations (every file after --seg, up to the next option)")

@@ -108,18 +108,18 @@ int run_evaluate_map(const Evaluate_map_options& o)
 Command add_evaluate_map_command(CLI::App& toposig)
 {
   CLI::App* app =
-      add_command(toposig, "evaluate-map", "geodesic errors of a map against a ground truth (TOSCA .vts)");
-  app->footer("Geodesic errors of maps from SOURCE to TARGET (files as `match` writes them) at the ground-truth "
-              "points: point k of the truth files (1-based vertex ids, one per line, as in TOSCA's .vts) is source "
-              "vertex SRC[k], whose true image is TGT[k].  The error is the distance on TARGET (--distance) from "
-              "the image to TGT[k], divided by sqrt(area(TARGET)); with --sym, the symmetry-aware error is the "
-              "smaller of that and the distance to TGT.sym[k], the same point under the left-right symmetry.  "
-              "Prints, for each map, the mean error and the fractions of points within 0.05 and 0.1 (strict, "
-              "then symmetry-aware).");
+      add_command(toposig, "evaluate-map", "geodesic errors of a map against a ground truth (TOSCA .vts)",
+                  "Geodesic errors of maps from SOURCE to TARGET (files as `match` writes them) at the ground-truth "
+                  "points: point k of the truth files (1-based vertex ids, one per line, as in TOSCA's .vts) is source "
+                  "vertex SRC[k], whose true image is TGT[k].  The error is the distance on TARGET (--distance) from "
+                  "the image to TGT[k], divided by sqrt(area(TARGET)); with --sym, the symmetry-aware error is the "
+                  "smaller of that and the distance to TGT.sym[k], the same point under the left-right symmetry.  "
+                  "Prints, for each map, the mean error and the fractions of points within 0.05 and 0.1 (strict, "
+                  "then symmetry-aware).");
   auto o = std::make_shared<Evaluate_map_options>();
-  app->add_option("SOURCE", o->source, "the source mesh")->required()->type_name("");
-  app->add_option("TARGET", o->target, "the target mesh")->required()->type_name("");
-  app->add_option("MAP", o->maps, "the maps to evaluate")->required()->type_name("");
+  add_argument(app, "SOURCE", o->source, "the source mesh");
+  add_argument(app, "TARGET", o->target, "the target mesh");
+  add_argument(app, "MAP", o->maps, "the maps to evaluate");
   add_value(app, "--truth", o->truth, "the ground-truth files of SOURCE and TARGET")
       ->type_name("SRC.vts TGT.vts")
       ->expected(2)

@@ -60,13 +60,14 @@ int run_features(const Features_options& o)
 
 Command add_features_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "features", "the per-face features of train and label, cached per mesh");
-  app->footer("Computes the per-face features of `train` and `label` (and keeps them in the cache folder, where "
-              "those commands find them): the classical descriptors (shape diameter function, curvatures and PCA "
-              "at several scales, average geodesic distance, heat kernel signature) and the topological "
-              "signature of each face (mean of its vertices' signatures: eccentricity and D pair terms, raw "
-              "distances divided by the mean eccentricity of the mesh; by default each of these columns then "
-              "replaced by its area quantile on the mesh).  Triangle meshes only.");
+  CLI::App* app =
+      add_command(toposig, "features", "the per-face features of train and label, cached per mesh",
+                  "Computes the per-face features of `train` and `label` (and keeps them in the cache folder, where "
+                  "those commands find them): the classical descriptors (shape diameter function, curvatures and PCA "
+                  "at several scales, average geodesic distance, heat kernel signature) and the topological "
+                  "signature of each face (mean of its vertices' signatures: eccentricity and D pair terms, raw "
+                  "distances divided by the mean eccentricity of the mesh; by default each of these columns then "
+                  "replaced by its area quantile on the mesh).  Triangle meshes only.");
   auto o = std::make_shared<Features_options>();
   app->add_option("MESH", o->meshes, "the meshes")->type_name("");
   o->features.add_to(app);

@@ -211,11 +211,12 @@ int run_info(const std::string& path)
 
 Command add_info_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "info", "what a mesh is made of (components, boundary, genus, defects)");
-  app->footer("Counts of vertices, edges and faces, connected components, boundary loops, Euler characteristic "
-              "and genus, isolated vertices, degenerate faces, zero-length edges, bounding box, mean edge length; "
-              "then what the signature computation will do with the mesh.  A mesh that is not a manifold surface "
-              "is refused when it is read, as by every command.");
+  CLI::App* app =
+      add_command(toposig, "info", "what a mesh is made of (components, boundary, genus, defects)",
+                  "Counts of vertices, edges and faces, connected components, boundary loops, Euler characteristic "
+                  "and genus, isolated vertices, degenerate faces, zero-length edges, bounding box, mean edge length; "
+                  "then what the signature computation will do with the mesh.  A mesh that is not a manifold surface "
+                  "is refused when it is read, as by every command.");
   auto mesh = std::make_shared<Mesh_argument>();
   mesh->add_to(app);
   return {app, [mesh] { return run_info(mesh->path()); }};

@@ -79,12 +79,12 @@ int run_label(const Label_options& o)
 
 Command add_label_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "label", "labels the faces of a mesh with a trained model (CRF-smoothed)");
-  app->footer("Labels every face of MESH with MODEL (from toposig train): one label per line, in the face order, "
+  CLI::App* app = add_command(toposig, "label", "labels the faces of a mesh with a trained model (CRF-smoothed)",
+"Labels every face of MESH with MODEL (from toposig train): one label per line, in the face order, "
               "with the label indices of the training files.");
   auto o = std::make_shared<Label_options>();
-  app->add_option("MODEL", o->model, "the model of toposig train")->required()->type_name("");
-  app->add_option("MESH", o->mesh, "the mesh to label")->required()->type_name("");
+  add_argument(app, "MODEL", o->model, "the model of toposig train");
+  add_argument(app, "MESH", o->mesh, "the mesh to label");
   add_value(app, "-o,--output", o->output, "the label file")->type_name("LABELS")->required();
   add_value(app, "--cache", o->cache, "folder of cached features (see toposig features)")->type_name("DIR");
   o->smoothness_option =

@@ -95,17 +95,18 @@ int run_learn_weights(Learn_weights_options& o)
 
 Command add_learn_weights_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "learn-weights",
-                              "the weights of match's probe functions, learned on pairs of meshes with a known "
-                              "correspondence (TOSCA .vts)");
-  app->footer("Learns one weight per probe function of `toposig match` (the HKS, WKS and signature columns) from "
-              "training pairs of meshes whose correspondence is known at some points (SRC.vts, TGT.vts: 1-based "
-              "vertex ids, point k of one file corresponding to point k of the other, as in TOSCA): the weights "
-              "for which the functional maps estimated from the weighted probes (descriptor preservation and "
-              "Laplacian commutativity) come closest, in the Frobenius norm, to the true functional maps of the "
-              "pairs (Corman, Ovsjanikov, Chambolle 2014, with one weight per probe), with a penalty R sum_j (ln "
-              "w_j^2)^2 that keeps them near 1; then rescaled so that their squares have mean 1.  W is for "
-              "`toposig match --probe-weights W`.");
+  CLI::App* app =
+      add_command(toposig, "learn-weights",
+                  "the weights of match's probe functions, learned on pairs of meshes with a known "
+                  "correspondence (TOSCA .vts)",
+                  "Learns one weight per probe function of `toposig match` (the HKS, WKS and signature columns) from "
+                  "training pairs of meshes whose correspondence is known at some points (SRC.vts, TGT.vts: 1-based "
+                  "vertex ids, point k of one file corresponding to point k of the other, as in TOSCA): the weights "
+                  "for which the functional maps estimated from the weighted probes (descriptor preservation and "
+                  "Laplacian commutativity) come closest, in the Frobenius norm, to the true functional maps of the "
+                  "pairs (Corman, Ovsjanikov, Chambolle 2014, with one weight per probe), with a penalty R sum_j (ln "
+                  "w_j^2)^2 that keeps them near 1; then rescaled so that their squares have mean 1.  W is for "
+                  "`toposig match --probe-weights W`.");
   auto o = std::make_shared<Learn_weights_options>();
   app->add_option("SRC TGT SRC.vts TGT.vts", o->files, "the training pairs, four files each")->type_name("");
   add_value(app, "-o,--output", o->output, "the weights file")->type_name("W")->required();

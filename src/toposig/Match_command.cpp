@@ -75,19 +75,20 @@ int run_match(Match_options& o)
 
 Command add_match_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "match",
-                              "a point-to-point map between two meshes (functional maps with the signature, HKS "
-                              "and WKS as probe functions, ZoomOut)");
-  app->footer("Computes a point-to-point map from SOURCE to TARGET (triangle meshes) with a functional map: both "
-              "meshes are scaled to unit area; the probe functions are the heat and wave kernel signatures (every "
-              "4th of 100 times / energies) and the D components of the topological signature, each of unit L2 "
-              "norm; the map of size --fmap-size preserves them and commutes with the Laplace-Beltrami operators; "
-              "its point-to-point map is refined by spectral ICP (--icp N iterations) and ZoomOut (from "
-              "--zoomout-start up to --basis-size by --zoomout-step).  MAP: one line per source vertex, the "
-              "0-based index of its image on TARGET.  Timings go to standard output.");
+  CLI::App* app =
+      add_command(toposig, "match",
+                  "a point-to-point map between two meshes (functional maps with the signature, HKS "
+                  "and WKS as probe functions, ZoomOut)",
+                  "Computes a point-to-point map from SOURCE to TARGET (triangle meshes) with a functional map: both "
+                  "meshes are scaled to unit area; the probe functions are the heat and wave kernel signatures (every "
+                  "4th of 100 times / energies) and the D components of the topological signature, each of unit L2 "
+                  "norm; the map of size --fmap-size preserves them and commutes with the Laplace-Beltrami operators; "
+                  "its point-to-point map is refined by spectral ICP (--icp N iterations) and ZoomOut (from "
+                  "--zoomout-start up to --basis-size by --zoomout-step).  MAP: one line per source vertex, the "
+                  "0-based index of its image on TARGET.  Timings go to standard output.");
   auto o = std::make_shared<Match_options>();
-  app->add_option("SOURCE", o->source, "the source mesh")->required()->type_name("");
-  app->add_option("TARGET", o->target, "the target mesh")->required()->type_name("");
+  add_argument(app, "SOURCE", o->source, "the source mesh");
+  add_argument(app, "TARGET", o->target, "the target mesh");
   add_value(app, "-o,--output", o->output, "the refined map")->type_name("MAP")->required();
   add_value(app, "--initial-output", o->initial_output, "also the map before refinement (ICP and ZoomOut)")
       ->type_name("F");

@@ -220,9 +220,11 @@ public:
 
 void set_help_layout(CLI::App& app) { app.formatter(std::make_shared<Help_formatter>()); }
 
-CLI::App* add_command(CLI::App& toposig, const std::string& name, const std::string& description)
+CLI::App* add_command(CLI::App& toposig, const std::string& name, const std::string& description,
+                      const std::string& details)
 {
   CLI::App* app = toposig.add_subcommand(name, description);
+  app->footer(details);
   app->group("commands");
   set_help_layout(*app);
   // Unknown options are reported by the tool, in its own words (see main.cpp).

@@ -74,8 +74,17 @@ public:
 /// Gives `app` the tool's help layout.
 void set_help_layout(CLI::App& app);
 
-/// A subcommand of `toposig` with the tool's help layout.
-CLI::App* add_command(CLI::App& toposig, const std::string& name, const std::string& description);
+/// A subcommand of `toposig` with the tool's help layout: `description` in the
+/// list of commands and atop its help, `details` below its options.
+CLI::App* add_command(CLI::App& toposig, const std::string& name, const std::string& description,
+                      const std::string& details = "");
+
+/// A positional argument that must be given.
+template <typename T>
+CLI::Option* add_argument(CLI::App* app, const std::string& name, T& value, const std::string& help)
+{
+  return app->add_option(name, value, help)->required()->type_name("");
+}
 
 } // namespace toposig
 

@@ -238,9 +238,9 @@ int run_plot_diagram(const Plot_options& o)
 Command add_plot_diagram_command(CLI::App& toposig)
 {
   CLI::App* app =
-      add_command(toposig, "plot-diagram", "the persistence diagram of one base vertex as an SVG picture");
-  app->footer("Birth on x, death on y (same scale), the diagonal, the finite points coloured by their persistence "
-              "(death - birth), and the essential point on a dashed line \"+inf\" above the plot.");
+      add_command(toposig, "plot-diagram", "the persistence diagram of one base vertex as an SVG picture",
+                  "Birth on x, death on y (same scale), the diagonal, the finite points coloured by their persistence "
+                  "(death - birth), and the essential point on a dashed line \"+inf\" above the plot.");
   auto o = std::make_shared<Plot_options>();
   o->mesh.add_to(app);
   add_value(app, "--vertex", o->vertex, "the base vertex (0-based index in the file's vertex order)")

@@ -379,10 +379,11 @@ namespace toposig {
 
 Command add_render_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "render", "the mesh coloured by a signature component, as a PNG picture");
-  app->footer("Computes the signature of every vertex and draws the mesh coloured by component K (viridis over "
-              "its minimum..maximum, with a colour bar), shaded by the face normals, in an orthographic view of "
-              "the whole mesh.");
+  CLI::App* app =
+      add_command(toposig, "render", "the mesh coloured by a signature component, as a PNG picture",
+                  "Computes the signature of every vertex and draws the mesh coloured by component K (viridis over "
+                  "its minimum..maximum, with a colour bar), shaded by the face normals, in an orthographic view of "
+                  "the whole mesh.");
   auto o = std::make_shared<Render_options>();
   o->mesh.add_to(app);
   add_integer(app, "--color-by", o->color_by, 0, std::numeric_limits<long long>::max(),

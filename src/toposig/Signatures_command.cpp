@@ -146,8 +146,8 @@ int run_signatures(const Signatures_options& o)
 
 Command add_signatures_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "signatures", "the vector signature of each base vertex (CSV, NPY or PLY)");
-  app->footer(
+  CLI::App* app = add_command(
+      toposig, "signatures", "the vector signature of each base vertex (CSV, NPY or PLY)",
       "CSV: a header `vertex,s0,...,s<D-1>`, then one row per base vertex (0-based index in the file's vertex "
       "order), 17 significant digits.  NPY: a float64 array of shape (base vertices, D), rows in the same order; "
       "with --vertices, --vertices-file or --sample, the base vertex ids go to FILE.vertices.txt, one per line.  "

@@ -213,8 +213,8 @@ int run_stability(const Stability_options& o)
 
 Command add_stability_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "stability", "checks the stability theorems on a mesh and a perturbed copy");
-  app->footer(
+  CLI::App* app = add_command(
+      toposig, "stability", "checks the stability theorems on a mesh and a perturbed copy",
       "For each base vertex x, with f_x and g_x its distance functions on the two meshes: Theorem 3.2, "
       "|X - Y|_inf / (2 d_b) <= 1, X and Y the signatures and d_b the bottleneck distance between the "
       "(log-scaled) diagrams they are built from; stability of persistence, d_b(raw diagrams) / |f_x - g_x|_inf "

@@ -278,8 +278,8 @@ int run_train(const Train_options& o)
 
 Command add_train_command(CLI::App& toposig)
 {
-  CLI::App* app = add_command(toposig, "train", "trains a face labeler from meshes and their per-face labels");
-  app->footer(
+  CLI::App* app = add_command(
+      toposig, "train", "trains a face labeler from meshes and their per-face labels",
       "LABELS: one whole number from 0 to 1023 per line and face, in the face order of MESH, as the .lab files "
       "of the Princeton benchmark.  forest (default): a random forest (XGBoost's random-forest mode) gives label "
       "probabilities from the classical features plus the signature (or the classical ones alone with "
