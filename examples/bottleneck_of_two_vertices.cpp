@@ -42,7 +42,8 @@ int main(int argc, char** argv)
 
   // The pairs of the matching that cost the most, the one reaching the distance first.
   auto cost = [&](const std::pair<std::size_t, std::size_t>& pair) {
-    const bool on_x = pair.first != TS::Bottleneck_matching::no_point, on_y = pair.second != TS::Bottleneck_matching::no_point;
+    const bool on_x = pair.first != TS::Bottleneck_matching::no_point,
+               on_y = pair.second != TS::Bottleneck_matching::no_point;
     if (!on_y) return (dx[pair.first].death - dx[pair.first].birth) / 2;
     if (!on_x) return (dy[pair.second].death - dy[pair.second].birth) / 2;
     const TS::Persistence_point &p = dx[pair.first], &q = dy[pair.second];

@@ -44,7 +44,8 @@ Mesh moved_copy(const Mesh& mesh, unsigned seed, double angle, double jitter, st
   std::vector<Mesh::Vertex_index> vertices(n);
   for (std::size_t k = 0; k < n; ++k) {
     const K::Point_3& p = mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(order[k])));
-    const double x = std::cos(angle) * p.x() - std::sin(angle) * p.y(), y = std::sin(angle) * p.x() + std::cos(angle) * p.y();
+    const double x = std::cos(angle) * p.x() - std::sin(angle) * p.y(),
+                 y = std::sin(angle) * p.x() + std::cos(angle) * p.y();
     vertices[k] = copy.add_vertex(K::Point_3(x + 2 + noise(random), y - 1 + noise(random), p.z() + noise(random)));
   }
   for (auto f : mesh.faces()) {

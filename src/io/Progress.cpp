@@ -94,6 +94,7 @@ void Progress::print()
 void Progress::finish()
 {
   if (!m_enabled || !m_terminal) return;
+  m_enabled = false;
   std::fputc('\n', stderr);
   set_progress_line_open(false);
 }

@@ -33,8 +33,12 @@ public:
   bool enabled() const { return m_enabled; }
   /// `done` vertices of the total are done.
   void update(std::size_t done);
-  /// Ends the bar's line on a terminal.
+  /// Ends the bar's line on a terminal (once; the destructor does it too, so
+  /// that an error message after a failed run starts on a line of its own).
   void finish();
+  ~Progress() { finish(); }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
 };
 
 } // namespace toposig

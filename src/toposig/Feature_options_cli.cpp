@@ -43,7 +43,8 @@ Feature_options Feature_option_values::features() const
   o.with_hks = !without_hks;
   o.signature_dim = static_cast<std::size_t>(signature_dim);
   o.signature_quantiles = signature_values == "quantiles";
-  if (signature_radii_option->count() > 0) o.signature_radii = parse_signature_radii(signature_radii, "--signature-radii");
+  if (signature_radii_option->count() > 0)
+    o.signature_radii = parse_signature_radii(signature_radii, "--signature-radii");
   o.threads = static_cast<int>(threads);
   o.cache_dir = cache;
   o.quiet = quiet;
@@ -59,6 +60,9 @@ CGAL::Topological_signatures_3::Face_adjacency adjacency_of(const Face_features&
   return a;
 }
 
-std::vector<float> as_float(const std::vector<double>& values) { return std::vector<float>(values.begin(), values.end()); }
+std::vector<float> as_float(const std::vector<double>& values)
+{
+  return std::vector<float>(values.begin(), values.end());
+}
 
 } // namespace toposig

@@ -183,7 +183,8 @@ int run_info(const std::string& path)
   }
   // Each defect and what the backends do about it (the checks they make).
   const std::pair<bool, std::string> remarks[] = {
-      {non_triangles > 0, "polygonal faces: dijkstra and boost-dijkstra ok, exact and heat refuse (they need triangles)"},
+      {non_triangles > 0,
+       "polygonal faces: dijkstra and boost-dijkstra ok, exact and heat refuse (they need triangles)"},
       {degenerate_faces > 0, "degenerate faces: dijkstra and boost-dijkstra ok, exact and heat refuse"},
       {shortest_edge < TS::internal::shortest_surface_edge || longest_edge > TS::internal::longest_surface_edge,
        "edge lengths outside [1e-60, 1e60]: dijkstra and boost-dijkstra ok, exact and heat refuse (rescale the mesh)"},

@@ -24,7 +24,7 @@ struct Match_options
 {
   std::string source, target, output, initial_output, refine_map, probe_weights;
   Matching_options matching;
-  CLI::Option *zoomout_start_option = nullptr, *refine_option = nullptr;
+  CLI::Option *zoomout_start_option = nullptr, *zoomout_step_option = nullptr;
 };
 
 void write_map(Output_file& file, const TS::Point_to_point_map& map)
@@ -38,8 +38,10 @@ int run_match(Match_options& o)
   const auto start = std::chrono::steady_clock::now();
   Matching_options& p = o.matching;
   p.check();
-  if (p.zoomout_start > p.basis_size || p.zoomout_step > p.basis_size)
-    throw Usage_error("--zoomout-start and --zoomout-step must be at most --basis-size " + std::to_string(p.basis_size));
+  // The defaults are cut to a smaller basis by the library; given values are checked.
+  for (const CLI::Option* option : {o.zoomout_start_option, o.zoomout_step_option})
+    if (option->count() > 0 && (option == o.zoomout_start_option ? p.zoomout_start : p.zoomout_step) > p.basis_size)
+      throw Usage_error(option->get_name() + " must be at most --basis-size " + std::to_string(p.basis_size));
   if (o.zoomout_start_option->count() > 0 && p.zoomout_start > p.functional_map_size)
     throw Usage_error("--zoomout-start " + std::to_string(p.zoomout_start) + " is above --fmap-size " +
                       std::to_string(p.functional_map_size) + ": ZoomOut starts from a block of the estimated map");
@@ -109,7 +111,8 @@ Command add_match_command(CLI::App& toposig)
                                 ->type_name("K")
                                 ->excludes(no_zoomout);
   o->zoomout_start_option->default_str("");
-  add_integer(app, "--zoomout-step", m.zoomout_step, 1, 1000, "ZoomOut step")->type_name("S")->excludes(no_zoomout);
+  o->zoomout_step_option =
+      add_integer(app, "--zoomout-step", m.zoomout_step, 1, 1000, "ZoomOut step")->type_name("S")->excludes(no_zoomout);
   CLI::Option* refine = add_value(app, "--refine-map", o->refine_map,
                                   "no estimation: refine the map in file F (as written by match) from its "
                                   "functional map of size --fmap-size")

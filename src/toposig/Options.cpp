@@ -30,6 +30,7 @@ CLI::Validator whole_number_in(long long low, long long high)
         }
         if (used == 0 || used != text.size()) return "must be a whole number, not " + toposig::quoted(text);
         if (value < low || value > high) return "must be between " + range + ", not " + toposig::quoted(text);
+        text = std::to_string(value); // CLI11 reads a leading 0 as octal: "010" is ten here
         return std::string();
       },
       high == std::numeric_limits<long long>::max() ? "at least " + std::to_string(low)
@@ -89,7 +90,8 @@ std::string picture_output_path(const std::string& path, const std::string& exte
     throw Usage_error("-o FILE" + extension + " is needed: the picture goes to a file");
   std::string lower = path;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower.size() <= extension.size() || lower.compare(lower.size() - extension.size(), extension.size(), extension) != 0)
+  if (lower.size() <= extension.size() ||
+      lower.compare(lower.size() - extension.size(), extension.size(), extension) != 0)
     throw Usage_error("-o " + path + ": the output must be a " + extension + " file");
   return path;
 }
@@ -191,7 +193,8 @@ public:
     if (option->get_required() && !option->get_positional()) notes.push_back("required");
     for (const CLI::Option* other : option->get_needs()) notes.push_back("with " + other->get_name());
     std::string excluded;
-    for (const CLI::Option* other : option->get_excludes()) excluded += (excluded.empty() ? "" : ", ") + other->get_name();
+    for (const CLI::Option* other : option->get_excludes())
+      excluded += (excluded.empty() ? "" : ", ") + other->get_name();
     if (!excluded.empty()) notes.push_back("not with " + excluded);
     std::string description = option->get_description();
     if (!notes.empty()) {

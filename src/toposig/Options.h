@@ -42,7 +42,8 @@ template <typename T>
 CLI::Option* add_integer(CLI::App* app, const std::string& name, T& value, long long low, long long high,
                          const std::string& help)
 {
-  return add_value(app, name, value, help)->check(whole_number_in(low, high))->capture_default_str();
+  // A transform, not a check: the validator hands CLI11 the decimal value it read.
+  return add_value(app, name, value, help)->transform(whole_number_in(low, high))->capture_default_str();
 }
 
 /// A finite number >= 0, shown with its default unless `show_default` is false.

@@ -185,7 +185,8 @@ void write_svg(std::ostream& out, const TS::Persistence_diagram& diagram, bool u
   std::snprintf(top_label, sizeof top_label, "%.3g", top_persistence);
   out << "</linearGradient></defs>\n"
       << "<text x=\"" << px(bar_x - 4) << "\" y=\"" << px(bar_top - 24) << "\">persistence</text>\n"
-      << "<text x=\"" << px(bar_x - 4) << "\" y=\"" << px(bar_top - 10) << "\" font-size=\"11\">(death - birth)</text>\n"
+      << "<text x=\"" << px(bar_x - 4) << "\" y=\"" << px(bar_top - 10)
+      << "\" font-size=\"11\">(death - birth)</text>\n"
       << "<rect x=\"" << px(bar_x) << "\" y=\"" << px(bar_top) << "\" width=\"" << px(bar_width) << "\" height=\""
       << px(bar_height) << "\" fill=\"url(#persistence)\" stroke=\"black\" stroke-width=\"0.6\"/>\n"
       << "<text x=\"" << px(bar_x + bar_width + 6) << "\" y=\"" << px(bar_top + 5) << "\">" << top_label << "</text>\n"

@@ -37,7 +37,8 @@ namespace {
 double mean_edge_length(const Mesh& m)
 {
   double sum = 0;
-  for (auto e : m.edges()) sum += std::sqrt(CGAL::squared_distance(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e)))));
+  for (auto e : m.edges())
+    sum += std::sqrt(CGAL::squared_distance(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e)))));
   return m.number_of_edges() ? sum / m.number_of_edges() : 0;
 }
 
@@ -164,10 +165,11 @@ int run_stability(const Stability_options& o)
     tbb::enumerable_thread_specific<Queries> queries(prototype);
     tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : static_cast<int>(threads));
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, base.size(), 4), [&](const tbb::blocked_range<std::size_t>& r) {
-        Queries& local = queries.local();
-        for (std::size_t k = r.begin(); k != r.end(); ++k) measure(local, k);
-      });
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, base.size(), 4),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          Queries& local = queries.local();
+                          for (std::size_t k = r.begin(); k != r.end(); ++k) measure(local, k);
+                        });
     });
   } else
 #endif
@@ -176,7 +178,9 @@ int run_stability(const Stability_options& o)
     for (std::size_t k = 0; k < base.size(); ++k) measure(local, k);
   }
 
-  if (write_rows) rows.stream() << "vertex,image,bottleneck_scaled,signature_linf,ratio_theorem_3_2,bottleneck_raw,function_linf,ratio_function\n";
+  if (write_rows)
+    rows.stream() << "vertex,image,bottleneck_scaled,signature_linf,ratio_theorem_3_2,bottleneck_raw,function_linf,"
+                     "ratio_function\n";
   double worst_32 = 0, worst_f = 0, sum_32 = 0, largest_db = 0;
   std::size_t worst_32_vertex = 0, worst_f_vertex = 0;
   for (std::size_t k = 0; k < base.size(); ++k) {
@@ -188,7 +192,8 @@ int run_stability(const Stability_options& o)
     if (write_rows)
       rows.stream() << static_cast<std::size_t>(base[k]) << ',' << static_cast<std::size_t>(image[k]) << ','
                     << format_number(m.db) << ',' << format_number(m.linf) << ',' << format_number(m.ratio_32) << ','
-                    << format_number(m.db_raw) << ',' << format_number(m.eps) << ',' << format_number(m.ratio_f) << '\n';
+                    << format_number(m.db_raw) << ',' << format_number(m.eps) << ',' << format_number(m.ratio_f)
+                    << '\n';
   }
   if (write_rows) rows.commit();
 

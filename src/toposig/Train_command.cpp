@@ -155,14 +155,16 @@ int run_train(const Train_options& o)
   if (files.empty() || files.size() % 2 != 0) throw Usage_error("give pairs of MESH LABELS (see --help)");
   Labeling_model model;
   // The forest by default: on the Princeton benchmark it gave the lowest error
-  // (mean Rand index error 11.77 against boosting's 12.54, segmentation.md).
+  // (segmentation.md).
   model.classifier = o.classifier;
   if (o.rounds_option->count() > 0 && model.classifier != "xgboost")
     throw Usage_error("--rounds is for --classifier xgboost (boosting rounds: the default forest takes --trees)");
-  if (o.trees_option->count() > 0 && model.classifier != "forest") throw Usage_error("--trees is for --classifier forest (the default)");
+  if (o.trees_option->count() > 0 && model.classifier != "forest")
+    throw Usage_error("--trees is for --classifier forest (the default)");
   model.features = o.features.features();
   if (model.classifier == "knn") {
-    if (o.features.without_signature) throw Usage_error("the knn classifier works on the signature: no --without-signature");
+    if (o.features.without_signature)
+      throw Usage_error("the knn classifier works on the signature: no --without-signature");
     if (o.features.without_hks)
       throw Usage_error("--without-hks is for --classifier forest or xgboost (knn uses the signature alone)");
     model.features.with_hks = false;
@@ -184,8 +186,9 @@ int run_train(const Train_options& o)
 
   const bool grid_given = o.grid_option->count() > 0;
   if ((grid_given || !o.segmentations.empty()) && files.size() == 2 && model.classifier != "knn")
-    throw Usage_error(std::string(grid_given ? "--smoothness-grid" : "--segmentations") +
-                      " needs two training shapes or more (the weight is chosen by leaving one out); give --smoothness W for one");
+    throw Usage_error(
+        std::string(grid_given ? "--smoothness-grid" : "--segmentations") +
+        " needs two training shapes or more (the weight is chosen by leaving one out); give --smoothness W for one");
   std::vector<Training_shape> shapes(files.size() / 2);
   // Every mesh and label file is read and checked before the first (costly) features.
   std::vector<Mesh> meshes(shapes.size());
@@ -242,10 +245,12 @@ int run_train(const Train_options& o)
                                                       model.label_count, xgb.threads);
         const TS::Face_adjacency adjacency = adjacency_of(s.features);
         // What the labeling is scored against: the segmentations, or the segments of the labels.
-        const std::vector<std::vector<std::size_t> > label_segments =
-            s.segmentations.empty() ? std::vector<std::vector<std::size_t> >{TS::label_connected_components(s.labels, s.features.adjacency)}
-                                    : std::vector<std::vector<std::size_t> >{};
-        const std::vector<std::vector<std::size_t> >& references = s.segmentations.empty() ? label_segments : s.segmentations;
+        const std::vector<std::vector<std::size_t>> label_segments =
+            s.segmentations.empty()
+                ? std::vector<std::vector<std::size_t>>{TS::label_connected_components(s.labels, s.features.adjacency)}
+                : std::vector<std::vector<std::size_t>>{};
+        const std::vector<std::vector<std::size_t>>& references =
+            s.segmentations.empty() ? label_segments : s.segmentations;
         for (std::size_t g = 0; g < grid.size(); ++g) {
           const std::vector<std::size_t> labels = TS::crf_face_labeling(p, model.label_count, adjacency, grid[g]);
           const std::vector<std::size_t> segments = TS::label_connected_components(labels, s.features.adjacency);

@@ -52,6 +52,9 @@ int main(int argc, char** argv)
                    "2015), on the CGAL package Topological_signatures_3.",
                    "toposig");
   set_help_layout(toposig);
+  // One command per run: once it is parsed, a word named like another command
+  // (a file called "label") is an argument, not a second command.
+  toposig.require_subcommand(0, 1);
   toposig.footer("toposig COMMAND --help gives the options of each command.  With no mesh argument, info, "
                  "signatures, diagrams, plot-diagram, render and stability run on the mesh carried with the "
                  "package.");
@@ -100,7 +103,8 @@ int main(int argc, char** argv)
                                       std::to_string(received);
       else if (std::sscanf(message.c_str() + colon, ": At least %lu required but received %lu", &expected,
                            &received) == 2)
-        message = "option " + option + " needs " + std::to_string(expected) + " values, not " + std::to_string(received);
+        message =
+            "option " + option + " needs " + std::to_string(expected) + " values, not " + std::to_string(received);
       else if (message.size() > 8 && message.compare(message.size() - 8, 8, " missing") == 0)
         message = "option " + option + " needs a value";
     }

@@ -41,6 +41,7 @@ namespace Topological_signatures_3 {
 ///        from two threads at once, with `Parallel_tag` from any of them):
 ///        `done` of the `total` base vertices are visited; returning `false`
 ///        stops the run (the groups under way are finished, none is started).
+///        It runs under a lock: it must not start parallel work of its own.
 /// \return `true` when every base vertex was visited, `false` when the
 ///         callback stopped the run.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Graph, typename Visitor,

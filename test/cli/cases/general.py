@@ -7,6 +7,8 @@ from cli_case import (DATA, EMPTY, OUT, TOOL, Case, Interrupt, copy_fifo_in_back
 from cases.paths import ELEPHANT, TETRA
 
 CASES = [
+    # One command per run: a later word named like a command is an argument (here, a mesh file).
+    Case("command_name_as_argument", [TOOL, "info", "label"], 2, stderr=r"cannot open mesh file label"),
     Case("help", [TOOL, "--help"], 0, stdout=r"commands:"),
     Case("no_command", [TOOL], 2, stderr=r"usage: toposig"),
     Case("unknown_command", [TOOL, "frobnicate"], 2, stderr=r"unknown command"),

@@ -23,6 +23,9 @@ CASES = [
          2, stderr=r"vertex index 5000 is out of range .*1197 vertices"),
     Case("bad_index_text", [TOOL, "signatures", "--vertices", "1,x"], 2, stderr=r"whole number"),
     Case("bad_range", [TOOL, "signatures", "--vertices", "5-2"], 2, stderr=r"increasing range"),
+    # A leading zero is decimal, as everywhere in the tool (CLI11 alone would read octal).
+    Case("dim_leading_zero", [TOOL, "signatures", "--vertices", "0", "--dim", "010"],
+         0, stdout=r"^vertex,s0,s1,s2,s3,s4,s5,s6,s7,s8,s9\n0,"),
     Case("bad_dim", [TOOL, "signatures", "--dim", "0"], 2, stderr=r"--dim must be between 1"),
     Case("bad_dim_text", [TOOL, "signatures", "--dim", "ten"], 2, stderr=r"--dim must be a whole number"),
     Case("bad_distance", [TOOL, "signatures", "--distance", "geodesic"],

@@ -219,16 +219,21 @@ inline Laplace_beltrami_basis laplace_beltrami_basis(const Laplace_beltrami_oper
   Eigen::Index n = 0;
   for (Eigen::Index& r : reduced) r = r < 0 ? -1 : n++;
   if (k < 1 || static_cast<Eigen::Index>(k) >= n)
-    throw std::invalid_argument("the basis size " + std::to_string(k) + " must be between 1 and the number of vertices - 1 (" +
-                                std::to_string(n - 1) + (op.massless_vertices.empty() ? "" : ", not counting the " +
-                                std::to_string(op.massless_vertices.size()) + " on no non-degenerate triangle") + ")");
+    throw std::invalid_argument(
+        "the basis size " + std::to_string(k) + " must be between 1 and the number of vertices - 1 (" +
+        std::to_string(n - 1) +
+        (op.massless_vertices.empty()
+             ? ""
+             : ", not counting the " + std::to_string(op.massless_vertices.size()) + " on no non-degenerate triangle") +
+        ")");
   // The matrices without the massless vertices (built only when there are some).
   Eigen::SparseMatrix<double> reduced_stiffness, reduced_mass;
   if (!op.massless_vertices.empty()) {
     std::vector<Eigen::Triplet<double>> s, m;
     for (Eigen::Index column = 0; column < op.stiffness.outerSize(); ++column)
       for (Eigen::SparseMatrix<double>::InnerIterator it(op.stiffness, column); it; ++it)
-        s.emplace_back(reduced[static_cast<std::size_t>(it.row())], reduced[static_cast<std::size_t>(it.col())], it.value());
+        s.emplace_back(reduced[static_cast<std::size_t>(it.row())], reduced[static_cast<std::size_t>(it.col())],
+                       it.value());
     for (Eigen::Index i = 0; i < all; ++i)
       if (reduced[static_cast<std::size_t>(i)] >= 0)
         m.emplace_back(reduced[static_cast<std::size_t>(i)], reduced[static_cast<std::size_t>(i)], op.mass.coeff(i, i));

@@ -159,7 +159,8 @@ inline Eigen::MatrixXd estimate_functional_map(const Eigen::MatrixXd& A, const E
   };
   auto precondition = [&](const Eigen::MatrixXd& R) {
     Eigen::MatrixXd Z(k, k);
-    for (Eigen::Index i = 0; i < k; ++i) Z.row(i) = rows[static_cast<std::size_t>(i)].solve(R.row(i).transpose()).transpose();
+    for (Eigen::Index i = 0; i < k; ++i)
+      Z.row(i) = rows[static_cast<std::size_t>(i)].solve(R.row(i).transpose()).transpose();
     return Z;
   };
   const Eigen::MatrixXd G = A * B.transpose();
@@ -222,8 +223,9 @@ Point_to_point_map nearest_rows(const Eigen::MatrixXd& query, const Eigen::Matri
     // ties stay with the smallest index.
     for (Eigen::Index first = 0; first < m; first += chunk) {
       const Eigen::Index size = std::min(chunk, m - first);
-      const Eigen::MatrixXf d = (-2.f * (Q.middleRows(begin, end - begin) * P.middleRows(first, size).transpose())).rowwise() +
-                                p_norms.segment(first, size).transpose();
+      const Eigen::MatrixXf d =
+          (-2.f * (Q.middleRows(begin, end - begin) * P.middleRows(first, size).transpose())).rowwise() +
+          p_norms.segment(first, size).transpose();
       for (Eigen::Index r = 0; r < d.rows(); ++r) {
         Eigen::Index at;
         const float value = d.row(r).minCoeff(&at);

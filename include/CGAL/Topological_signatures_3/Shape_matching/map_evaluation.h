@@ -101,10 +101,8 @@ std::shared_ptr<const Compact_graph> unfolded_edge_graph(const TriangleMesh& mes
 /// strict ones).  The error is the distance on the target from the computed image
 /// to the true one, divided by `sqrt(area(T))`.  Distances: one single-source
 /// run from each distinct true image, of Dijkstra on the edges and the unfolded
-/// diagonals of the target by default (exact geodesics cost about a second per
-/// source on 5,000 vertices; Dijkstra on the edges alone overestimates the mean
-/// error by about 12 %, the unfolded graph by about 5 %, measured on cat0 -> cat2
-/// of TOSCA, see matching.md), or of the package's backend given by the named
+/// diagonals of the target by default (nearer the exact geodesics than the edges
+/// alone, at a fraction of their cost: see matching.md), or of the package's backend given by the named
 /// parameter `distance_backend`.  Several maps are evaluated with the same runs.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), or `CGAL::Parallel_tag`

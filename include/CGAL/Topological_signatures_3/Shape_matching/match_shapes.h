@@ -117,8 +117,9 @@ Matching_shape prepare_matching_shape(const TriangleMesh& mesh, const Matching_p
       cotangent_laplacian(mesh, parameters::vertex_point_map(vpm).vertex_index_map(vim));
   shape.original_area = original.area;
   const Scaled_point_map<VertexPointMap> scaled(vpm, 1 / std::sqrt(original.area));
-  shape.basis = laplace_beltrami_basis(cotangent_laplacian(mesh, parameters::vertex_point_map(scaled).vertex_index_map(vim)),
-                                       static_cast<std::size_t>(p.basis_size));
+  shape.basis =
+      laplace_beltrami_basis(cotangent_laplacian(mesh, parameters::vertex_point_map(scaled).vertex_index_map(vim)),
+                             static_cast<std::size_t>(p.basis_size));
   shape.hks = heat_kernel_signatures(shape.basis, p.hks_times);
   shape.wks = wave_kernel_signatures(shape.basis, p.wks_energies);
   if (p.use_signature) {
@@ -252,7 +253,7 @@ Matching_result match_prepared_shapes(const Matching_shape& source, const Matchi
 ///     \cgalParamDescription{the number of Laplace-Beltrami eigenpairs computed}
 ///     \cgalParamType{an integer}
 ///     \cgalParamDefault{120}
-///     \cgalParamExtra{at least 1, and below the number of vertices on a non-degenerate triangle}
+///     \cgalParamExtra{at least 2, and below the number of vertices on a non-degenerate triangle}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{hks_times}
 ///     \cgalParamDescription{the number of times of the heat kernel signature (see `heat_kernel_signatures()`)}
@@ -298,7 +299,8 @@ Matching_result match_prepared_shapes(const Matching_shape& source, const Matchi
 /// \throws std::runtime_error when the eigensolver does not converge.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters>
-Matching_shape prepare_matching_shape(const TriangleMesh& mesh, const NamedParameters& np = parameters::default_values())
+Matching_shape prepare_matching_shape(const TriangleMesh& mesh,
+                                      const NamedParameters& np = parameters::default_values())
 {
   const internal::Matching_parameters p = internal::matching_parameters(np);
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, ::CGAL::internal_np::vertex_point),
@@ -531,7 +533,7 @@ Matching_result refine_point_to_point_map(const Matching_shape& source, const Ma
 ///     \cgalParamDescription{the number of Laplace-Beltrami eigenpairs computed per shape; ZoomOut ends at this size}
 ///     \cgalParamType{an integer}
 ///     \cgalParamDefault{120}
-///     \cgalParamExtra{at least 1, and below the number of vertices of each mesh (on a non-degenerate triangle)}
+///     \cgalParamExtra{at least 2, and below the number of vertices of each mesh (on a non-degenerate triangle)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{hks_times}
 ///     \cgalParamDescription{the number of times of the heat kernel signature, log-spaced (see `heat_kernel_signatures()`)}
@@ -652,10 +654,10 @@ void match_shapes(const TriangleMesh& source, const TriangleMesh& target, Vertex
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const internal::Matching_parameters p = internal::matching_parameters(np1);
-  const auto source_vpm =
-      choose_parameter(get_parameter(np1, ::CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, source));
-  const auto target_vpm =
-      choose_parameter(get_parameter(np2, ::CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, target));
+  const auto source_vpm = choose_parameter(get_parameter(np1, ::CGAL::internal_np::vertex_point),
+                                           get_const_property_map(vertex_point, source));
+  const auto target_vpm = choose_parameter(get_parameter(np2, ::CGAL::internal_np::vertex_point),
+                                           get_const_property_map(vertex_point, target));
   const auto source_vim = CGAL::get_initialized_vertex_index_map(source, np1);
   const auto target_vim = CGAL::get_initialized_vertex_index_map(target, np2);
   const auto source_vertices = internal::vertices_by_index(source, source_vim);

@@ -92,7 +92,7 @@ Matching_parameters matching_parameters(const NamedParameters& np)
   using parameters::is_default_parameter;
   Matching_parameters p;
   p.basis_size = checked_integer(choose_parameter(get_parameter(np, internal_np::basis_size), p.basis_size),
-                                 "basis_size", 1);
+                                 "basis_size", 2);
   p.hks_times = checked_integer(choose_parameter(get_parameter(np, internal_np::hks_times), p.hks_times),
                                 "hks_times", 1);
   p.wks_energies = checked_integer(choose_parameter(get_parameter(np, internal_np::wks_energies), p.wks_energies),
