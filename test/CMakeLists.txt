@@ -109,7 +109,7 @@ if(TOPOSIG_SANITIZER_TESTS)
             -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer"
             -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
             -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
-  set_tests_properties(sanitizer_build PROPERTIES FIXTURES_SETUP sanitized_toposig TIMEOUT 2400)
+  set_tests_properties(sanitizer_build PROPERTIES FIXTURES_SETUP sanitized_toposig TIMEOUT 3600)
   set(UBSAN_SUPPRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_suppressions.txt)
   toposig_add_cli_cases(sanitized TOPOSIG_SANITIZED_TOOL=${TOPOSIG_SANITIZED_DIR}/src/toposig
     "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1"
@@ -131,7 +131,7 @@ if(TOPOSIG_FUZZ_TESTS AND TOPOSIG_CLANGXX)
             -DCMAKE_CXX_COMPILER=${TOPOSIG_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
             -DTOPOSIG_BUILD_FUZZER=ON -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
             -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
-  set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzzer TIMEOUT 2400)
+  set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzzer TIMEOUT 3600)
   add_test(NAME fuzz_mesh_readers
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${TOPOSIG_FUZZ_DIR}/test/fuzz/fuzz_mesh_reader
             ${TOPOSIG_FUZZ_DIR} ${TOPOSIG_TEST_DATA} 60)
