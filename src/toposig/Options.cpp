@@ -84,14 +84,20 @@ CLI::Option* add_threads(CLI::App* app, long long& value)
       ->type_name("N");
 }
 
+bool has_extension(const std::string& path, const std::string& extension)
+{
+  if (path.size() < extension.size()) return false;
+  for (std::size_t i = 0; i < extension.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(path[path.size() - extension.size() + i])) != extension[i])
+      return false;
+  return true;
+}
+
 std::string picture_output_path(const std::string& path, const std::string& extension)
 {
   if (path.empty() || path == "-")
     throw Usage_error("-o FILE" + extension + " is needed: the picture goes to a file");
-  std::string lower = path;
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower.size() <= extension.size() ||
-      lower.compare(lower.size() - extension.size(), extension.size(), extension) != 0)
+  if (path.size() <= extension.size() || !has_extension(path, extension))
     throw Usage_error("-o " + path + ": the output must be a " + extension + " file");
   return path;
 }

@@ -57,6 +57,9 @@ CLI::Option* add_distance(CLI::App* app, std::string& value, const std::vector<s
 /// `--threads N`: 0 (all cores, the default) to 1024.
 CLI::Option* add_threads(CLI::App* app, long long& value);
 
+/// Whether `path` ends in `extension` (".npy"), in any case, as the mesh readers take extensions.
+bool has_extension(const std::string& path, const std::string& extension);
+
 /// `path`, the value of -o of a command whose output is a picture: it must
 /// name a file ending in `extension` (".svg", in any case), never standard output.
 std::string picture_output_path(const std::string& path, const std::string& extension);

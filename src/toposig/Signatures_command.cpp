@@ -34,19 +34,11 @@ struct Signatures_options
   CLI::Option* color_by_option = nullptr;
 };
 
-/// The format: --format, or from the extension of -o (in any case, as the mesh
-/// readers take extensions): .npy, .ply, else csv.
+/// The format: --format, or from the extension of -o: .npy, .ply, else csv.
 std::string output_format(const Signatures_options& o)
 {
   if (!o.format.empty()) return o.format;
-  const std::string& path = o.base.output;
-  auto ends_with = [&](const std::string& suffix) {
-    if (path.size() < suffix.size()) return false;
-    for (std::size_t i = 0; i < suffix.size(); ++i)
-      if (std::tolower(static_cast<unsigned char>(path[path.size() - suffix.size() + i])) != suffix[i]) return false;
-    return true;
-  };
-  return ends_with(".npy") ? "npy" : ends_with(".ply") ? "ply" : "csv";
+  return has_extension(o.base.output, ".npy") ? "npy" : has_extension(o.base.output, ".ply") ? "ply" : "csv";
 }
 
 int run_signatures(const Signatures_options& o)
