@@ -52,6 +52,21 @@ else()
   message(STATUS "TBB not found: the base vertices run on one thread (Debian: libtbb-dev)")
 endif()
 
+# XGBoost (Debian libxgboost-dev), the classifier of face labeling
+# (Segmentation/face_labeling.h): a program that trains or labels links
+# CGAL::Topological_signatures_3_XGBoost_support, as CGAL's Eigen3_support.
+# Found by hand: Debian's XGBoost CMake package names an `xgboost` program that
+# the -dev package does not install, and fails.
+find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h)
+find_library(XGBOOST_LIBRARY xgboost)
+if(NOT XGBOOST_INCLUDE_DIR OR NOT XGBOOST_LIBRARY)
+  message(FATAL_ERROR "XGBoost not found: face labeling needs it (Debian: apt-get install libxgboost-dev)")
+endif()
+add_library(Topological_signatures_3_XGBoost_support INTERFACE)
+add_library(CGAL::Topological_signatures_3_XGBoost_support ALIAS Topological_signatures_3_XGBoost_support)
+target_include_directories(Topological_signatures_3_XGBoost_support SYSTEM INTERFACE ${XGBOOST_INCLUDE_DIR})
+target_link_libraries(Topological_signatures_3_XGBoost_support INTERFACE Topological_signatures_3 ${XGBOOST_LIBRARY})
+
 set(TOPOSIG_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/Topological_signatures_3")
 set(TOPOSIG_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Topological_signatures_3")
 
@@ -77,7 +92,7 @@ endif()
 # that `find_package(Topological_signatures_3)` works from another project.
 install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES examples/data/hand.off DESTINATION ${TOPOSIG_DATA_INSTALL_DIR})
-install(TARGETS Topological_signatures_3 EXPORT Topological_signatures_3Targets)
+install(TARGETS Topological_signatures_3 Topological_signatures_3_XGBoost_support EXPORT Topological_signatures_3Targets)
 install(EXPORT Topological_signatures_3Targets NAMESPACE CGAL:: DESTINATION ${TOPOSIG_CMAKE_INSTALL_DIR})
 configure_package_config_file(cmake/Topological_signatures_3Config.cmake.in
   ${PROJECT_BINARY_DIR}/Topological_signatures_3Config.cmake

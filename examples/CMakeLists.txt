@@ -4,6 +4,11 @@ foreach(example signatures_on_mesh persistence_on_graph pose_stability_tosca mat
   target_link_libraries(${example} PRIVATE CGAL::Topological_signatures_3)
   target_compile_definitions(${example} PRIVATE TOPOSIG_EXAMPLE_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off")
 endforeach()
+add_executable(train_and_label_faces train_and_label_faces.cpp)
+target_link_libraries(train_and_label_faces PRIVATE CGAL::Topological_signatures_3_XGBoost_support)
+target_compile_definitions(train_and_label_faces PRIVATE
+  TOPOSIG_EXAMPLE_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off"
+  TOPOSIG_EXAMPLE_LABELS="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.lab")
 # Timings of the bottleneck distance against a simple baseline: built, never run as a test.
 add_executable(bottleneck_benchmark benchmark/bottleneck_benchmark.cpp)
 target_link_libraries(bottleneck_benchmark PRIVATE CGAL::Topological_signatures_3)
@@ -24,8 +29,14 @@ if(TOPOSIG_BUILD_TESTS)
   add_test(NAME example_persistence_one_vertex_after_another COMMAND persistence_one_vertex_after_another)
   set_tests_properties(example_persistence_one_vertex_after_another PROPERTIES
                        PASS_REGULAR_EXPRESSION "^vertex 0: [0-9]+ points, eccentricity [0-9.e-]+ \\(reached at vertex [0-9]+\\), most persistent hole [0-9.e-]+\n.*\nvertex 956: ")
+  add_test(NAME example_train_and_label_faces COMMAND train_and_label_faces)
+  set_tests_properties(example_train_and_label_faces PROPERTIES
+                       PASS_REGULAR_EXPRESSION "^3 labels, CRF weight 0.1\naccuracy (1|0\\.(8[5-9]|9)[0-9]*)\nrand_index_error ")
 endif()
 
 # Benchmarks: built with the examples, run by hand (they time, they do not test).
+# The forest comparison reads the features that psb_table1.py cached, through the tool's library.
+add_executable(forest_comparison benchmark/forest_comparison.cpp)
+target_link_libraries(forest_comparison PRIVATE toposig_io CGAL::Topological_signatures_3_XGBoost_support)
 add_executable(signature_benchmark benchmark/signature_benchmark.cpp)
 target_link_libraries(signature_benchmark PRIVATE CGAL::Topological_signatures_3)

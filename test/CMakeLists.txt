@@ -20,7 +20,8 @@ toposig_add_test_executable(test_persistence persistence/test_persistence.cpp pe
 # test_mesh_signatures also holds the command line's mesh builder against CGAL's.
 toposig_add_test_executable(test_mesh_signatures meshes/test_mesh_signatures.cpp meshes/test_mesh_builder.cpp)
 target_link_libraries(test_mesh_signatures PRIVATE toposig_io)
-toposig_add_test_executable(test_segmentation segmentation/test_segmentation.cpp)
+toposig_add_test_executable(test_segmentation segmentation/test_segmentation.cpp segmentation/test_face_labeling.cpp)
+target_link_libraries(test_segmentation PRIVATE CGAL::Topological_signatures_3_XGBoost_support)
 toposig_add_test_executable(test_matching matching/test_matching.cpp)
 
 # toposig_find_python(VARIABLE MODULE...): the first python3 that imports the modules, or "".

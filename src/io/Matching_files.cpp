@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Matching_files.h"
+
 #include "Output_file.h"
 #include "Text_input.h"
 
@@ -17,98 +18,75 @@ namespace TS = CGAL::Topological_signatures_3;
 
 namespace {
 
-// --- the per-shape cache: raw doubles behind a header that names what they are.
-
-// Version 2: vertices on no non-degenerate triangle are left out of the basis.
-const std::uint64_t cache_magic = 0x32504d4d53544f54ull; // "TOTSMMP2"
-
-void write_matrix(std::ostream& out, const Eigen::MatrixXd& m)
+// A matrix of the cache: row-major doubles.
+std::vector<double> row_major(const Eigen::MatrixXd& m)
 {
-  const std::int64_t rows = m.rows(), cols = m.cols();
-  out.write(reinterpret_cast<const char*>(&rows), sizeof rows);
-  out.write(reinterpret_cast<const char*>(&cols), sizeof cols);
-  out.write(reinterpret_cast<const char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size()));
+  std::vector<double> values(static_cast<std::size_t>(m.size()));
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) values[static_cast<std::size_t>(i * m.cols() + j)] = m(i, j);
+  return values;
 }
 
-bool read_matrix(std::istream& in, Eigen::MatrixXd& m)
+bool find_matrix(const Shape_cache& cache, const std::string& key, Eigen::MatrixXd& m)
 {
-  std::int64_t rows = 0, cols = 0;
-  if (!in.read(reinterpret_cast<char*>(&rows), sizeof rows) || !in.read(reinterpret_cast<char*>(&cols), sizeof cols) ||
-      rows < 0 || cols < 0 || rows > (1 << 26) || cols > (1 << 20))
-    return false;
-  // No more than the rest of the file holds: a damaged size is a miss, not an allocation.
-  if (static_cast<unsigned long long>(rows) * static_cast<unsigned long long>(cols) * 8 > bytes_left(in)) return false;
-  m.resize(rows, cols);
-  return static_cast<bool>(
-      in.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size())));
+  std::vector<double> values;
+  std::size_t rows = 0, columns = 0;
+  if (!cache.find_any(key, values, rows, columns)) return false;
+  m.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns));
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t j = 0; j < columns; ++j)
+      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = values[i * columns + j];
+  return true;
 }
 
 } // namespace
 
-std::string file_contents(const std::string& path)
+std::string matching_cache_key(int basis_size, int hks_times, int wks_energies, int signature_dimension)
 {
-  std::ifstream in = open_input_file(path, "input", true);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  // v3: vertices on no non-degenerate triangle are left out of the basis.
+  return "matching-v3:k" + std::to_string(basis_size) + ":h" + std::to_string(hks_times) + ":w" +
+         std::to_string(wks_energies) + ":d" + std::to_string(signature_dimension);
 }
 
-std::string matching_cache_path(const std::string& dir, const std::string& mesh_path, int basis_size, int hks_times,
-                                int wks_energies, int signature_dimension, std::uint64_t key)
+bool load_matching_shape(const Shape_cache& cache, const std::string& key, TS::Matching_shape& shape,
+                         bool need_signature, std::size_t vertices)
 {
-  std::string name = mesh_path.substr(mesh_path.find_last_of('/') + 1);
-  std::ostringstream s;
-  s << dir << '/' << name << ".k" << basis_size << ".h" << hks_times << ".w" << wks_energies << ".d"
-    << signature_dimension << '.' << std::hex << key << ".bin";
-  return s.str();
-}
-
-bool load_matching_shape(const std::string& path, std::uint64_t key, TS::Matching_shape& shape, bool need_signature,
-                 std::size_t vertices)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::uint64_t magic = 0, stored = 0;
-  if (!in.read(reinterpret_cast<char*>(&magic), sizeof magic) || magic != cache_magic ||
-      !in.read(reinterpret_cast<char*>(&stored), sizeof stored) || stored != key)
+  Eigen::MatrixXd values, vectors, mass, areas;
+  if (!find_matrix(cache, key + ".eigenvalues", values) || !find_matrix(cache, key + ".eigenvectors", vectors) ||
+      !find_matrix(cache, key + ".mass", mass) || !find_matrix(cache, key + ".areas", areas) ||
+      !find_matrix(cache, key + ".hks", shape.hks) || !find_matrix(cache, key + ".wks", shape.wks))
     return false;
-  Eigen::MatrixXd values, vectors, mass, scalars;
-  if (!read_matrix(in, values) || !read_matrix(in, vectors) || !read_matrix(in, mass) || !read_matrix(in, scalars) ||
-      !read_matrix(in, shape.hks) || !read_matrix(in, shape.wks) || !read_matrix(in, shape.signatures) ||
-      scalars.size() != 2 || values.cols() != 1 || mass.cols() != 1 || vectors.rows() != mass.rows())
-    return false;
-  if (need_signature && shape.signatures.size() == 0) return false;
-  // A file damaged or copied from another mesh is a miss (recomputed), never used.
+  shape.signatures.resize(0, 0);
+  if (need_signature && !find_matrix(cache, key + ".signatures", shape.signatures)) return false;
+  // Entries damaged or of another mesh are a miss (recomputed), never used.
   const Eigen::Index n = static_cast<Eigen::Index>(vertices);
-  if (vectors.rows() != n || values.rows() != vectors.cols() || shape.hks.rows() != n || shape.wks.rows() != n ||
-      (shape.signatures.size() != 0 && shape.signatures.rows() != n))
+  if (areas.size() != 2 || values.cols() != 1 || mass.cols() != 1 || mass.rows() != n || vectors.rows() != n ||
+      values.rows() != vectors.cols() || shape.hks.rows() != n || shape.wks.rows() != n ||
+      (need_signature && shape.signatures.rows() != n))
     return false;
-  for (const Eigen::MatrixXd* m : {&values, &vectors, &mass, &scalars, &shape.hks, &shape.wks, &shape.signatures})
-    if (!m->allFinite()) return false;
   shape.basis.eigenvalues = values.col(0);
   shape.basis.eigenvectors = vectors;
-  shape.basis.mass.resize(mass.rows(), mass.rows());
+  shape.basis.mass.resize(n, n);
   std::vector<Eigen::Triplet<double>> diagonal;
-  for (Eigen::Index i = 0; i < mass.rows(); ++i) diagonal.emplace_back(i, i, mass(i, 0));
+  for (Eigen::Index i = 0; i < n; ++i) diagonal.emplace_back(i, i, mass(i, 0));
   shape.basis.mass.setFromTriplets(diagonal.begin(), diagonal.end());
-  shape.basis.area = scalars(0, 0);
-  shape.original_area = scalars(1, 0);
+  shape.basis.area = areas(0, 0);
+  shape.original_area = areas(1, 0);
   return true;
 }
 
-void store_matching_shape(const std::string& path, std::uint64_t key, const TS::Matching_shape& shape)
+void store_matching_shape(const Shape_cache& cache, const std::string& key, const TS::Matching_shape& shape)
 {
-  Output_file file(path);
-  std::ostream& out = file.stream();
-  out.write(reinterpret_cast<const char*>(&cache_magic), sizeof cache_magic);
-  out.write(reinterpret_cast<const char*>(&key), sizeof key);
-  write_matrix(out, shape.basis.eigenvalues);
-  write_matrix(out, shape.basis.eigenvectors);
-  write_matrix(out, Eigen::VectorXd(shape.basis.mass.diagonal()));
-  write_matrix(out, Eigen::Vector2d(shape.basis.area, shape.original_area));
-  write_matrix(out, shape.hks);
-  write_matrix(out, shape.wks);
-  write_matrix(out, shape.signatures);
-  if (!out) throw std::runtime_error("cannot write the cache file " + path);
-  file.commit();
+  const auto store = [&](const char* what, const Eigen::MatrixXd& m) {
+    cache.store(key + what, static_cast<std::size_t>(m.cols()), row_major(m));
+  };
+  store(".eigenvalues", shape.basis.eigenvalues);
+  store(".eigenvectors", shape.basis.eigenvectors);
+  store(".mass", Eigen::VectorXd(shape.basis.mass.diagonal()));
+  store(".areas", Eigen::Vector2d(shape.basis.area, shape.original_area));
+  store(".hks", shape.hks);
+  store(".wks", shape.wks);
+  if (shape.signatures.size() != 0) store(".signatures", shape.signatures);
 }
 
 Mesh read_triangle_mesh(const std::string& path)

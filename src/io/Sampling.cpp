@@ -2,9 +2,11 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Sampling.h"
-#include "Splitmix64.h"
+
+#include "Distance_backend_names.h"
 
 #include <CGAL/Topological_signatures_3.h>
+#include <CGAL/Topological_signatures_3/internal/splitmix64.h>
 
 #include <cstdint>
 #include <limits>
@@ -17,19 +19,14 @@ namespace {
 
 // SplitMix64's first draw: the same first vertex for a seed on every
 // platform, unlike the standard distributions, whose algorithms are not specified.
-std::uint64_t mix(std::uint64_t x) { return splitmix64(x); }
+std::uint64_t mix(std::uint64_t x) { return CGAL::Topological_signatures_3::internal::splitmix64(x); }
 
 void distances_from(const Mesh& mesh, Mesh::Vertex_index source, std::vector<double>& d, const std::string& distance)
 {
   auto map = boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, mesh));
-  if (distance == "boost-dijkstra")
-    TS::geodesic_distances(mesh, source, map, TS::parameters::distance_backend(TS::Boost_dijkstra_distance()));
-  else if (distance == "exact")
-    TS::geodesic_distances(mesh, source, map, TS::parameters::distance_backend(TS::Exact_geodesic_distance()));
-  else if (distance == "heat")
-    TS::geodesic_distances(mesh, source, map, TS::parameters::distance_backend(TS::Heat_method_distance<>()));
-  else
-    TS::geodesic_distances(mesh, source, map, TS::parameters::distance_backend(TS::Dijkstra_distance()));
+  with_distance_backend(distance, [&](auto backend) {
+    TS::geodesic_distances(mesh, source, map, TS::parameters::distance_backend(backend));
+  });
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 
 #include "Mesh_io.h"
 #include "Options.h"
+#include "Distance_backend_names.h"
 #include "Progress.h"
 
 #include <CGAL/Topological_signatures_3.h>
@@ -73,14 +74,7 @@ void Base_vertex_job::run_with_progress(const std::string& label, Run run) const
                   progress.update(done);
                   return true;
                 });
-  if (distance == "boost-dijkstra")
-    run(np.distance_backend(TS::Boost_dijkstra_distance()));
-  else if (distance == "exact")
-    run(np.distance_backend(TS::Exact_geodesic_distance()));
-  else if (distance == "heat")
-    run(np.distance_backend(TS::Heat_method_distance<>()));
-  else
-    run(np.distance_backend(TS::Dijkstra_distance()));
+  with_distance_backend(distance, [&](auto backend) { run(np.distance_backend(backend)); });
   progress.finish();
 }
 

@@ -4,7 +4,7 @@
 // `toposig evaluate`: accuracy and Rand index error of a face labeling.
 
 #include "Commands.h"
-#include "Labeling_model.h"
+#include "Label_files.h"
 #include "Mesh_io.h"
 #include "Options.h"
 #include "Text_input.h"

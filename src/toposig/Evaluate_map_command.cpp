@@ -4,12 +4,12 @@
 // `toposig evaluate-map`: geodesic errors of maps against a ground truth.
 
 #include "Commands.h"
+#include "Distance_backend_names.h"
 #include "Matching_options.h"
 #include "Output_file.h"
 #include "Text_input.h"
 
 #include <CGAL/Topological_signatures_3/Shape_matching/map_evaluation.h>
-#include <CGAL/Topological_signatures_3/distance_backends.h>
 
 #include <algorithm>
 #include <cmath>
@@ -57,17 +57,13 @@ int run_evaluate_map(const Evaluate_map_options& o)
   std::unique_ptr<Output_file> curve_file;
   if (!o.curve.empty()) curve_file.reset(new Output_file(o.curve));
   std::vector<TS::Map_errors> errors;
-  if (distance == "exact")
-    errors = TS::evaluate_maps<Matching_concurrency_tag>(target, maps, source_points, target_points, symmetric,
-                                                TS::parameters::distance_backend(TS::Exact_geodesic_distance()));
-  else if (distance == "heat")
-    errors = TS::evaluate_maps<Matching_concurrency_tag>(target, maps, source_points, target_points, symmetric,
-                                                TS::parameters::distance_backend(TS::Heat_method_distance<>()));
-  else if (distance == "dijkstra")
-    errors = TS::evaluate_maps<Matching_concurrency_tag>(target, maps, source_points, target_points, symmetric,
-                                                TS::parameters::distance_backend(TS::Dijkstra_distance()));
-  else
+  if (distance == "unfolded")
     errors = TS::evaluate_maps<Matching_concurrency_tag>(target, maps, source_points, target_points, symmetric);
+  else
+    errors = with_distance_backend(distance, [&](auto backend) {
+      return TS::evaluate_maps<Matching_concurrency_tag>(target, maps, source_points, target_points, symmetric,
+                                                         TS::parameters::distance_backend(backend));
+    });
   std::vector<double> radii;
   for (int i = 0; i <= 100; ++i) radii.push_back(0.0025 * i);
   std::cout << "points: " << source_points.size() << '\n';

@@ -2,7 +2,10 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Feature_options_cli.h"
-#include "Signature_radii.h"
+
+#include "Text_input.h"
+
+#include <stdexcept>
 
 namespace toposig {
 
@@ -12,7 +15,7 @@ void Feature_option_values::add_to(CLI::App* app)
   app->add_flag("--without-hks", without_hks,
                 "no heat kernel signature (by default among the classical features: 8 times, from 100 eigenpairs "
                 "of the Laplace-Beltrami operator of the mesh scaled to unit area; face: mean of its vertices)");
-  add_integer(app, "--signature-dim", signature_dim, 1, static_cast<long long>(cached_signature_terms),
+  add_integer(app, "--signature-dim", signature_dim, 1, static_cast<long long>(CGAL::Topological_signatures_3::face_signature_terms),
               "signature pair terms kept")
       ->type_name("D")
       ->excludes(without);
@@ -36,33 +39,25 @@ void Feature_option_values::add_to(CLI::App* app)
   app->add_flag("--quiet", quiet, "no progress or timing lines on standard error");
 }
 
-Feature_options Feature_option_values::features() const
+Feature_run Feature_option_values::features() const
 {
-  Feature_options o;
+  Feature_run run;
+  CGAL::Topological_signatures_3::Face_feature_options& o = run.options;
   o.with_signature = !without_signature;
   o.with_hks = !without_hks;
-  o.signature_dim = static_cast<std::size_t>(signature_dim);
+  o.signature_dimension = static_cast<std::size_t>(signature_dim);
   o.signature_quantiles = signature_values == "quantiles";
-  if (signature_radii_option->count() > 0)
-    o.signature_radii = parse_signature_radii(signature_radii, "--signature-radii");
-  o.threads = static_cast<int>(threads);
-  o.cache_dir = cache;
-  o.quiet = quiet;
-  return o;
-}
-
-CGAL::Topological_signatures_3::Face_adjacency adjacency_of(const Face_features& f)
-{
-  CGAL::Topological_signatures_3::Face_adjacency a;
-  a.edges = f.adjacency;
-  a.weights = f.adjacency_weights;
-  a.face_areas = f.face_areas;
-  return a;
-}
-
-std::vector<float> as_float(const std::vector<double>& values)
-{
-  return std::vector<float>(values.begin(), values.end());
+  if (signature_radii_option->count() > 0) {
+    try {
+      o.signature_radii = CGAL::Topological_signatures_3::parse_signature_radii(signature_radii, "--signature-radii");
+    } catch (const std::invalid_argument& e) {
+      throw Usage_error(e.what());
+    }
+  }
+  run.threads = static_cast<int>(threads);
+  run.cache_dir = cache;
+  run.quiet = quiet;
+  return run;
 }
 
 } // namespace toposig

@@ -4,16 +4,12 @@
 #ifndef TOPOSIG_FEATURE_OPTIONS_CLI_H
 #define TOPOSIG_FEATURE_OPTIONS_CLI_H
 
-// The options of the per-face features, which `features`, `train` and `label`
-// share, and what `train` and `label` share beyond them.
+// The options of the per-face features, which `features`, `train` and `label` share.
 
-#include "Face_features.h"
+#include "Face_feature_files.h"
 #include "Options.h"
 
-#include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
-
 #include <string>
-#include <vector>
 
 namespace toposig {
 
@@ -31,14 +27,8 @@ struct Feature_option_values
   /// Declares --without-signature, --without-hks, --signature-dim,
   /// --signature-values, --signature-radii, --cache, --threads and --quiet.
   void add_to(CLI::App* app);
-  Feature_options features() const;
+  Feature_run features() const;
 };
-
-/// The CRF's graph of the faces, from their features.
-CGAL::Topological_signatures_3::Face_adjacency adjacency_of(const Face_features& f);
-
-/// The feature rows as the classifier reads them.
-std::vector<float> as_float(const std::vector<double>& values);
 
 } // namespace toposig
 

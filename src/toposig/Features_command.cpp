@@ -29,9 +29,10 @@ struct Features_options
 
 int run_features(const Features_options& o)
 {
-  const Feature_options options = o.features.features();
+  const Feature_run run = o.features.features();
+  const std::vector<std::string> names = CGAL::Topological_signatures_3::face_feature_names(run.options);
   if (o.names) {
-    for (const std::string& n : face_feature_names(options)) std::cout << n << '\n';
+    for (const std::string& n : names) std::cout << n << '\n';
     if (o.meshes.empty()) return 0;
   }
   if (o.meshes.empty()) throw Usage_error("give at least one MESH (see --help)");
@@ -44,12 +45,14 @@ int run_features(const Features_options& o)
     std::unique_ptr<Output_file> out;
     if (!o.output.empty()) out.reset(new Output_file(o.output));
     const auto start = std::chrono::steady_clock::now();
-    const Face_features f = compute_face_features(mesh, path, options, o.vertex_signatures);
-    if (!options.quiet)
-      std::cerr << path << ": " << mesh.number_of_faces() << " faces, " << f.columns << " features in "
+    const std::vector<std::vector<double> > rows = face_features_of(mesh, path, run, o.vertex_signatures);
+    if (!run.quiet)
+      std::cerr << path << ": " << mesh.number_of_faces() << " faces, " << names.size() << " features in "
                 << seconds_since(start) << " s\n";
     if (out) {
-      write_npy(out->stream(), f.values, f.columns);
+      std::vector<const std::vector<double>*> pointers;
+      for (const std::vector<double>& row : rows) pointers.push_back(&row);
+      write_npy(out->stream(), pointers, names.size());
       out->commit();
     }
   }

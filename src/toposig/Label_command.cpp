@@ -5,15 +5,14 @@
 
 #include "Array_io.h"
 #include "Commands.h"
-#include "Feature_options_cli.h"
-#include "Labeling_model.h"
+#include "Face_feature_files.h"
+#include "Label_files.h"
 #include "Mesh_io.h"
+#include "Options.h"
 #include "Output_file.h"
 #include "Text_input.h"
-#include "Xgboost_classifier.h"
 
-#include <CGAL/Topological_signatures_3/Segmentation/crf_face_labeling.h>
-#include <CGAL/Topological_signatures_3/Segmentation/knn_face_labeling.h>
+#include <CGAL/Topological_signatures_3/Segmentation/face_labeling.h>
 
 #include <memory>
 
@@ -34,41 +33,34 @@ struct Label_options
 
 int run_label(const Label_options& o)
 {
-  Labeling_model model = read_model(o.model);
+  const TS::Face_labeling_model model = read_model(o.model);
   // Said before the (costly) features: a kNN model votes, with no CRF.
-  if (model.classifier == "knn")
+  if (model.classifier == TS::Face_classifier::nearest_neighbours)
     for (const CLI::Option* option : {o.smoothness_option, o.probabilities_option, o.no_crf_option})
       if (option->count() > 0)
         throw Usage_error(option->get_name() + " is for the forest and xgboost classifiers: a knn model has no "
                                                 "probabilities and no CRF");
-  const std::string& path = o.mesh;
-  const Mesh mesh = read_mesh(path);
-  require_vertices_and_edges(mesh, path);
-  Feature_options options = model.features;
-  options.threads = static_cast<int>(o.threads);
-  options.cache_dir = o.cache;
-  options.quiet = o.quiet;
-  if (face_feature_names(options) != model.feature_names)
-    throw Usage_error(o.model + ": the model was trained on other features than this toposig computes "
-                                           "(train it again with this version)");
+  const Mesh mesh = read_mesh(o.mesh);
+  require_vertices_and_edges(mesh, o.mesh);
+  Feature_run run;
+  run.options = model.features;
+  run.threads = static_cast<int>(o.threads);
+  run.cache_dir = o.cache;
+  run.quiet = o.quiet;
   Output_file out(o.output);
-  const Face_features features = compute_face_features(mesh, path, options);
-  std::vector<std::size_t> labels;
-  if (model.classifier == "knn") {
-    const TS::Knn_index index(std::move(model.knn_rows), features.columns,
-                              model.knn_metric == "chebyshev" ? TS::Knn_metric::chebyshev : TS::Knn_metric::euclidean);
-    labels = TS::knn_labels(index, model.knn_labels, features.values, features.columns, model.neighbours);
-  } else {
-    const std::vector<double> p =
-        xgboost_predict(model.payload, as_float(features.values), features.columns, model.label_count, options.threads);
-    if (!o.probabilities.empty()) {
-      Output_file probabilities(o.probabilities);
-      write_npy(probabilities.stream(), p, model.label_count);
-      probabilities.commit();
-    }
-    const double smoothness =
-        o.no_crf ? 0. : o.smoothness_option->count() > 0 ? o.smoothness : model.smoothness;
-    labels = TS::crf_face_labeling(p, model.label_count, adjacency_of(features), smoothness);
+  std::vector<std::vector<double> > rows = face_features_of(mesh, o.mesh, run);
+  const auto face_index = get(boost::face_index, mesh);
+  std::vector<std::size_t> labels(mesh.number_of_faces());
+  std::vector<double> probabilities;
+  const double smoothness = o.no_crf ? 0. : o.smoothness_option->count() > 0 ? o.smoothness : model.smoothness;
+  TS::label_faces<CGAL::Parallel_if_available_tag>(model, mesh, boost::make_iterator_property_map(rows.begin(), face_index),
+                  boost::make_iterator_property_map(labels.begin(), face_index),
+                  TS::parameters::smoothness(smoothness).number_of_threads(run.threads).label_probabilities(
+                      o.probabilities.empty() ? nullptr : &probabilities));
+  if (!o.probabilities.empty()) {
+    Output_file file(o.probabilities);
+    write_npy(file.stream(), probabilities, model.label_count);
+    file.commit();
   }
   for (std::size_t l : labels) out.stream() << l << '\n';
   out.commit();

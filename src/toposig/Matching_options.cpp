@@ -6,8 +6,6 @@
 #include "Text_input.h"
 
 #include <chrono>
-#include <filesystem>
-#include <functional>
 #include <iostream>
 
 namespace toposig {
@@ -71,24 +69,17 @@ TS::Matching_shape shape_of(const std::string& path, const Mesh& mesh, const Mat
   const std::string& cache_dir = o.cache;
   const bool quiet = o.quiet;
   const auto start = std::chrono::steady_clock::now();
+  const Shape_cache cache(cache_dir, path);
+  const std::string key = matching_cache_key(static_cast<int>(p.basis_size), p.hks_times, p.wks_energies,
+                                             static_cast<int>(p.signature_dimension));
   TS::Matching_shape shape;
-  std::string cached;
-  std::uint64_t key = 0;
-  if (!cache_dir.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(cache_dir, error);
-    if (error) throw Usage_error("cannot create the cache folder " + cache_dir + ": " + error.message());
-    key = std::hash<std::string>()(file_contents(path));
-    cached = matching_cache_path(cache_dir, path, static_cast<int>(p.basis_size), p.hks_times, p.wks_energies,
-                                 static_cast<int>(p.signature_dimension), key);
-    if (load_matching_shape(cached, key, shape, p.use_signature(), mesh.number_of_vertices())) {
-      if (!quiet) std::cout << role << ": " << mesh.number_of_vertices() << " vertices, from the cache in "
-                            << seconds_since(start) << " s\n";
-      return shape;
-    }
+  if (load_matching_shape(cache, key, shape, p.use_signature(), mesh.number_of_vertices())) {
+    if (!quiet) std::cout << role << ": " << mesh.number_of_vertices() << " vertices, from the cache in "
+                          << seconds_since(start) << " s\n";
+    return shape;
   }
   shape = TS::prepare_matching_shape<Matching_concurrency_tag>(mesh, named_parameters(p));
-  if (!cached.empty()) store_matching_shape(cached, key, shape);
+  store_matching_shape(cache, key, shape);
   if (!quiet) std::cout << role << ": " << mesh.number_of_vertices() << " vertices, basis and descriptors"
                         << (p.use_signature() ? " and signatures" : "") << " in " << seconds_since(start) << " s\n";
   return shape;

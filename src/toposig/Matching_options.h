@@ -24,7 +24,7 @@ typedef CGAL::Parallel_if_available_tag Matching_concurrency_tag;
 struct Matching_options
 {
   long long basis_size = 120, functional_map_size = 30, signature_dimension = 10;
-  int hks_times = 100, wks_energies = 100; // no option: they name the cache files
+  int hks_times = 100, wks_energies = 100; // no option: they key the cache entries
   bool without_signature = false;
   double signature_weight = 1;
   std::vector<double> probe_weights; // empty: all 1

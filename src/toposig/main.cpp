@@ -8,6 +8,8 @@
 #include "Output_file.h"
 #include "Text_input.h"
 
+#include <CGAL/Topological_signatures_3/Segmentation/Invalid_face_labeling_model.h>
+
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -115,6 +117,10 @@ int main(int argc, char** argv)
     refuse_extra_arguments(*chosen->app);
     return finish(chosen->run(), who);
   } catch (const Usage_error& e) {
+    std::cerr << who << ": " << e.what() << '\n';
+    return 2;
+  } catch (const CGAL::Topological_signatures_3::Invalid_face_labeling_model& e) {
+    // A model file that XGBoost cannot load: a file that cannot be read as asked.
     std::cerr << who << ": " << e.what() << '\n';
     return 2;
   } catch (const std::invalid_argument& e) {

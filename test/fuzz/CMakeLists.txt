@@ -5,7 +5,7 @@
 add_executable(fuzz_mesh_reader fuzz_mesh_reader.cpp)
 target_link_libraries(fuzz_mesh_reader PRIVATE toposig_io)
 add_executable(fuzz_text_readers fuzz_text_readers.cpp)
-target_link_libraries(fuzz_text_readers PRIVATE toposig_labeling toposig_io)
+target_link_libraries(fuzz_text_readers PRIVATE toposig_io)
 foreach(fuzzer fuzz_mesh_reader fuzz_text_readers)
   target_compile_options(${fuzzer} PRIVATE -fsanitize=fuzzer)
   target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)

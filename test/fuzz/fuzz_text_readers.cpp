@@ -9,12 +9,12 @@
 // a value or a Usage_error; never a crash, a sanitizer report or a hang.  The
 // first byte picks the reader, the rest is the file.  XGBoost itself is not
 // run (it is not built with the sanitizers): what reaches it is what
-// `xgboost_model_problem()` accepts.
+// `internal::xgboost_model_problem()` accepts.
 
 #include "Array_io.h"
 #include "Text_input.h"
 #include "Diagram_io.h"
-#include "Labeling_model.h"
+#include "Label_files.h"
 #include "fuzz_input_file.h"
 
 #include <CGAL/Topological_signatures_3/bottleneck_distance.h>

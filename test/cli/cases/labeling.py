@@ -232,7 +232,7 @@ CASES = [
          setup=[tool("diagrams", ELEPHANT, "--quiet", "-o", f"{OUT}/elephant_diagrams.txt"),
                 tool("features", ELEPHANT, "--without-hks", "--signature-values", "raw", "--signature-radii", "0.5",
                      "--cache", f"{OUT}/local_cache", "--quiet")],
-         stderr=r"local vertex signatures \(1 radii\)",
+         stderr=r"^(?![\s\S]*r = 0\.5\))[\s\S]*local vertex signatures \(r = 0\.25\)",
          then=[script("check_face_signatures.py", ELEPHANT, f"{OUT}/elephant_diagrams.txt",
                        f"{OUT}/elephant_local.npy", "0.25,global,0.5", "10", prints=r"^consistent\n$")]),
     Case("features_local_signature_quantiles",

@@ -13,6 +13,7 @@
 /// and uniform scaling: lengths are divided by `sqrt(area of the mesh)`.
 
 #include <CGAL/Topological_signatures_3/geodesic_distances.h>
+#include <CGAL/Topological_signatures_3/Segmentation/Face_feature_options.h>
 #include <CGAL/Topological_signatures_3/Segmentation/internal/Point_grid.h>
 #include <CGAL/Topological_signatures_3/Segmentation/internal/vertex_mean_on_face.h>
 
@@ -35,32 +36,6 @@
 
 namespace CGAL {
 namespace Topological_signatures_3 {
-
-/// \ingroup PkgTopologicalSignatures3Segmentation
-/// The scales of the classical features, as fractions of `sqrt(area)`.
-struct Classical_face_feature_options
-{
-  std::vector<double> curvature_radii{0.01, 0.02, 0.05, 0.1}; ///< jet fitting neighbourhoods
-  std::vector<double> pca_radii{0.02, 0.05, 0.1, 0.2, 0.4};   ///< PCA neighbourhoods
-  std::size_t sdf_rays = 25;                                  ///< rays of `CGAL::sdf_values()`
-  std::size_t geodesic_sources = 32;                          ///< sources of the average geodesic distance
-};
-
-/// \ingroup PkgTopologicalSignatures3Segmentation
-/// The names of the columns of `classical_face_features()`, in order.
-inline std::vector<std::string> classical_face_feature_names(const Classical_face_feature_options& o)
-{
-  std::vector<std::string> names{"sdf", "sdf_normalized"};
-  for (double r : o.curvature_radii)
-    for (const char* n : {"k1", "k2", "mean_curvature", "gaussian_curvature"})
-      names.push_back(std::string(n) + "@" + std::to_string(r).substr(0, 5));
-  for (double r : o.pca_radii)
-    for (const char* n : {"pca_l2/l1", "pca_l3/l1", "pca_l3/sum"})
-      names.push_back(std::string(n) + "@" + std::to_string(r).substr(0, 5));
-  names.push_back("agd");
-  names.push_back("agd/min");
-  return names;
-}
 
 namespace internal {
 

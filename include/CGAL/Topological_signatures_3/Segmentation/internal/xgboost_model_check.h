@@ -1,8 +1,16 @@
 // Copyright (c) 2026 The Topological_signatures_3 authors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
-#include "Xgboost_model_check.h"
-#include "Text_input.h"
+#ifndef CGAL_TOPOLOGICAL_SIGNATURES_3_SEGMENTATION_INTERNAL_XGBOOST_MODEL_CHECK_H
+#define CGAL_TOPOLOGICAL_SIGNATURES_3_SEGMENTATION_INTERNAL_XGBOOST_MODEL_CHECK_H
+
+// XGBoost (1.7) trusts the model it loads: a string length beyond the end of
+// the bytes makes its UBJSON reader copy out of bounds, a child index out of
+// range or a cycle in a tree makes its predictor read out of bounds or loop
+// for ever, a leaf value NaN gives NaN probabilities.  Model files of versions
+// 1 and 2 have no checksum to keep such bytes from it, so every XGBoost
+// payload is read here first, as the UBJSON specification (draft 12) reads
+// it, and its trees are checked as the predictor walks them.
 
 #include <algorithm>
 #include <cmath>
@@ -11,20 +19,22 @@
 #include <cstdlib>
 #include <cstring>
 #include <utility>
+#include <string>
 #include <vector>
 
-namespace toposig {
-
-namespace {
+namespace CGAL {
+namespace Topological_signatures_3 {
+namespace internal {
+namespace xgboost_check {
 
 struct Problem
 {
   std::string what;
 };
 
-[[noreturn]] void refuse(const std::string& what) { throw Problem{what}; }
+[[noreturn]] inline void refuse(const std::string& what) { throw Problem{what}; }
 
-std::string number_text(double x)
+inline std::string number_text(double x)
 {
   if (x == std::floor(x) && std::fabs(x) < 1e18) return std::to_string(static_cast<long long>(x));
   return std::to_string(x);
@@ -50,7 +60,7 @@ struct Value
   }
 };
 
-constexpr int max_depth = 64;
+constexpr int ubjson_max_depth = 64;
 
 class Ubjson_reader
 {
@@ -80,7 +90,8 @@ private:
   {
     const unsigned char u = static_cast<unsigned char>(c);
     if (u >= 32 && u < 127) return std::string(1, c);
-    return "\\x" + hex_byte(u);
+    static const char hex[] = "0123456789abcdef";
+    return std::string("\\x") + hex[u >> 4] + hex[u & 15];
   }
 
   char next_byte(const char* expected)
@@ -186,7 +197,7 @@ private:
 
   void container(Value& v, bool object, int depth)
   {
-    if (depth > max_depth) fail("containers nested more than " + std::to_string(max_depth) + " deep");
+    if (depth > ubjson_max_depth) fail("containers nested more than " + std::to_string(ubjson_max_depth) + " deep");
     v.kind = object ? Value::object : Value::array;
     char type = 0;
     if (at_ < b_.size() && b_[at_] == '$') {
@@ -240,9 +251,9 @@ private:
 
 // The checks of the model, as XGBoost's predictor reads it.
 
-[[noreturn]] void unusable(const std::string& what) { refuse("is not a model XGBoost can use: " + what); }
+[[noreturn]] inline void unusable(const std::string& what) { refuse("is not a model XGBoost can use: " + what); }
 
-const Value& need(const Value& v, const char* key, const std::string& where)
+inline const Value& need(const Value& v, const char* key, const std::string& where)
 {
   const Value* m = v.member(key);
   if (m == nullptr) unusable("no \"" + std::string(key) + "\" in " + where);
@@ -250,7 +261,7 @@ const Value& need(const Value& v, const char* key, const std::string& where)
 }
 
 // XGBoost writes its parameters as strings ("43"), a few as numbers.
-double number_of(const Value& v, const std::string& what)
+inline double number_of(const Value& v, const std::string& what)
 {
   if (v.kind == Value::number) return v.x;
   if (v.kind == Value::string && !v.text.empty()) {
@@ -262,9 +273,9 @@ double number_of(const Value& v, const std::string& what)
 }
 
 // Whether x is a whole number from low to high (false for NaN).
-bool whole_in(double x, double low, double high) { return x >= low && x <= high && x == std::floor(x); }
+inline bool whole_in(double x, double low, double high) { return x >= low && x <= high && x == std::floor(x); }
 
-long long whole_number_of(const Value& v, const std::string& what, double low, double high)
+inline long long whole_number_of(const Value& v, const std::string& what, double low, double high)
 {
   const double x = number_of(v, what);
   if (!whole_in(x, low, high))
@@ -273,7 +284,7 @@ long long whole_number_of(const Value& v, const std::string& what, double low, d
   return static_cast<long long>(x);
 }
 
-const std::vector<double>& node_values(const Value& tree, const char* key, const std::string& where, std::size_t nodes)
+inline const std::vector<double>& node_values(const Value& tree, const char* key, const std::string& where, std::size_t nodes)
 {
   const Value& v = need(tree, key, where);
   if (v.kind != Value::array || !v.items.empty())
@@ -284,7 +295,7 @@ const std::vector<double>& node_values(const Value& tree, const char* key, const
   return v.numbers;
 }
 
-void check_tree(const Value& tree, const std::string& where, long long features)
+inline void check_tree(const Value& tree, const std::string& where, long long features)
 {
   if (tree.kind != Value::object) unusable(where + " is not an object");
   const std::size_t nodes = static_cast<std::size_t>(
@@ -301,13 +312,13 @@ void check_tree(const Value& tree, const std::string& where, long long features)
     unusable(where + ", node " + std::to_string(node) + ": " + what);
   };
   // XGBoost reads the categories of every node whose split type is not 0,
-  // indexing its arrays with values of the model: toposig trains none.
+  // indexing its arrays with values of the model: this package trains none.
   for (std::size_t node = 0; node < nodes; ++node)
-    if (split_type[node] != 0) bad(node, "a categorical split (toposig trains numerical ones)");
+    if (split_type[node] != 0) bad(node, "a categorical split (this package trains numerical ones)");
   for (const char* key : {"categories", "categories_nodes", "categories_segments", "categories_sizes"})
     if (const Value* v = tree.member(key))
       if (v->kind != Value::array || !v->numbers.empty() || !v->items.empty())
-        unusable(where + ": " + key + " is not empty (toposig trains no categorical split)");
+        unusable(where + ": " + key + " is not empty (this package trains no categorical split)");
   // From the root, every node reached once, and from its parent: no child out
   // of range, no cycle, no node left out (XGBoost follows the parent of every
   // node as it loads, the children as it predicts).
@@ -339,7 +350,7 @@ void check_tree(const Value& tree, const std::string& where, long long features)
            " of its nodes are not reached from the root");
 }
 
-void check_model(const Value& root, std::size_t feature_count, std::size_t label_count)
+inline void check_model(const Value& root, std::size_t feature_count, std::size_t label_count)
 {
   const Value& learner = need(root, "learner", "the document");
   const Value& parameters = need(learner, "learner_model_param", "learner");
@@ -358,13 +369,13 @@ void check_model(const Value& root, std::size_t feature_count, std::size_t label
   const Value& objective = need(learner, "objective", "learner");
   const Value& objective_name = need(objective, "name", "objective");
   if (objective_name.kind != Value::string || objective_name.text != "multi:softprob")
-    unusable("an objective other than multi:softprob (the one toposig trains)");
+    unusable("an objective other than multi:softprob (the one this package trains)");
   file_count(need(need(objective, "softmax_multiclass_param", "objective"), "num_class", "softmax_multiclass_param"),
              "the objective's num_class", label_count, "labels");
   const Value& booster = need(learner, "gradient_booster", "learner");
   const Value& name = need(booster, "name", "gradient_booster");
   if (name.kind != Value::string || name.text != "gbtree")
-    unusable("a booster other than gbtree (the only one toposig trains)");
+    unusable("a booster other than gbtree (the only one this package trains)");
   const Value& model = need(booster, "model", "gradient_booster");
   const Value& trees = need(model, "trees", "the gbtree model");
   if (trees.kind != Value::array || !trees.numbers.empty())
@@ -400,16 +411,33 @@ void check_model(const Value& root, std::size_t feature_count, std::size_t label
   }
 }
 
-} // namespace
+} // namespace xgboost_check
 
-std::string xgboost_model_problem(const std::string& bytes, std::size_t feature_count, std::size_t label_count)
+// Returns an empty string when `bytes` is one well-formed UBJSON document,
+// of the markers XGBoost reads (every length and count within the bytes
+// left, typed arrays of numbers only, containers closed, nesting at most 64
+// deep, nothing after it), holding a gbtree model of objective
+// multi:softprob whose `num_feature` and `num_class` are those of the model
+// file (`feature_count`, `label_count`, which `label` checks against what it
+// computes), whose tree ids fill their places and `tree_info` output groups
+// are below `num_class`, and whose trees XGBoost can load and walk: per tree,
+// arrays of `num_nodes` values, every node reached once from the root and
+// from the parent it names, children in range, split features below
+// `num_feature`, numerical splits only, finite values.  Otherwise returns
+// what is wrong: "is not well-formed UBJSON: ... at byte N" or "is not a
+// model XGBoost can use: ...".
+inline std::string xgboost_model_problem(const std::string& bytes, std::size_t feature_count, std::size_t label_count)
 {
   try {
-    check_model(Ubjson_reader(bytes).document(), feature_count, label_count);
-  } catch (const Problem& p) {
+    xgboost_check::check_model(xgboost_check::Ubjson_reader(bytes).document(), feature_count, label_count);
+  } catch (const xgboost_check::Problem& p) {
     return p.what;
   }
   return "";
 }
 
-} // namespace toposig
+} // namespace internal
+} // namespace Topological_signatures_3
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIGNATURES_3_SEGMENTATION_INTERNAL_XGBOOST_MODEL_CHECK_H
