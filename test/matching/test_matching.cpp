@@ -349,6 +349,16 @@ BOOST_AUTO_TEST_CASE(evaluation_agrees_with_direct_distances)
     BOOST_CHECK(parallel_errors[i].strict == errors[i].strict);
     BOOST_CHECK(parallel_errors[i].symmetry_aware == errors[i].symmetry_aware);
   }
+  // The default (unfolded) distances: the same errors sequentially and on 1, 2 or all threads.
+  const auto sequential = TS::evaluate_maps(m, {identity, shifted}, src, tgt, sym);
+  for (std::size_t threads : {1, 2, 0}) {
+    const auto on_threads = TS::evaluate_maps<CGAL::Parallel_if_available_tag>(
+        m, {identity, shifted}, src, tgt, sym, TS::parameters::number_of_threads(threads));
+    for (std::size_t i = 0; i < 2; ++i) {
+      BOOST_CHECK(on_threads[i].strict == sequential[i].strict);
+      BOOST_CHECK(on_threads[i].symmetry_aware == sequential[i].symmetry_aware);
+    }
+  }
   const double unit = std::sqrt(TS::cotangent_laplacian(m).area);
   for (std::size_t k = 0; k < src.size(); ++k) {
     BOOST_CHECK_EQUAL(errors[0].strict[k], 0.);

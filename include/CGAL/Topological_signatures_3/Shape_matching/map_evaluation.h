@@ -17,6 +17,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #endif
 
 #include <algorithm>
@@ -125,7 +126,7 @@ std::shared_ptr<const Compact_graph> unfolded_edge_graph(const TriangleMesh& mes
 ///     \cgalParamDefault{Dijkstra on the edges and the unfolded diagonals, described above}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{number_of_threads}
-///     \cgalParamDescription{the largest number of threads, with `CGAL::Parallel_tag` and a `distance_backend`}
+///     \cgalParamDescription{the largest number of threads, with `CGAL::Parallel_tag`}
 ///     \cgalParamType{an integer}
 ///     \cgalParamDefault{0 (all cores)}
 ///   \cgalParamNEnd
@@ -212,11 +213,18 @@ std::vector<Map_errors> evaluate_maps(const TriangleMesh& target, const std::vec
                   "Parallel_tag is enabled but TBB is unavailable.");
     run(0, sources.size());
 #else
-    if constexpr (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 16),
-                        [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
-    else
+    const std::size_t threads =
+        parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_threads), std::size_t(0));
+    if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && threads != 1) {
+      // At most `threads` threads, as for the other distances (for_each_base_vertex()).
+      tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : static_cast<int>(threads));
+      arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 16),
+                          [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
+      });
+    } else {
       run(0, sources.size());
+    }
 #endif
   } else {
     auto np_sources = np.base_vertices(sources);
