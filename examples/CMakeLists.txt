@@ -7,8 +7,7 @@ endforeach()
 add_executable(train_and_label_faces train_and_label_faces.cpp)
 target_link_libraries(train_and_label_faces PRIVATE CGAL::Topological_signatures_3_XGBoost_support)
 target_compile_definitions(train_and_label_faces PRIVATE
-  TOPOSIG_EXAMPLE_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off"
-  TOPOSIG_EXAMPLE_LABELS="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.lab")
+  TOPOSIG_EXAMPLE_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off")
 # Timings of the bottleneck distance against a simple baseline: built, never run as a test.
 add_executable(bottleneck_benchmark benchmark/bottleneck_benchmark.cpp)
 target_link_libraries(bottleneck_benchmark PRIVATE CGAL::Topological_signatures_3)

@@ -6,13 +6,16 @@
 // not seen: its features are invariant under similarities) and scores the
 // labeling against the labels it was trained on.
 //
-// Usage: train_and_label_faces [MESH LABELS]  (by default the carried hand and
-// its three bands along the longest axis, data/hand.lab).
+// Usage: train_and_label_faces [MESH [LABELS]]  (LABELS: one label per face and
+// line; without it, for a demonstration, three bands of the mesh along the
+// longest side of its bounding box, cut at 40 % and 70 %).
 
 #include "example_mesh.h"
 
 #include <CGAL/Topological_signatures_3/Segmentation/face_features.h>
 #include <CGAL/Topological_signatures_3/Segmentation/face_labeling.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 
 #include <cmath>
 #include <fstream>
@@ -27,13 +30,26 @@ int main(int argc, char** argv)
 {
   Mesh mesh;
   if (!read_example_mesh(argc, argv, mesh)) return 1;
-  std::ifstream label_file(argc > 2 ? argv[2] : TOPOSIG_EXAMPLE_LABELS);
   auto labels = mesh.add_property_map<face_descriptor, int>("f:label").first;
-  for (face_descriptor f : mesh.faces())
-    if (!(label_file >> labels[f])) {
-      std::cerr << "cannot read one label per face\n";
-      return 1;
+  if (argc > 2) {
+    std::ifstream label_file(argv[2]);
+    for (face_descriptor f : mesh.faces())
+      if (!(label_file >> labels[f])) {
+        std::cerr << "cannot read one label per face from " << argv[2] << "\n";
+        return 1;
+      }
+  } else {
+    const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+      if (box.max(i) - box.min(i) > box.max(axis) - box.min(axis)) axis = i;
+    for (face_descriptor f : mesh.faces()) {
+      double t = 0;
+      for (auto v : vertices_around_face(mesh.halfedge(f), mesh))
+        t += (mesh.point(v)[axis] - box.min(axis)) / (box.max(axis) - box.min(axis)) / 3;
+      labels[f] = t < 0.4 ? 0 : t < 0.7 ? 1 : 2;
     }
+  }
 
   // The features of every face (classical, heat kernel signature, topological
   // signature), then a random forest trained on them.

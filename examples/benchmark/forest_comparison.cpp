@@ -16,6 +16,7 @@
 #include "Face_feature_files.h"
 #include "Label_files.h"
 #include "Mesh_io.h"
+#include "Progress.h"
 
 #include <CGAL/Classification/ETHZ/Random_forest_classifier.h>
 #include <CGAL/Classification/Feature_base.h>
@@ -35,6 +36,7 @@
 namespace TS = CGAL::Topological_signatures_3;
 namespace fs = std::filesystem;
 using toposig::Mesh;
+using toposig::seconds_since;
 
 namespace {
 
@@ -61,11 +63,6 @@ struct Shape
   std::vector<std::vector<std::size_t> > segmentations;
   TS::Face_adjacency adjacency;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Mean Rand index error (%) over the test shapes of the CRF labels of each weight.
 std::vector<double> errors(const std::vector<Shape>& test, const std::vector<std::vector<double> >& probabilities,
