@@ -39,3 +39,7 @@ add_executable(forest_comparison benchmark/forest_comparison.cpp)
 target_link_libraries(forest_comparison PRIVATE toposig_io CGAL::Topological_signatures_3_XGBoost_support)
 add_executable(signature_benchmark benchmark/signature_benchmark.cpp)
 target_link_libraries(signature_benchmark PRIVATE CGAL::Topological_signatures_3)
+# The package's kd-tree against CGAL's Kd_tree on the package's queries.
+add_executable(spatial_index_benchmark benchmark/spatial_index_benchmark.cpp)
+target_link_libraries(spatial_index_benchmark PRIVATE CGAL::Topological_signatures_3)
+target_compile_definitions(spatial_index_benchmark PRIVATE TOPOSIG_EXAMPLE_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off")

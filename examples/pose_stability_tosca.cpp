@@ -9,7 +9,7 @@
 // usage: pose_stability_tosca TOSCA_DIR CLASS [--component K] [--dim D]
 //   TOSCA_DIR holds CLASS<i>.off and corres/CLASS<i>.vts (1-based vertex ids,
 //   line k of every file of a class being the same point), as
-//   ../shared/data/tosca_5k does.  The data is not part of the package.
+//   the TOSCA remeshed to 5,000 vertices does.  The data is not part of the package.
 
 #include <CGAL/Topological_signatures_3.h>
 

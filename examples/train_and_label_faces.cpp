@@ -6,9 +6,10 @@
 // not seen: its features are invariant under similarities) and scores the
 // labeling against the labels it was trained on.
 //
-// Usage: train_and_label_faces [MESH [LABELS]]  (LABELS: one label per face and
-// line; without it, for a demonstration, three bands of the mesh along the
-// longest side of its bounding box, cut at 40 % and 70 %).
+// Usage: train_and_label_faces [MESH [LABELS [FOUND]]]  (LABELS: one label per
+// face and line, or `bands`: for a demonstration, three bands of the mesh along
+// the longest side of its bounding box, cut at 40 % and 70 %, the default;
+// FOUND: where to write the labels found on the copy, in the same form).
 
 #include "example_mesh.h"
 
@@ -21,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace TS = CGAL::Topological_signatures_3;
@@ -31,7 +33,7 @@ int main(int argc, char** argv)
   Mesh mesh;
   if (!read_example_mesh(argc, argv, mesh)) return 1;
   auto labels = mesh.add_property_map<face_descriptor, int>("f:label").first;
-  if (argc > 2) {
+  if (argc > 2 && std::string(argv[2]) != "bands") {
     std::ifstream label_file(argv[2]);
     for (face_descriptor f : mesh.faces())
       if (!(label_file >> labels[f])) {
@@ -91,5 +93,13 @@ int main(int argc, char** argv)
   std::cout << model.label_count << " labels, CRF weight " << model.smoothness << "\n"
             << "accuracy " << TS::labeling_accuracy(predicted, truth, adjacency.face_areas) << "\n"
             << "rand_index_error " << TS::rand_index_error(segments, true_segments) << "\n";
+  if (argc > 3) {
+    std::ofstream out(argv[3]);
+    for (int label : predicted) out << label << '\n';
+    if (!out.flush()) {
+      std::cerr << "cannot write " << argv[3] << "\n";
+      return 1;
+    }
+  }
   return 0;
 }

@@ -16,7 +16,7 @@ pairs.tsv of the other seven classes (with and without the signature), then
 the class's pairs matched with those weights (`match --probe-weights`).  With
 --unit-weights, every probe function has weight 1 (`match` without weights).
 
-usage: matching_benchmark.py TOPOSIG OUT [--data DIR] [--classes a,b] [--limit N]
+usage: matching_benchmark.py TOPOSIG OUT --data DIR [--classes a,b] [--limit N]
                              [--match-args "..."] [--timing-pair A B]
                              [--unit-weights] [--regularization R]
 """
@@ -32,7 +32,7 @@ import time
 parser = argparse.ArgumentParser()
 parser.add_argument("toposig")
 parser.add_argument("out")
-parser.add_argument("--data", default="/work/shared/data/tosca_5k")
+parser.add_argument("--data", required=True, help="the TOSCA folder: NAME.off and corres/NAME.vts")
 parser.add_argument("--classes", default="")
 parser.add_argument("--limit", type=int, default=0, help="at most N pairs per class (0: all)")
 parser.add_argument("--match-args", default="", help="more options for toposig match")

@@ -148,8 +148,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--toposig", required=True)
     parser.add_argument("--work", required=True, help="a folder in the build tree")
-    parser.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                       "../../../shared/data/psb.tar.xz"))
+    parser.add_argument("--data", required=True, help="psb.tar.xz, the Princeton Segmentation Benchmark")
     parser.add_argument("--categories", default="")
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--threads", type=int, default=0)

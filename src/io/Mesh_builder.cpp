@@ -9,10 +9,9 @@
 namespace toposig {
 
 // Euler::add_face finds an edge by walking around its vertex, so a vertex shared
-// by k faces costs k^2 (52 s for a fan of 200,000 triangles), and CGAL's
-// is_polygon_soup_a_polygon_mesh() keeps the edges in a std::set (half of the
-// reading time of a 400,000-vertex mesh): here one hash map of the directed
-// edges serves both the check and the linking.
+// by k faces costs k^2, and CGAL's is_polygon_soup_a_polygon_mesh() keeps the
+// edges in a std::set: here one hash map of the directed edges serves both the
+// check and the linking (timings on the performance page).
 std::optional<Mesh> oriented_manifold_mesh(const std::vector<Kernel::Point_3>& points,
                                            const std::vector<std::vector<std::size_t> >& faces)
 {

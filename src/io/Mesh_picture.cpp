@@ -3,6 +3,12 @@
 
 #include "Mesh_picture.h"
 
+#include <CGAL/Bbox_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #ifdef TOPOSIG_WITH_CAIRO
 
 #include "Array_io.h"
@@ -48,6 +54,7 @@ Camera camera_looking_along(const Vec& direction)
 
 struct Triangle
 {
+  std::size_t face;
   std::size_t v[3];
   double depth;
   double shade;
@@ -75,17 +82,9 @@ extern "C" cairo_status_t write_to_stream(void* closure, const unsigned char* da
   return out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
-void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const Camera& camera, int width,
-          int height, bool edges, const std::string& title, const std::string& component)
+void draw(cairo_t* cr, const Mesh& mesh, const Mesh_colouring& colouring, const Camera& camera, int width,
+          int height, bool edges, const std::string& title)
 {
-  double low = std::numeric_limits<double>::infinity(), high = -low;
-  for (double x : value) {
-    low = (std::min)(low, x);
-    high = (std::max)(high, x);
-  }
-  std::vector<Rgb> colour(value.size());
-  for (std::size_t i = 0; i < value.size(); ++i)
-    colour[i] = viridis(high > low ? (value[i] - low) / (high - low) : 0.5);
 
   // Projection: picture coordinates (right, up) and depth of each vertex.
   std::vector<Vec> projected(mesh.number_of_vertices());
@@ -102,7 +101,7 @@ void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const
 
   // Layout: the title on top, the colour bar on the right, the mesh centred in
   // the rest with the same scale on both axes.
-  const double title_band = 34, bar_band = 96, margin = 12;
+  const double title_band = 34, bar_band = colouring.legend.empty() ? 0 : 96, margin = 12;
   const double area_w = width - bar_band - 2 * margin, area_h = height - title_band - 2 * margin;
   const double extent = (std::max)((std::max)(max_x - min_x, max_y - min_y), 1e-300);
   const double scale = (std::min)(area_w / (std::max)(max_x - min_x, extent * 1e-6),
@@ -133,6 +132,7 @@ void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const
     const std::size_t n = corner.size();
     for (std::size_t i = 1; i + 1 < n; ++i) {
       Triangle t;
+      t.face = f;
       t.v[0] = corner[0];
       t.v[1] = corner[i];
       t.v[2] = corner[i + 1];
@@ -162,7 +162,7 @@ void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const
     cairo_mesh_pattern_line_to(pattern.get(), px(t.v[2]), py(t.v[2]));
     double mean[3] = {0, 0, 0};
     for (unsigned int k = 0; k < 3; ++k) {
-      const Rgb& c = colour[t.v[k]];
+      const Rgb& c = colouring.face.empty() ? colouring.vertex[t.v[k]] : colouring.face[t.face];
       cairo_mesh_pattern_set_corner_color_rgb(pattern.get(), k, c.r / 255.0 * t.shade, c.g / 255.0 * t.shade,
                                               c.b / 255.0 * t.shade);
       mean[0] += c.r / 765.0 * t.shade;
@@ -201,6 +201,7 @@ void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const
   cairo_move_to(cr, (width - extents.width) / 2 - extents.x_bearing, 24);
   cairo_show_text(cr, title.c_str());
 
+  if (colouring.legend.empty()) return;
   // Colour bar: the maximum on top.
   const double bar_x = width - bar_band + 16, bar_w = 14, bar_top = height * 0.3, bar_h = height * 0.4;
   std::unique_ptr<cairo_pattern_t, Cairo_deleter> ramp(cairo_pattern_create_linear(0, bar_top + bar_h, 0, bar_top));
@@ -216,20 +217,20 @@ void draw(cairo_t* cr, const Mesh& mesh, const std::vector<double>& value, const
   cairo_stroke(cr);
   cairo_set_font_size(cr, 14);
   cairo_move_to(cr, bar_x, bar_top - 12);
-  cairo_show_text(cr, component.c_str());
+  cairo_show_text(cr, colouring.legend.c_str());
   cairo_set_font_size(cr, 11);
   cairo_move_to(cr, bar_x + bar_w + 5, bar_top + 4);
-  cairo_show_text(cr, label(high).c_str());
+  cairo_show_text(cr, label(colouring.high).c_str());
   cairo_move_to(cr, bar_x + bar_w + 5, bar_top + bar_h + 4);
-  cairo_show_text(cr, label(low).c_str());
+  cairo_show_text(cr, label(colouring.low).c_str());
 }
 
 } // namespace
 
 bool can_write_png() { return true; }
 
-void write_mesh_png(std::ostream& out, const Mesh& mesh, const std::vector<double>& value, const Kernel::Vector_3& view,
-                    int width, int height, bool edges, const std::string& title, const std::string& legend)
+void write_mesh_png(std::ostream& out, const Mesh& mesh, const Mesh_colouring& colouring, const Kernel::Vector_3& view,
+                    int width, int height, bool edges, const std::string& title)
 {
   const Camera camera = camera_looking_along(view);
   std::unique_ptr<cairo_surface_t, Cairo_deleter> surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
@@ -238,7 +239,7 @@ void write_mesh_png(std::ostream& out, const Mesh& mesh, const std::vector<doubl
                              cairo_status_to_string(cairo_surface_status(surface.get())));
   {
     std::unique_ptr<cairo_t, Cairo_deleter> cr(cairo_create(surface.get()));
-    draw(cr.get(), mesh, value, camera, width, height, edges, title, legend);
+    draw(cr.get(), mesh, colouring, camera, width, height, edges, title);
   }
   const cairo_status_t status = cairo_surface_write_to_png_stream(surface.get(), write_to_stream, &out);
   if (status != CAIRO_STATUS_SUCCESS)
@@ -255,8 +256,8 @@ namespace toposig {
 
 bool can_write_png() { return false; }
 
-void write_mesh_png(std::ostream&, const Mesh&, const std::vector<double>&, const Kernel::Vector_3&, int, int, bool,
-                    const std::string&, const std::string&)
+void write_mesh_png(std::ostream&, const Mesh&, const Mesh_colouring&, const Kernel::Vector_3&, int, int, bool,
+                    const std::string&)
 {
   throw std::runtime_error("built without cairo: no PNG picture");
 }
@@ -264,3 +265,53 @@ void write_mesh_png(std::ostream&, const Mesh&, const std::vector<double>&, cons
 } // namespace toposig
 
 #endif // TOPOSIG_WITH_CAIRO
+
+namespace toposig {
+
+Mesh_colouring viridis_colouring(const std::vector<double>& value, const std::string& legend)
+{
+  Mesh_colouring c;
+  c.legend = legend;
+  c.low = std::numeric_limits<double>::infinity();
+  c.high = -c.low;
+  for (double x : value) {
+    c.low = (std::min)(c.low, x);
+    c.high = (std::max)(c.high, x);
+  }
+  for (double x : value) c.vertex.push_back(viridis(c.high > c.low ? (x - c.low) / (c.high - c.low) : 0.5));
+  return c;
+}
+
+Mesh_colouring label_colouring(const std::vector<std::size_t>& face_labels)
+{
+  // Matplotlib's tab20, the strong colours first: neighbouring labels stay apart.
+  static const unsigned char palette[20][3] = {
+      {31, 119, 180}, {255, 127, 14}, {44, 160, 44},   {214, 39, 40},   {148, 103, 189},
+      {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34},  {23, 190, 207},
+      {174, 199, 232}, {255, 187, 120}, {152, 223, 138}, {255, 152, 150}, {197, 176, 213},
+      {196, 156, 148}, {247, 182, 210}, {199, 199, 199}, {219, 219, 141}, {158, 218, 229}};
+  Mesh_colouring c;
+  for (std::size_t label : face_labels) {
+    const unsigned char* rgb = palette[label % 20];
+    c.face.push_back(Rgb{rgb[0], rgb[1], rgb[2]});
+  }
+  return c;
+}
+
+Mesh_colouring position_colouring(const Mesh& mesh)
+{
+  const CGAL::Bbox_3 box = CGAL::bbox_3(mesh.points().begin(), mesh.points().end());
+  auto channel = [&](double x, int axis) {
+    const double extent = box.max(axis) - box.min(axis);
+    const double t = extent > 0 ? (x - box.min(axis)) / extent : 0.5;
+    return static_cast<unsigned char>(std::lround(40 + 215 * (std::min)(1.0, (std::max)(0.0, t))));
+  };
+  Mesh_colouring c;
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    c.vertex.push_back(Rgb{channel(p.x(), 0), channel(p.y(), 1), channel(p.z(), 2)});
+  }
+  return c;
+}
+
+} // namespace toposig

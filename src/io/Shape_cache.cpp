@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <sstream>
 
 namespace toposig {
@@ -34,10 +33,9 @@ std::string Shape_cache::file_of(const std::string& key) const
   text << absolute.string() << '\n' << fs::file_size(m_mesh, error) << '\n';
   const auto time = fs::last_write_time(m_mesh, error);
   text << (error ? 0 : time.time_since_epoch().count()) << '\n' << key;
-  std::ostringstream name;
-  name << fs::path(m_mesh).stem().string() << '-' << std::hex << std::setw(16) << std::setfill('0')
-       << CGAL::Topological_signatures_3::internal::fnv1a(text.str()) << ".npy";
-  return (fs::path(m_dir) / name.str()).string();
+  const std::string name =
+      fs::path(m_mesh).stem().string() + '-' + CGAL::Topological_signatures_3::internal::fnv1a_hex(text.str()) + ".npy";
+  return (fs::path(m_dir) / name).string();
 }
 
 bool Shape_cache::find_any(const std::string& key, std::vector<double>& values, std::size_t& rows,

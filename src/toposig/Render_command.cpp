@@ -2,10 +2,11 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 // `toposig render`: a PNG picture of the mesh coloured by one component of the
-// vertex signatures.
+// vertex signatures, by face labels, by position, or by position through a map.
 
 #include "Commands.h"
 #include "Distance_backend_names.h"
+#include "Label_files.h"
 #include "Mesh_io.h"
 #include "Mesh_picture.h"
 #include "Options.h"
@@ -32,8 +33,8 @@ struct Render_options
 {
   Mesh_argument mesh;
   long long color_by = 0, dim = static_cast<long long>(TS::default_signature_dimension);
-  std::string distance = "dijkstra", view = "0,0,-1", size = "600,600", output;
-  bool no_log = false, edges = false;
+  std::string distance = "dijkstra", view = "0,0,-1", size = "600,600", output, labels, map, target;
+  bool no_log = false, edges = false, position = false;
 };
 
 /// Splits "a,b,c" at the commas, checking there are `count` parts.
@@ -101,21 +102,36 @@ int run_render(const Render_options& o)
   if (mesh.number_of_faces() == 0) throw Usage_error(path + " has no faces to draw");
   Output_file output(output_path); // before the computation: an unwritable output fails at once
 
-  std::vector<std::vector<double> > signatures(mesh.number_of_vertices());
-  auto signature_map = boost::make_iterator_property_map(signatures.begin(), get(boost::vertex_index, mesh));
-  auto np = TS::parameters::signature_dimension(static_cast<std::size_t>(dim)).use_log_scaling(use_log);
-  with_distance_backend(distance, [&](auto backend) {
-    TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(mesh, signature_map, np.distance_backend(backend));
-  });
-  std::vector<double> value(mesh.number_of_vertices());
-  for (auto v : mesh.vertices()) value[v] = signatures[v][static_cast<std::size_t>(color_by)];
-
-  const std::string name = path.substr(path.find_last_of('/') + 1);
-  const std::string component = "s" + std::to_string(color_by);
-  write_mesh_png(output.stream(), mesh, value, view, size[0], size[1], o.edges,
-                 name + ", signature component " + component + " (" + distance +
-                     (use_log ? ", log(1 + t))" : ", raw)"),
-                 component);
+  auto file_name = [](const std::string& p) { return p.substr(p.find_last_of('/') + 1); };
+  const std::string name = file_name(path);
+  Mesh_colouring colouring;
+  std::string title;
+  if (!o.labels.empty()) {
+    colouring = label_colouring(read_face_labels(o.labels, mesh.number_of_faces()));
+    title = name + ", face labels of " + file_name(o.labels);
+  } else if (o.position) {
+    colouring = position_colouring(mesh);
+    title = name + ", coloured by position";
+  } else if (!o.map.empty()) {
+    const Mesh target = read_mesh(o.target);
+    const std::vector<std::size_t> image = read_vertex_map(o.map, mesh.number_of_vertices(), target.number_of_vertices());
+    const Mesh_colouring on_target = position_colouring(target);
+    for (std::size_t v = 0; v < image.size(); ++v) colouring.vertex.push_back(on_target.vertex[image[v]]);
+    title = name + ", coloured by the position of its image on " + file_name(o.target);
+  } else {
+    std::vector<std::vector<double> > signatures(mesh.number_of_vertices());
+    auto signature_map = boost::make_iterator_property_map(signatures.begin(), get(boost::vertex_index, mesh));
+    auto np = TS::parameters::signature_dimension(static_cast<std::size_t>(dim)).use_log_scaling(use_log);
+    with_distance_backend(distance, [&](auto backend) {
+      TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(mesh, signature_map, np.distance_backend(backend));
+    });
+    std::vector<double> value(mesh.number_of_vertices());
+    for (auto v : mesh.vertices()) value[v] = signatures[v][static_cast<std::size_t>(color_by)];
+    const std::string component = "s" + std::to_string(color_by);
+    colouring = viridis_colouring(value, component);
+    title = name + ", signature component " + component + " (" + distance + (use_log ? ", log(1 + t))" : ", raw)");
+  }
+  write_mesh_png(output.stream(), mesh, colouring, view, size[0], size[1], o.edges, title);
   output.commit();
   return 0;
 }
@@ -128,12 +144,26 @@ Command add_render_command(CLI::App& toposig)
       add_command(toposig, "render", "the mesh coloured by a signature component, as a PNG picture",
                   "Computes the signature of every vertex and draws the mesh coloured by component K (viridis over "
                   "its minimum..maximum, with a colour bar), shaded by the face normals, in an orthographic view of "
-                  "the whole mesh.");
+                  "the whole mesh. --labels, --position and --map colour it otherwise, with no signature computed.");
   auto o = std::make_shared<Render_options>();
   o->mesh.add_to(app);
-  add_integer(app, "--color-by", o->color_by, 0, std::numeric_limits<long long>::max(),
-              "the component that colours the mesh")
-      ->type_name("K");
+  CLI::Option* color_by = add_integer(app, "--color-by", o->color_by, 0, std::numeric_limits<long long>::max(),
+                                      "the component that colours the mesh")
+                              ->type_name("K");
+  CLI::Option* labels = add_value(app, "--labels", o->labels, "colour the faces by these labels, one per face and line")
+                            ->type_name("FACE_LABELS");
+  CLI::Option* position =
+      app->add_flag("--position", o->position, "colour by position: x, y, z as red, green, blue over the bounding box");
+  CLI::Option* map = add_value(app, "--map", o->map,
+                               "colour each vertex by the --position colour of its image on --target (a map of "
+                               "match: one target vertex per line)")
+                         ->type_name("MAP");
+  CLI::Option* target = add_value(app, "--target", o->target, "the target mesh of --map")->type_name("MESH2");
+  map->needs(target);
+  target->needs(map);
+  labels->excludes(position)->excludes(map)->excludes(color_by);
+  position->excludes(map)->excludes(color_by);
+  map->excludes(color_by);
   add_integer(app, "--dim", o->dim, 1, 100000, "number of components computed")->type_name("D");
   add_distance(app, o->distance, {"dijkstra", "exact", "heat"}, "dijkstra, exact or heat");
   app->add_flag("--no-log", o->no_log, "raw distances instead of the log(1 + t) scaling");

@@ -436,6 +436,28 @@ BOOST_AUTO_TEST_CASE(pipeline_recovers_the_map_of_a_moved_reindexed_copy)
   for (Vertex v : m.vertices()) same += images[v.idx()] == Vertex(static_cast<Mesh::size_type>(r.refined[v.idx()]));
   BOOST_CHECK_EQUAL(same, m.number_of_vertices());
   BOOST_CHECK(parallel_images == images);
+
+  // Threads and progress of the preparation: the same signatures on one
+  // thread; a callback told of every base vertex, and one that stops leaves a
+  // shape without signatures, which matching refuses.
+  const TS::Matching_shape one_thread =
+      TS::prepare_matching_shape<CGAL::Parallel_if_available_tag>(m, np.number_of_threads(1));
+  BOOST_CHECK(one_thread.signatures == s.signatures);
+  std::size_t last_done = 0, calls = 0;
+  const TS::Matching_shape watched = TS::prepare_matching_shape(
+      m, np.progress_callback([&](std::size_t done, std::size_t total) {
+        BOOST_CHECK_EQUAL(total, m.number_of_vertices());
+        last_done = done;
+        ++calls;
+        return true;
+      }));
+  BOOST_CHECK_EQUAL(last_done, m.number_of_vertices());
+  BOOST_CHECK_GT(calls, 1u);
+  BOOST_CHECK(watched.signatures == s.signatures);
+  const TS::Matching_shape stopped =
+      TS::prepare_matching_shape(m, np.progress_callback([](std::size_t, std::size_t) { return false; }));
+  BOOST_CHECK_EQUAL(stopped.signatures.size(), 0);
+  BOOST_CHECK_THROW(TS::match_prepared_shapes(stopped, t, np), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(match_shapes_takes_any_triangle_mesh_and_its_vertex_maps)

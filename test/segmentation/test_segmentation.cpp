@@ -156,6 +156,34 @@ BOOST_AUTO_TEST_CASE(kd_tree_matches_brute_force)
   }
 }
 
+BOOST_AUTO_TEST_CASE(kd_tree_balls_match_brute_force)
+{
+  // The balls of the classical features: closed, each point once.
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::size_t n = 1 + rng() % 2000;
+    const bool coarse = trial % 2; // integer coordinates: points exactly on the sphere
+    std::vector<double> points(3 * n);
+    for (double& x : points) x = coarse ? double(rng() % 6) : std::uniform_real_distribution<double>(0, 1)(rng);
+    TS::internal::Kd_tree<3> tree;
+    tree.build(n, 3, 8, [&](std::size_t i, std::size_t a) { return points[3 * i + a]; });
+    for (int q = 0; q < 20; ++q) {
+      double query[3];
+      for (double& x : query) x = coarse ? double(rng() % 6) : std::uniform_real_distribution<double>(0, 1)(rng);
+      const double radius = coarse ? double(1 + rng() % 3) : std::uniform_real_distribution<double>(0, 0.5)(rng);
+      std::vector<std::size_t> expected, found;
+      for (std::size_t p = 0; p < n; ++p) {
+        double d2 = 0;
+        for (int a = 0; a < 3; ++a) d2 += (points[3 * p + a] - query[a]) * (points[3 * p + a] - query[a]);
+        if (d2 <= radius * radius) expected.push_back(p);
+      }
+      tree.ball(query, radius, found);
+      std::sort(found.begin(), found.end());
+      BOOST_CHECK(found == expected);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(majority_label)
 {
   // Points on a line: 0..9 labelled 0, 10..19 labelled 1.

@@ -33,8 +33,8 @@ struct Bottleneck_matching
   /// indices in the order of the input ranges: `(i, no_point)` matches point `i`
   /// of the first diagram to the diagonal, `(no_point, j)` point `j` of the
   /// second.  Every point appears in exactly one pair, and the largest cost of
-  /// a pair is `distance`.  Empty when `distance` is infinite (different
-  /// numbers of essential points).
+  /// a pair is `distance`.  The pairs of essential points come first.  Empty
+  /// when `distance` is infinite (different numbers of essential points).
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
 };
 
@@ -111,8 +111,9 @@ double bottleneck(const PointRange1& first, const PointRange2& second,
 /// sorted births at cost `|birth1 - birth2|`.  The result is one of these cost
 /// values, computed by exactly these formulas, never an approximation.
 ///
-/// \tparam PointRange1, PointRange2 ranges of `Persistence_point` or of
-///         `std::pair<T, T>` (birth, death).
+/// \tparam PointRange1, PointRange2 ranges whose value type is a model of
+///         `PersistenceDiagramPoint`: `Persistence_point` or `std::pair<T, T>`
+///         (birth, death); the two may differ.
 ///
 /// \returns `+infinity` when the diagrams have different numbers of essential
 ///          points, 0 when both are empty.

@@ -16,6 +16,7 @@
 namespace CGAL {
 namespace Topological_signatures_3 {
 
+#ifndef DOXYGEN_RUNNING // the generated chain members: documented in the user manual
 namespace internal_np {
 #define CGAL_add_named_parameter(X, Y, Z) enum X { Y };
 #include <CGAL/Topological_signatures_3/internal/parameters_interface.h>
@@ -50,6 +51,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 #include <CGAL/Topological_signatures_3/internal/parameters_interface.h>
 #undef CGAL_add_named_parameter
 };
+#endif
 
 /// The free functions that start a chain of named parameters: CGAL's own names
 /// (`vertex_point_map`, `vertex_index_map`, ...) and the package's.
@@ -59,6 +61,7 @@ typedef Named_function_parameters<bool, CGAL::internal_np::all_default_t> Defaul
 
 inline Default_named_parameters default_values() { return Default_named_parameters(); }
 
+#ifndef DOXYGEN_RUNNING
 #define CGAL_add_named_parameter(X, Y, Z)                                     \
   template <typename K>                                                       \
   Named_function_parameters<K, CGAL::internal_np::X> Z(const K& k)            \
@@ -76,6 +79,7 @@ inline Default_named_parameters default_values() { return Default_named_paramete
   }
 #include <CGAL/Topological_signatures_3/internal/parameters_interface.h>
 #undef CGAL_add_named_parameter
+#endif
 
 using CGAL::parameters::choose_parameter;
 using CGAL::parameters::get_parameter;

@@ -24,6 +24,7 @@ namespace Topological_signatures_3 {
 /// \ingroup PkgTopologicalSignatures3Ref
 /// Default number of components of a signature: `5 * 4 / 2 = 10` pairwise terms,
 /// the paper's choice for shapes with about five prominent bumps (Section 3.3).
+/// The default of the `signature_dimension` named parameter.
 constexpr std::size_t default_signature_dimension = 10;
 
 namespace internal {
@@ -122,36 +123,87 @@ Signature_parameters signature_parameters(const NamedParameters& np)
 
 /// \ingroup PkgTopologicalSignatures3Ref
 /// Computes the vector signature of a persistence diagram (SPEC section 4, the
-/// paper's Section 3.3): every coordinate mapped by `t -> log(1 + t)` (unless
-/// `use_log_scaling(false)`), then the terms `m(p, q) = min(|p - q|_inf, d(p), d(q))`
-/// of all unordered pairs of points, essential points included, sorted in
-/// decreasing order, truncated to `D` values and padded with zeros.  It depends
-/// only on the multiset of points, and it is stable: for two diagrams,
-/// `|X - Y|_inf <= 2 d_bottleneck` (Theorem 3.2).
+/// paper's Section 3.3):
+/// 1. with `ball_radius(R)`, the diagram of `min(f, R)` instead of that of `f`:
+///    the finite points whose birth (saddle value) is at least `R` are left out,
+///    and the deaths (peak values) and the births of the essential points are
+///    clipped to `R`;
+/// 2. unless `use_log_scaling(false)`, every coordinate is mapped by
+///    `t -> log(1 + t)` (`std::log1p`; `+infinity` stays `+infinity`);
+/// 3. `d(p) = (death - birth) / 2`, the l-infinity distance to the diagonal,
+///    `+infinity` for an essential point;
+/// 4. for every unordered pair `{p, q}` of points, essential points included,
+///    the term `m(p, q) = min(|p - q|_inf, d(p), d(q))`: if exactly one of `p`,
+///    `q` is essential, `m` is `d` of the finite one; two essential points are at
+///    the distance `|b1 - b2|` of their births;
+/// 5. the terms sorted in decreasing order, the first `D` kept, and zeros
+///    appended when there are fewer than `D` pairs;
+/// 6. with `add_eccentricity_term(true)`, the first value is the (scaled)
+///    eccentricity, the largest birth of an essential point (0 when there is
+///    none; without the log scaling, negative for a function with negative
+///    values), followed by the `D - 1` largest terms.
 ///
-/// \tparam PointRange a range of `Persistence_point` or of `std::pair<T, T>`
-///         (birth, death), the death `+infinity` for an essential point.
+/// Exactly `D` values are written.  The result depends only on the multiset of
+/// points, not on their order, and it is stable (Theorem 3.2): for two diagrams
+/// `PD1`, `PD2` and their vectors `X`, `Y` (same options),
+/// `|X - Y|_inf <= 2 d_bottleneck(PD1, PD2)`; with a ball radius too, `PD1` and
+/// `PD2` being the whole diagrams (clipping to `R` moves no two points apart and
+/// no point away from the diagonal).  For instance, without scaling and with
+/// `D = 6`, the diagram (0,4) (1,2) (3,+infinity) gives 2, 0.5, 0.5, 0, 0, 0, and
+/// (0,6) (1,3) (2,9) (0.5,1) gives 3, 1, 1, 0.25, 0.25, 0.25.
+///
+/// \tparam PointRange a range whose value type is a model of
+///         `PersistenceDiagramPoint`: `Persistence_point`, or `std::pair<T, T>`
+///         (birth, death) with `T` convertible to `double`, the death
+///         `+infinity` for an essential point.
 /// \tparam OutputIterator an output iterator accepting `double`.
+/// \tparam NamedParameters a sequence of named parameters.
 ///
-/// \param points the diagram.  A NaN coordinate, or a point below the diagonal,
-///        throws `std::invalid_argument`.
+/// \param points the diagram, any number of points (essential or not).
 /// \param out receives exactly `D` values.
-/// \param np optional named parameters:
-///   - `signature_dimension(D)`: number of components, default `default_signature_dimension` (10);
-///   - `use_log_scaling(bool)`: default `true`;
-///   - `add_eccentricity_term(bool)`: default `false`; when `true` the first
-///     component is the (scaled) eccentricity, the largest birth of an essential
-///     point (0 when there is none), and it counts in `D`.
-///   - `ball_radius(R)`: default `+infinity`.  The vector of the diagram of
-///     `min(f, R)` instead of `f`: for a base vertex, the signature of its geodesic
-///     ball of radius `R`, a local signature.  Points whose birth (saddle value)
-///     is at least `R` are left out, the deaths (peak values) and the births of
-///     essential points are clipped to `R`; then the scaling and the vector as
-///     above.  `R` is in the units of the function, before the scaling.  The
-///     stability holds against the diagrams before truncation: clipping moves no
-///     point farther from another or from the diagonal, so `|X - Y|_inf <= 2
-///     d_bottleneck(PD1, PD2)` still.  A NaN or -infinity radius, or one of at most -1
-///     with the log scaling, throws `std::invalid_argument`.
+/// \param np an optional sequence of named parameters among the ones listed below.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{signature_dimension}
+///     \cgalParamDescription{the number `D` of values written; 0 writes nothing}
+///     \cgalParamType{an integer type, converted to `std::size_t`}
+///     \cgalParamDefault{`default_signature_dimension` (10)}
+///     \cgalParamExtra{A negative value throws `std::invalid_argument`.}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_log_scaling}
+///     \cgalParamDescription{whether every coordinate is first mapped by `t -> log(1 + t)` (step 2)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{With it, a coordinate at most -1 throws `std::invalid_argument`.}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{add_eccentricity_term}
+///     \cgalParamDescription{whether the first value is the (scaled) eccentricity (step 6); it counts in `D`}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{ball_radius}
+///     \cgalParamDescription{a radius `R`, in the units of `f` before the scaling: the vector of the diagram of
+///                           `min(f, R)` (step 1); for a base vertex, the local signature of its geodesic ball of
+///                           radius `R` (an extension, not in the paper)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`+infinity` (the diagram unchanged)}
+///     \cgalParamExtra{A NaN or `-infinity` radius, or one of at most -1 with the log scaling, throws
+///                     `std::invalid_argument`.}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns `out` past the last value written.
+/// \throws std::invalid_argument if a point has a NaN coordinate, lies below the
+///         diagonal (`death < birth`), or has an infinite birth; with the log
+///         scaling, if a coordinate is at most -1; for a negative
+///         `signature_dimension` or a bad `ball_radius` (checked before the points).
+///
+/// Complexity: for `m` points, O(m) to scale, O(m log m) to sort the points by
+/// decreasing distance to the diagonal, then a scan of the pairs that keeps the
+/// `D` largest terms in a heap (O(log D) per pair) and stops as soon as the
+/// distance to the diagonal of the remaining points cannot beat the smallest
+/// kept term: at most `m (m - 1) / 2` pairs, usually far fewer.  The result is
+/// exact.  Memory: O(m + D).
 template <typename PointRange, typename OutputIterator, typename CGAL_NP_TEMPLATE_PARAMETERS>
 OutputIterator signature_vector(const PointRange& points, OutputIterator out,
                                 const CGAL_NP_CLASS& np = parameters::default_values())

@@ -203,11 +203,54 @@ inline void check_face_feature_options(const Face_feature_options& options)
 }
 
 /// \ingroup PkgTopologicalSignatures3Segmentation
-/// The options given by named parameters: `use_classical_features`,
-/// `use_heat_kernel_signature`, `use_signature` (each a `bool`, `true` by
-/// default), `signature_dimension` (10), `use_signature_quantiles` (`true`)
-/// and `signature_radii` (a `std::vector<double>`, the global signature alone
-/// by default); checked by `check_face_feature_options()`.
+/// The options given by named parameters, checked by `check_face_feature_options()`.
+///
+/// \tparam NamedParameters a sequence of named parameters.
+///
+/// \param np a sequence of named parameters among the ones listed below; the
+///        others are ignored.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{use_classical_features}
+///     \cgalParamDescription{whether the classical descriptors are features (`Face_feature_options::with_classical`)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_heat_kernel_signature}
+///     \cgalParamDescription{whether the heat kernel signature is a feature (`Face_feature_options::with_hks`)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_signature}
+///     \cgalParamDescription{whether the topological signatures are features (`Face_feature_options::with_signature`)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{At least one of the three kinds of features must be asked for.}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_dimension}
+///     \cgalParamDescription{the pair terms kept per signature (`Face_feature_options::signature_dimension`)}
+///     \cgalParamType{an integer type, converted to `std::size_t`}
+///     \cgalParamDefault{10}
+///     \cgalParamExtra{from 1 to `face_signature_terms` (20), with `use_signature`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_signature_quantiles}
+///     \cgalParamDescription{whether each signature column is replaced by its area quantile on the mesh
+///                           (`Face_feature_options::signature_quantiles`)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_radii}
+///     \cgalParamDescription{the signatures kept: `+infinity` for the global one, a finite `r` for the local one
+///                           of the geodesic balls of radius `r` times the mesh's mean eccentricity
+///                           (`Face_feature_options::signature_radii`)}
+///     \cgalParamType{`std::vector<double>`}
+///     \cgalParamDefault{`{+infinity}`: the global signature alone}
+///     \cgalParamExtra{from 1 to `max_signature_radii` (8) radii, each `+infinity` or in
+///                     `(0, max_signature_radius]` (1000), with `use_signature`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws std::invalid_argument on options out of range.
 template <typename NamedParameters>
 Face_feature_options face_feature_options(const NamedParameters& np)
 {

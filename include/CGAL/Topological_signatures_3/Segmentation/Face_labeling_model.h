@@ -86,23 +86,14 @@ struct Face_labeling_model
 
 namespace internal {
 
-// Version 6 adds the definitions of the features, so that a model is not
-// applied to features computed otherwise; version 5 the signature radii;
-// version 4 the signature values (area quantiles or raw); version 3 the
-// payload's checksum (a corrupt XGBoost model can crash or hang XGBoost's
-// loader); version 2 the heat kernel signature flag and the kNN metric.
-// Files of versions 1 to 3 hold raw signature values, those up to 4 the
-// global signature alone.
+// The version of the file format; every earlier one is still read.  A file
+// records the definitions of its features (so that a model is not applied to
+// features computed otherwise) and its payload's checksum (a corrupt XGBoost
+// model can crash or hang XGBoost's loader).  Fields that older files lack take
+// the meaning they had: raw signature values up to version 3, the global
+// signature alone up to 4, no recorded definitions before 6.
 constexpr int face_labeling_model_version = 6;
 constexpr const char* face_labeling_model_magic = "toposig-labeling-model ";
-
-inline std::string hex_16(std::uint64_t x)
-{
-  static const char digits[] = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 15; i >= 0; --i, x >>= 4) s[i] = digits[x & 15];
-  return s;
-}
 
 inline std::string joined(const std::vector<std::string>& names)
 {
@@ -193,7 +184,7 @@ inline void write_face_labeling_model(std::ostream& out, const Face_labeling_mod
   out << "smoothness " << m.smoothness << '\n'
       << "neighbours " << m.neighbours << '\n'
       << "knn_metric " << (m.knn_metric == Knn_metric::chebyshev ? "chebyshev" : "euclidean") << '\n'
-      << "checksum " << internal::hex_16(internal::fnv1a(m.payload)) << '\n'
+      << "checksum " << internal::fnv1a_hex(m.payload) << '\n'
       << "payload " << m.payload.size() << '\n';
   out.precision(precision);
   out.write(m.payload.data(), static_cast<std::streamsize>(m.payload.size()));
@@ -306,7 +297,7 @@ inline Face_labeling_model read_face_labeling_model(std::istream& in)
   m.payload.resize(size);
   if (!in.read(&m.payload[0], static_cast<std::streamsize>(size)) || in.peek() != std::char_traits<char>::eof())
     throw Bad("model file truncated or with trailing bytes (payload of " + std::to_string(size) + " bytes expected)");
-  if (with_checksum && checksum != internal::hex_16(internal::fnv1a(m.payload)))
+  if (with_checksum && checksum != internal::fnv1a_hex(m.payload))
     throw Bad("corrupt model file (its payload does not match its checksum)");
   if (m.classifier != Face_classifier::nearest_neighbours) {
     // Even with a checksum: the one place where outside bytes reach XGBoost's loader.

@@ -14,7 +14,7 @@
 
 #include <CGAL/Topological_signatures_3/geodesic_distances.h>
 #include <CGAL/Topological_signatures_3/Segmentation/Face_feature_options.h>
-#include <CGAL/Topological_signatures_3/Segmentation/internal/Point_grid.h>
+#include <CGAL/Topological_signatures_3/internal/Kd_tree.h>
 #include <CGAL/Topological_signatures_3/Segmentation/internal/vertex_mean_on_face.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
@@ -43,11 +43,10 @@ namespace internal {
 // ball.  A large ball is filled from a stride subsample of the vertices (about
 // `target` points inside), which keeps the cost linear in the mesh size.  Real
 // meshes number their vertices locally, so a stride sample is a stratified one:
-// on one mesh of each of the 19 categories of the Princeton benchmark, its PCA
-// ratios were nearer those of the whole ball than a random sample's of the same
-// size (mean error 0.031 against 0.044; lower at 36 of the 43 radii and meshes;
-// 2026-12-20).  A mesh numbered ring by ring with a period that divides the
-// stride would sample one meridian; none of the benchmark's does.
+// on a mesh of each category of the Princeton benchmark, its PCA ratios are
+// nearer those of the whole ball than a random sample's of the same size.  A
+// mesh numbered ring by ring with a period that divides the stride would sample
+// one meridian; none of the benchmark's does.
 template <typename Point>
 void neighbourhood_features(const std::vector<Point>& points, const std::vector<typename Kernel_traits<Point>::Kernel::Vector_3>& normals,
                             double radius, bool curvature, std::vector<double>& out, std::size_t out_stride,
@@ -61,22 +60,24 @@ void neighbourhood_features(const std::vector<Point>& points, const std::vector<
   const std::size_t stride = (std::max<std::size_t>)(1, static_cast<std::size_t>(expected / target));
   std::vector<std::size_t> sample;
   for (std::size_t i = 0; i < n; i += stride) sample.push_back(i);
-  Point_grid<Point> grid(points, sample, radius);
+  Kd_tree<3> tree;
+  tree.build(sample.size(), 3, 8, [&](std::size_t i, std::size_t a) { return to_double(points[sample[i]][int(a)]); });
   std::vector<std::size_t> ball;
   std::vector<Point> local;
   for (std::size_t v = 0; v < n; ++v) {
+    const double q[3] = {to_double(points[v].x()), to_double(points[v].y()), to_double(points[v].z())};
     double r = radius;
-    grid.ball(points[v], r, ball);
+    tree.ball(q, r, ball);
     // Too few points for a fit (a coarse mesh at a small scale): widen the ball.
     for (int grow = 0; ball.size() < 12 && grow < 8; ++grow) {
       r *= 1.5;
-      grid.ball(points[v], r, ball);
+      tree.ball(q, r, ball);
     }
     double* row = &out[v * out_stride + out_offset];
     local.clear();
     local.push_back(points[v]);
     for (std::size_t i : ball)
-      if (i != v) local.push_back(points[i]);
+      if (sample[i] != v) local.push_back(points[sample[i]]);
     if (curvature) {
       double k1 = 0, k2 = 0;
       if (local.size() >= 6) {

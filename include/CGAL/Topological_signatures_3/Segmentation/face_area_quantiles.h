@@ -44,20 +44,32 @@ namespace Topological_signatures_3 {
 ///         `std::vector<double>` as value type, all vectors of the same length
 ///         (e.g. filled by `face_signatures()`).
 /// \tparam NamedParameters a sequence of named parameters.
-/// \param np optional named parameters, passed to
-///        `CGAL::Polygon_mesh_processing::face_area()`:
+///
+/// \param tm the mesh.
+/// \param face_vector_map the vectors of the faces, replaced by their quantiles.
+/// \param np an optional sequence of named parameters among the ones listed below
+///        (passed to `CGAL::Polygon_mesh_processing::face_area()`).
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///     \cgalParamExtra{If this parameter is omitted, an internal property map for `CGAL::vertex_point_t`
+///                     must be available in `TriangleMesh`.}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits}
 ///     \cgalParamDescription{an instance of a geometric traits class}
-///     \cgalParamDefault{a \cgal Kernel deduced from the point type}
+///     \cgalParamType{a class model of `Kernel`}
+///     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{The geometric traits class must be compatible with the vertex point type.}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
+///
 /// \throws std::invalid_argument when the vectors differ in length, a value is
-///         not finite, or the mesh has no area.
+///         not finite, or the mesh has faces but no area (a mesh without faces
+///         is left as it is).
 template <typename TriangleMesh, typename FaceVectorMap, typename NamedParameters = parameters::Default_named_parameters>
 void face_area_quantiles(const TriangleMesh& tm, FaceVectorMap face_vector_map,
                          const NamedParameters& np = parameters::default_values())

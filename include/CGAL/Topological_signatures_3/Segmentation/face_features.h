@@ -317,11 +317,70 @@ std::vector<std::string> compute_face_features(const TriangleMesh& tm, FaceFeatu
 }
 
 /// \ingroup PkgTopologicalSignatures3Segmentation
-/// The same with the options given as named parameters: `use_classical_features`,
-/// `use_heat_kernel_signature` and `use_signature` (all `true` by default),
-/// `signature_dimension` (10), `use_signature_quantiles` (`true`) and
-/// `signature_radii` (a `std::vector<double>`, by default the global signature
-/// alone), beside `number_of_threads` and `feature_cache`.
+/// The same with the options given as named parameters
+/// (`face_feature_options(np)`).
+///
+/// \tparam ConcurrencyTag as for the other overload.
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces are triangles.
+/// \tparam FaceFeatureMap a `WritablePropertyMap` from faces to `std::vector<double>`.
+/// \tparam NamedParameters a sequence of named parameters.
+///
+/// \param tm the mesh (its internal vertex points).
+/// \param face_feature_map receives the rows.
+/// \param np an optional sequence of named parameters among the ones listed below.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{use_classical_features}
+///     \cgalParamDescription{whether the classical descriptors are features (`Face_feature_options::with_classical`)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_heat_kernel_signature}
+///     \cgalParamDescription{whether the heat kernel signature is a feature (`Face_feature_options::with_hks`)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_signature}
+///     \cgalParamDescription{whether the topological signatures are features (`Face_feature_options::with_signature`)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{At least one of the three kinds of features must be asked for.}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_dimension}
+///     \cgalParamDescription{the pair terms kept per signature (`Face_feature_options::signature_dimension`)}
+///     \cgalParamType{an integer type, converted to `std::size_t`}
+///     \cgalParamDefault{10}
+///     \cgalParamExtra{from 1 to `face_signature_terms` (20), with `use_signature`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_signature_quantiles}
+///     \cgalParamDescription{whether each signature column is replaced by its area quantile on the mesh
+///                           (`Face_feature_options::signature_quantiles`)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_radii}
+///     \cgalParamDescription{the signatures kept: `+infinity` for the global one, a finite `r` for the local one
+///                           of the geodesic balls of radius `r` times the mesh's mean eccentricity
+///                           (`Face_feature_options::signature_radii`)}
+///     \cgalParamType{`std::vector<double>`}
+///     \cgalParamDefault{`{+infinity}`: the global signature alone}
+///     \cgalParamExtra{from 1 to `max_signature_radii` (8) radii, each `+infinity` or in
+///                     `(0, max_signature_radius]` (1000), with `use_signature`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{threads of the vertex signatures (with a parallel `ConcurrencyTag`), 0 for all cores}
+///     \cgalParamType{int}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_cache}
+///     \cgalParamDescription{where the costly parts are looked up and kept, passed by `std::ref`}
+///     \cgalParamType{a model of `FaceFeatureCache` (see `No_face_feature_cache`)}
+///     \cgalParamDefault{`No_face_feature_cache`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the column names, `face_feature_names(face_feature_options(np))`.
+/// \throws std::invalid_argument as the other overload.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh, typename FaceFeatureMap,
           typename NamedParameters = parameters::Default_named_parameters>
 std::vector<std::string> compute_face_features(const TriangleMesh& tm, FaceFeatureMap face_feature_map,

@@ -117,14 +117,31 @@ public:
 
   /// Adds a triangle mesh, the features of its faces (`compute_face_features()`
   /// with this set's options) and their labels.
-  /// \tparam FaceFeatureMap a `ReadablePropertyMap` from faces to `std::vector<double>`.
-  /// \tparam FaceLabelMap a `ReadablePropertyMap` from faces to an integer type, values
-  ///         in `[0, max_face_label_count)`.
-  /// \param np optional named parameters: `reference_segmentations`, a
-  ///        `std::vector<std::vector<std::size_t>>` of segmentations of the
-  ///        mesh (a segment id per face, in the order of `faces(tm)`) that the
-  ///        CRF weight is chosen against, as a benchmark scores (by default,
-  ///        the segments of the labels).
+  ///
+  /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
+  /// \tparam FaceFeatureMap a model of `ReadablePropertyMap` with
+  ///         `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and
+  ///         `std::vector<double>` as value type.
+  /// \tparam FaceLabelMap a model of `ReadablePropertyMap` with
+  ///         `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and
+  ///         an integer type as value type, values in `[0, max_face_label_count)`.
+  /// \tparam NamedParameters a sequence of named parameters.
+  ///
+  /// \param tm the mesh, with at least one face.
+  /// \param features the feature rows of the faces, each of `feature_names().size()` values.
+  /// \param labels the label of each face.
+  /// \param np an optional sequence of named parameters among the ones listed below.
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{reference_segmentations}
+  ///     \cgalParamDescription{segmentations of the mesh that the CRF weight is chosen against, as a benchmark
+  ///                           scores them: each a segment id per face, in the order of `faces(tm)`}
+  ///     \cgalParamType{`std::vector<std::vector<std::size_t>>`}
+  ///     \cgalParamDefault{none: the segments of the labels (their connected components)}
+  ///     \cgalParamExtra{Each segmentation has one id per face of `tm`.}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
   /// \throws std::invalid_argument on a mesh without faces or not made of
   ///         triangles, rows of another length than the features', a label
   ///         out of range, a segmentation of another face count.
@@ -369,17 +386,47 @@ Face_labeling_model train_face_labeling_model(const Face_labeling_training_set& 
 /// Labels the faces of a triangle mesh with a model of `train_face_labeling_model()`.
 ///
 /// \tparam ConcurrencyTag as for `train_face_labeling_model()`; the labels do not depend on it.
-/// \tparam FaceFeatureMap a `ReadablePropertyMap` from faces to `std::vector<double>`,
-///         the features of `compute_face_features()` with `model.features`.
-/// \tparam FaceLabelMap a `WritablePropertyMap` from faces to an integer type.
-/// \param np an optional sequence of named parameters: `smoothness` (a
-///        `double`, the CRF weight instead of the model's; 0: the most
-///        probable label of each face), `number_of_threads` (XGBoost's with a
-///        parallel `ConcurrencyTag`, 0 for all cores), `label_probabilities` (a `std::vector<double>*` that
-///        receives the classifier's probabilities, faces x labels row-major,
-///        before the CRF; forest and boosted trees only).
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
+/// \tparam FaceFeatureMap a model of `ReadablePropertyMap` with
+///         `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and
+///         `std::vector<double>` as value type.
+/// \tparam FaceLabelMap a model of `WritablePropertyMap` with
+///         `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and
+///         an integer type as value type.
+/// \tparam NamedParameters a sequence of named parameters.
+///
+/// \param model the model.
+/// \param tm the mesh.
+/// \param features the features of the faces: `compute_face_features()` with
+///        `model.features`, each row of `model.feature_names.size()` values.
+/// \param labels receives the label of each face.
+/// \param np an optional sequence of named parameters among the ones listed below;
+///        the kNN baseline reads none of them.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{smoothness}
+///     \cgalParamDescription{the CRF weight, instead of the model's; 0 gives the most probable label of each face}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`model.smoothness`}
+///     \cgalParamExtra{finite and non-negative}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{XGBoost's threads with a parallel `ConcurrencyTag` (one thread with
+///                           `CGAL::Sequential_tag`), 0 for all cores}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{label_probabilities}
+///     \cgalParamDescription{receives the classifier's probabilities before the CRF, faces x labels, row-major
+///                           (faces in the order of `faces(tm)`)}
+///     \cgalParamType{`std::vector<double>*`}
+///     \cgalParamDefault{`nullptr`: not kept}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \throws std::invalid_argument on rows of another length than the model's
-///         features or a mesh that is not made of triangles;
+///         features, a mesh that is not made of triangles, or a negative or
+///         non-finite `smoothness`;
 ///         Invalid_face_labeling_model when XGBoost cannot load the model;
 ///         std::runtime_error when it gives other counts or non-finite values.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh, typename FaceFeatureMap,

@@ -108,9 +108,11 @@ std::array<std::size_t, 3> probe_function_counts(const NamedParameters& np = par
 namespace internal {
 
 /// The shape of `mesh` under the points of `vpm` and the indices of `vim`.
-template <typename ConcurrencyTag, typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap>
+/// `np` may hold the `number_of_threads` and the `progress_callback` of the signatures.
+template <typename ConcurrencyTag, typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap,
+          typename NamedParameters = parameters::Default_named_parameters>
 Matching_shape prepare_matching_shape(const TriangleMesh& mesh, const Matching_parameters& p, VertexPointMap vpm,
-                                      VertexIndexMap vim)
+                                      VertexIndexMap vim, const NamedParameters& np = parameters::default_values())
 {
   Matching_shape shape;
   const Laplace_beltrami_operator original =
@@ -125,9 +127,20 @@ Matching_shape prepare_matching_shape(const TriangleMesh& mesh, const Matching_p
   if (p.use_signature) {
     const std::size_t n = static_cast<std::size_t>(num_vertices(mesh));
     std::vector<std::vector<double>> rows(n);
-    compute_vertex_signatures<ConcurrencyTag>(
-        mesh, boost::make_iterator_property_map(rows.begin(), vim),
-        parameters::signature_dimension(p.signature_dimension).vertex_point_map(scaled).vertex_index_map(vim));
+    const auto signature_np =
+        parameters::signature_dimension(p.signature_dimension)
+            .vertex_point_map(scaled)
+            .vertex_index_map(vim)
+            .number_of_threads(
+                parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_threads), 0));
+    const auto row_map = boost::make_iterator_property_map(rows.begin(), vim);
+    bool complete;
+    if constexpr (!parameters::is_default_parameter<NamedParameters, internal_np::progress_callback_t>::value)
+      complete = compute_vertex_signatures<ConcurrencyTag>(
+          mesh, row_map, signature_np.progress_callback(parameters::get_parameter(np, internal_np::progress_callback)));
+    else
+      complete = compute_vertex_signatures<ConcurrencyTag>(mesh, row_map, signature_np);
+    if (!complete) return shape; // without signatures: match_shapes() refuses it
     shape.signatures.resize(static_cast<Eigen::Index>(n), p.signature_dimension);
     for (std::size_t i = 0; i < n; ++i)
       for (int j = 0; j < p.signature_dimension; ++j) {
@@ -275,6 +288,18 @@ Matching_result match_prepared_shapes(const Matching_shape& source, const Matchi
 ///     \cgalParamType{a positive integer}
 ///     \cgalParamDefault{10}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{the largest number of threads of the signatures, with `CGAL::Parallel_tag`}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{0 (all cores)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{progress_callback}
+///     \cgalParamDescription{called as the signatures progress, as in `compute_vertex_signatures()`:
+///                           `callback(done, total)` base vertices; returning `false` stops them, and the
+///                           shape is returned without signatures (which `match_shapes()` refuses)}
+///     \cgalParamType{a callable as `bool callback(std::size_t, std::size_t)`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{a property map associating points to the vertices of `mesh`}
 ///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
@@ -307,7 +332,7 @@ Matching_shape prepare_matching_shape(const TriangleMesh& mesh,
                                                 get_const_property_map(vertex_point, mesh));
   const auto vim = CGAL::get_initialized_vertex_index_map(mesh, np);
   internal::vertices_by_index(mesh, vim); // refuses gaps and repeats before any work
-  return internal::prepare_matching_shape<ConcurrencyTag>(mesh, p, vpm, vim);
+  return internal::prepare_matching_shape<ConcurrencyTag>(mesh, p, vpm, vim, np);
 }
 
 /// \ingroup PkgTopologicalSignatures3Matching

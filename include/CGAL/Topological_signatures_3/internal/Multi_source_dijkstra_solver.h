@@ -25,10 +25,8 @@ namespace internal {
 ///
 /// Why: from neighbouring sources the distance fields are nearly parallel, so a
 /// vertex is final in every lane at about the same time; the heap operations,
-/// which are most of a Dijkstra run, are then shared by the lanes (measured on
-/// mannequin-devil: 1.01-1.05 pops per vertex for six neighbouring sources;
-/// per base vertex of the whole mesh, with 6, 8, 12 and 16 lanes, 0.22, 0.20,
-/// 0.18 and 0.17 ms, against 0.71 ms for a single-source run).
+/// which are most of a Dijkstra run, are then shared by the lanes (the cost per
+/// base vertex for each number of lanes is on the performance page).
 ///
 /// Exactness: the loop is a label-correcting one (a vertex whose lane improves
 /// after its pop goes back into the heap), so it ends at the fixpoint where

@@ -25,6 +25,16 @@ inline std::uint64_t fnv1a(const std::string& bytes)
   return h;
 }
 
+/// The hash as 16 lowercase hexadecimal digits, as files write it.
+inline std::string fnv1a_hex(const std::string& bytes)
+{
+  static const char digits[] = "0123456789abcdef";
+  std::uint64_t x = fnv1a(bytes);
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, x >>= 4) s[i] = digits[x & 15];
+  return s;
+}
+
 } // namespace internal
 } // namespace Topological_signatures_3
 } // namespace CGAL
