@@ -43,3 +43,19 @@ target_link_libraries(signature_benchmark PRIVATE CGAL::Topological_signatures_3
 add_executable(spatial_index_benchmark benchmark/spatial_index_benchmark.cpp)
 target_link_libraries(spatial_index_benchmark PRIVATE CGAL::Topological_signatures_3)
 target_compile_definitions(spatial_index_benchmark PRIVATE TOPOSIG_EXAMPLE_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off")
+
+# The Python example: the signatures embedded by MDS, drawn with matplotlib.
+if(TOPOSIG_PYTHON AND TOPOSIG_BUILD_TESTS)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import matplotlib" RESULT_VARIABLE no_matplotlib
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_matplotlib)
+    message(STATUS "matplotlib not found: the Python example is not run (Debian: python3-matplotlib)")
+  else()
+    add_test(NAME example_python_signatures_mds
+             COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/python/signatures_mds.py
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/hand.off ${CMAKE_CURRENT_BINARY_DIR}/signatures_mds.png)
+    set_tests_properties(example_python_signatures_mds PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+      PASS_REGULAR_EXPRESSION "1197 signatures of 10 components\nwrote .*signatures_mds.png\n.*<= 2 d: True")
+  endif()
+endif()

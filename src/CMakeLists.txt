@@ -24,6 +24,10 @@ target_include_directories(toposig_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(toposig_io PUBLIC CGAL::Topological_signatures_3)
 target_compile_definitions(toposig_io PRIVATE
   TOPOSIG_DEFAULT_MESH="${PROJECT_SOURCE_DIR}/examples/data/hand.off")
+if(TOPOSIG_PYTHON)
+  # Linked into the Python module, a shared library.
+  set_target_properties(toposig_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # cairo draws the pictures of `toposig render`; without it that command says so.
 # GLOBAL: the tests (another directory) check for the same target.
@@ -63,3 +67,7 @@ add_executable(toposig
   toposig/Train_command.cpp)
 target_link_libraries(toposig PRIVATE toposig_io CGAL::Topological_signatures_3_XGBoost_support CLI11::CLI11)
 install(TARGETS toposig RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(TOPOSIG_PYTHON)
+  add_subdirectory(python)
+endif()

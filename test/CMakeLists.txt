@@ -84,6 +84,14 @@ else()
   message(STATUS "python3 with gudhi, scipy and numpy not found: the oracle test is left out")
 endif()
 
+# The Python package against the tool's outputs and independent oracles (test/python).
+if(TOPOSIG_PYTHON)
+  add_test(NAME python_module
+           COMMAND ${Python3_EXECUTABLE} -B -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TOPOSIG_TOOL=$<TARGET_FILE:toposig>;TOPOSIG_DATA=${TOPOSIG_TEST_DATA}")
+endif()
+
 # Install into the build tree, then build an example against the installed package.
 set(TOPOSIG_TEST_PREFIX ${CMAKE_BINARY_DIR}/test_install)
 add_test(NAME install_package
@@ -108,7 +116,7 @@ if(TOPOSIG_SANITIZER_TESTS)
   add_test(NAME sanitizer_build
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_variant.sh ${PROJECT_SOURCE_DIR} ${TOPOSIG_SANITIZED_DIR} toposig
             -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer"
-            -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF
+            -DTOPOSIG_BUILD_TESTS=OFF -DTOPOSIG_BUILD_EXAMPLES=OFF -DTOPOSIG_BUILD_PYTHON=OFF
             -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
   set_tests_properties(sanitizer_build PROPERTIES FIXTURES_SETUP sanitized_toposig TIMEOUT 3600)
   set(UBSAN_SUPPRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_suppressions.txt)

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Mesh_io.h"
+#include "Polygon_soup_mesh.h"
 #include "Mesh_builder.h"
 #include "Text_input.h"
 #include "Ply_check.h"
@@ -478,6 +479,72 @@ std::string non_manifold_place(const std::vector<std::vector<std::size_t> >& fac
 
 } // namespace
 
+Mesh polygon_soup_mesh(std::vector<Kernel::Point_3> points, std::vector<std::vector<std::size_t> > faces,
+                       const std::string& name, const std::string& error_prefix,
+                       const std::vector<std::size_t>& face_lines)
+{
+  // The ASCII OFF reader checks as it reads; the binary readers and arrays do not.
+  for (std::size_t v = 0; v < points.size(); ++v)
+    if (!std::isfinite(points[v].x()) || !std::isfinite(points[v].y()) || !std::isfinite(points[v].z()))
+      throw Usage_error(error_prefix + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+  // Scales at which squared lengths and areas overflow or underflow make every
+  // backend's distances meaningless: said here, naming the file.
+  double low[3] = {0, 0, 0}, high[3] = {0, 0, 0}, extent = 0;
+  for (std::size_t v = 0; v < points.size(); ++v)
+    for (int c = 0; c < 3; ++c) {
+      const double x = points[v][c];
+      if (std::abs(x) > largest_mesh_coordinate)
+        throw Usage_error(error_prefix + ": vertex " + std::to_string(v) + " has coordinate " +
+                          number_text(x) + ", beyond 1e100 in magnitude: rescale the mesh");
+      low[c] = v == 0 ? x : (std::min)(low[c], x);
+      high[c] = v == 0 ? x : (std::max)(high[c], x);
+    }
+  for (int c = 0; c < 3; ++c) extent = (std::max)(extent, high[c] - low[c]);
+  if (extent > 0 && extent < smallest_mesh_extent)
+    throw Usage_error(error_prefix + ": the mesh spans " + number_text(extent) +
+                      ", below 1e-100: its squared lengths and areas underflow; rescale it");
+  const auto face_name = [&](std::size_t f) {
+    return "face " + std::to_string(f) + (face_lines.empty() ? "" : " (line " + std::to_string(face_lines[f]) + ")");
+  };
+  std::vector<std::size_t> sorted;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    sorted.assign(faces[f].begin(), faces[f].end());
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      throw Usage_error(error_prefix + ": " + face_name(f) + " uses a vertex twice");
+    if (faces[f].size() < 3)
+      throw Usage_error(error_prefix + ": " + face_name(f) + " has fewer than 3 vertices");
+    for (std::size_t v : faces[f])
+      if (v >= points.size())
+        throw Usage_error(error_prefix + ": " + face_name(f) + " uses vertex " +
+                          // a negative index in the file wraps around in the reader's unsigned type
+                          (v > (std::numeric_limits<std::size_t>::max)() / 2
+                               ? std::to_string(static_cast<long long>(v)) + " (negative)"
+                               : std::to_string(v)) +
+                          ", but the mesh has " + counted(points.size(), "vertex", "vertices"));
+  }
+  std::size_t corner_count = 0;
+  for (const auto& face : faces) corner_count += face.size();
+  if (points.size() >= (std::size_t(1) << 31) || corner_count >= (std::size_t(1) << 31))
+    throw Usage_error(error_prefix + ": more vertices or face corners than a Surface_mesh holds (2^31)");
+  std::optional<Mesh> mesh = oriented_manifold_mesh(points, faces);
+  if (!mesh) {
+    // Only a repair that keeps every vertex where it is in the file is
+    // acceptable: the output names vertices by their index in the file.
+    std::vector<Kernel::Point_3> oriented_points = points;
+    std::vector<std::vector<std::size_t> > oriented_faces = faces;
+    const bool no_duplication = CGAL::Polygon_mesh_processing::orient_polygon_soup(oriented_points, oriented_faces);
+    if (no_duplication && oriented_points.size() == points.size())
+      mesh = oriented_manifold_mesh(points, oriented_faces);
+    if (!mesh)
+      throw Usage_error(error_prefix + ": the faces do not form a manifold surface: " +
+                        non_manifold_place(faces, points.size(), face_lines) +
+                        "; toposig does not repair it, as a repair would renumber the vertices");
+    std::cerr << "toposig: note: " << name << ": faces reoriented consistently (vertices unchanged)\n";
+  }
+  return std::move(*mesh);
+}
+
 Mesh read_mesh(const std::string& path)
 {
   std::error_code no_throw;
@@ -510,66 +577,7 @@ Mesh read_mesh(const std::string& path)
   }
   if (!ok)
     throw Usage_error("cannot read " + path + ": not a valid " + ext + " file (truncated, malformed, or wrong counts)");
-  // The ASCII OFF reader checks as it reads; the binary readers do not.
-  for (std::size_t v = 0; v < points.size(); ++v)
-    if (!std::isfinite(points[v].x()) || !std::isfinite(points[v].y()) || !std::isfinite(points[v].z()))
-      throw Usage_error("cannot read " + path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
-  // Scales at which squared lengths and areas overflow or underflow make every
-  // backend's distances meaningless: said here, naming the file.
-  double low[3] = {0, 0, 0}, high[3] = {0, 0, 0}, extent = 0;
-  for (std::size_t v = 0; v < points.size(); ++v)
-    for (int c = 0; c < 3; ++c) {
-      const double x = points[v][c];
-      if (std::abs(x) > largest_mesh_coordinate)
-        throw Usage_error("cannot read " + path + ": vertex " + std::to_string(v) + " has coordinate " +
-                          number_text(x) + ", beyond 1e100 in magnitude: rescale the mesh");
-      low[c] = v == 0 ? x : (std::min)(low[c], x);
-      high[c] = v == 0 ? x : (std::max)(high[c], x);
-    }
-  for (int c = 0; c < 3; ++c) extent = (std::max)(extent, high[c] - low[c]);
-  if (extent > 0 && extent < smallest_mesh_extent)
-    throw Usage_error("cannot read " + path + ": the mesh spans " + number_text(extent) +
-                      ", below 1e-100: its squared lengths and areas underflow; rescale it");
-  const auto face_name = [&](std::size_t f) {
-    return "face " + std::to_string(f) + (face_lines.empty() ? "" : " (line " + std::to_string(face_lines[f]) + ")");
-  };
-  std::vector<std::size_t> sorted;
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    sorted.assign(faces[f].begin(), faces[f].end());
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      throw Usage_error("cannot read " + path + ": " + face_name(f) + " uses a vertex twice");
-    if (faces[f].size() < 3)
-      throw Usage_error("cannot read " + path + ": " + face_name(f) + " has fewer than 3 vertices");
-    for (std::size_t v : faces[f])
-      if (v >= points.size())
-        throw Usage_error("cannot read " + path + ": " + face_name(f) + " uses vertex " +
-                          // a negative index in the file wraps around in the reader's unsigned type
-                          (v > (std::numeric_limits<std::size_t>::max)() / 2
-                               ? std::to_string(static_cast<long long>(v)) + " (negative)"
-                               : std::to_string(v)) +
-                          ", but the mesh has " + counted(points.size(), "vertex", "vertices"));
-  }
-  std::size_t corner_count = 0;
-  for (const auto& face : faces) corner_count += face.size();
-  if (points.size() >= (std::size_t(1) << 31) || corner_count >= (std::size_t(1) << 31))
-    throw Usage_error("cannot read " + path + ": more vertices or face corners than a Surface_mesh holds (2^31)");
-  std::optional<Mesh> mesh = oriented_manifold_mesh(points, faces);
-  if (!mesh) {
-    // Only a repair that keeps every vertex where it is in the file is
-    // acceptable: the output names vertices by their index in the file.
-    std::vector<Kernel::Point_3> oriented_points = points;
-    std::vector<std::vector<std::size_t> > oriented_faces = faces;
-    const bool no_duplication = CGAL::Polygon_mesh_processing::orient_polygon_soup(oriented_points, oriented_faces);
-    if (no_duplication && oriented_points.size() == points.size())
-      mesh = oriented_manifold_mesh(points, oriented_faces);
-    if (!mesh)
-      throw Usage_error("cannot read " + path + ": the faces do not form a manifold surface: " +
-                        non_manifold_place(faces, points.size(), face_lines) +
-                        "; toposig does not repair it, as a repair would renumber the vertices");
-    std::cerr << "toposig: note: " << path << ": faces reoriented consistently (vertices unchanged)\n";
-  }
-  return std::move(*mesh);
+  return polygon_soup_mesh(std::move(points), std::move(faces), path, "cannot read " + path, face_lines);
 }
 
 std::string default_mesh_path()

@@ -16,7 +16,7 @@ namespace toposig {
 /// uninitialized list size); a property before any element, or coordinates,
 /// colours or indices of a type that the reader casts blindly (a null
 /// dereference in release builds); a vertex without coordinates (the reader
-/// would put it at the origin).  Found by libFuzzer, one by one.
+/// would put it at the origin).
 void check_ply_file(const std::string& path);
 
 } // namespace toposig

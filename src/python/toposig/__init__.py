@@ -1,0 +1,172 @@
+# Copyright (c) 2026 The Topological_signatures_3 authors.
+# SPDX-License-Identifier: LGPL-3.0-or-later
+"""Stable topological signatures for points on 3D shapes (Carriere, Oudot, Ovsjanikov, SGP 2015).
+
+The package of the CGAL package Topological_signatures_3, on NumPy arrays, in GUDHI's conventions:
+a persistence diagram is a float64 array of shape (p, 2) of (birth, death) pairs, its essential
+point with death ``inf``.
+
+A mesh is either a :class:`Mesh` (checked once, with its distance backend) or the two arrays
+``V`` (float64, shape (n, 3)) and ``F`` (int64, shape (m, 3), 0-based triangles): every function
+that takes a mesh accepts ``f(mesh, ...)`` and ``f(V, F, ...)`` alike.  Vertex indices are
+0-based, in the order of ``V``.  Distances are in the units of ``V``.
+
+Errors: an unreadable file raises ``OSError``; a malformed file, a mesh that is not a manifold
+surface, a NaN coordinate, an index out of range, an array of the wrong shape or a bad option
+raise ``ValueError``; Ctrl-C during a long call raises ``KeyboardInterrupt``.
+"""
+import functools
+
+import numpy as np
+
+from . import _toposig
+from ._toposig import Mesh
+
+__all__ = ["Mesh", "read_mesh", "geodesic_distances", "persistence_diagram", "persistence_diagrams",
+           "signatures", "signature_vector", "bottleneck_distance", "bottleneck_matching",
+           "TopologicalSignature"]
+
+Mesh.__doc__ = """Mesh(V, F, distance="dijkstra")
+
+A triangle mesh, checked once: ``V`` float64 of shape (n, 3), finite; ``F`` int64 of shape (m, 3),
+0-based vertex indices; the faces must form a manifold surface (faces oriented inconsistently
+are reoriented).  ``distance`` is the geodesic distance of every function on it: "dijkstra" (the
+graph distance along the edges, the default), "exact" (polyhedral geodesics,
+CGAL::Surface_mesh_shortest_path) or "heat" (the heat method, CGAL::Heat_method_3)."""
+
+
+def _takes_mesh(function):
+    """``function(mesh, ...)`` also callable as ``function(V, F, ...)``."""
+    @functools.wraps(function)
+    def wrapper(*args, **kwargs):
+        if args and isinstance(args[0], Mesh):
+            return function(*args, **kwargs)
+        if len(args) < 2:
+            raise TypeError(f"{function.__name__}() takes a Mesh, or the arrays V and F, as its first arguments")
+        mesh = Mesh(np.asarray(args[0], dtype=np.float64), _indices(args[1], "F"))
+        return function(mesh, *args[2:], **kwargs)
+    return wrapper
+
+
+def _indices(a, name):
+    a = np.asarray(a)
+    if a.dtype.kind == "f":
+        if not np.all(np.isfinite(a)) or np.any(a != np.round(a)):
+            raise ValueError(f"{name} must hold whole vertex indices")
+    elif a.size and a.dtype.kind not in "iu":
+        raise ValueError(f"{name} must hold vertex indices (integers), not {a.dtype}")
+    return a.astype(np.int64, copy=False)
+
+
+def _index(i, name):
+    a = _indices(i, name)
+    if a.ndim != 0:
+        raise ValueError(f"{name} must be one vertex index")
+    return int(a)
+
+
+def _vertices(vertices):
+    return None if vertices is None else _indices(np.atleast_1d(vertices), "vertices")
+
+
+def read_mesh(path):
+    """(V, F) of an OFF, OBJ, PLY or STL file (by extension), read and checked as ``toposig`` reads it:
+    V float64 of shape (n, 3), F int64 of shape (m, 3).  Triangle meshes only."""
+    return _toposig.read_mesh(str(path))
+
+
+@_takes_mesh
+def geodesic_distances(mesh, sources):
+    """The distance from each source to every vertex: shape (n,) for one source (an int), (k, n)
+    for k sources; ``inf`` on other connected components."""
+    return _toposig.geodesic_distances(mesh, _indices(sources, "sources"))
+
+
+@_takes_mesh
+def persistence_diagram(mesh, vertex, return_vertices=False):
+    """The 0-dimensional persistence diagram of the superlevel sets of the distance from ``vertex``:
+    float64 of shape (p, 2), (birth, death) in distance units, the essential point
+    (eccentricity, inf) included.  With ``return_vertices``, also the saddle and peak vertex of
+    each point, int64 of shape (p,) each (-1 for the essential point's saddle)."""
+    return _toposig.persistence_diagram(mesh, _index(vertex, "vertex"), bool(return_vertices))
+
+
+@_takes_mesh
+def persistence_diagrams(mesh, vertices=None, threads=0):
+    """The diagram of each of ``vertices`` (default: every vertex), as a list of (p, 2) arrays,
+    ready for ``gudhi.bottleneck_distance`` or ``gudhi.representations``.  ``threads``: 0 for all cores."""
+    return _toposig.persistence_diagrams(mesh, _vertices(vertices), int(threads))
+
+
+@_takes_mesh
+def signatures(mesh, vertices=None, dim=10, log=True, ecc=False, ball_radius=None, threads=0):
+    """The signature of each of ``vertices`` (default: every vertex): float64 of shape (k, dim),
+    the same doubles as ``toposig signatures``.  ``log``: the log(1 + t) scaling of the diagram
+    (the default); ``ecc``: a leading eccentricity term (it counts in ``dim``); ``ball_radius``:
+    the local signatures of the geodesic balls of that radius (in the units of V); ``threads``: 0
+    for all cores (the result does not depend on it)."""
+    return _toposig.signatures(mesh, _vertices(vertices), int(dim), bool(log), bool(ecc),
+                               None if ball_radius is None else float(ball_radius), int(threads))
+
+
+def signature_vector(diagram, dim=10, log=True, ecc=False):
+    """The signature of any diagram (an array-like of shape (p, 2), GUDHI's included): float64 of
+    shape (dim,), sorted decreasingly, padded with zeros.  It does not depend on the order of the
+    points, and ``|X - Y|_inf <= 2 d_bottleneck`` (Theorem 3.2, on the log-scaled diagrams)."""
+    return _toposig.signature_vector(_diagram(diagram, "diagram"), int(dim), bool(log), bool(ecc))
+
+
+def _diagram(d, name):
+    d = np.asarray(d, dtype=np.float64)
+    if d.size == 0:
+        return d.reshape(0, 2)
+    if d.ndim != 2 or d.shape[1] != 2:
+        raise ValueError(f"{name} must be of shape (p, 2), not {d.shape}")
+    return d
+
+
+def bottleneck_distance(a, b):
+    """The exact bottleneck distance of two diagrams (arrays of shape (p, 2), ``inf`` deaths for
+    essential points): finite points matched to each other or to the diagonal in the l-infinity
+    cost, essential points among themselves by birth; ``inf`` when the numbers of essential points
+    differ, as GUDHI's ``bottleneck_distance(a, b, 0)``."""
+    return _toposig.bottleneck_distance(_diagram(a, "a"), _diagram(b, "b"))
+
+
+def bottleneck_matching(a, b):
+    """(distance, pairs): the bottleneck distance and an optimal matching, int64 of shape (k, 2),
+    each row (index in a, index in b), -1 for the diagonal."""
+    return _toposig.bottleneck_matching(_diagram(a, "a"), _diagram(b, "b"))
+
+
+class TopologicalSignature:
+    """The signatures of a list of diagrams, a scikit-learn transformer: ``fit`` does nothing,
+    ``transform(diagrams)`` returns float64 of shape (len(diagrams), dim).  A drop-in for
+    ``gudhi.representations.TopologicalVector`` (which, in GUDHI 3.7, drops one of the two
+    distances to the diagonal of each pair and so depends on the order of the points)."""
+
+    def __init__(self, dim=10, log=False, ecc=False):
+        self.dim, self.log, self.ecc = dim, log, ecc
+
+    def get_params(self, deep=True):
+        return {"dim": self.dim, "log": self.log, "ecc": self.ecc}
+
+    def set_params(self, **params):
+        for key, value in params.items():
+            if key not in ("dim", "log", "ecc"):
+                raise ValueError(f"TopologicalSignature has no parameter {key!r}")
+            setattr(self, key, value)
+        return self
+
+    def fit(self, X, y=None):
+        return self
+
+    def transform(self, X):
+        return np.array([signature_vector(d, self.dim, self.log, self.ecc) for d in X],
+                        dtype=np.float64).reshape(len(X), self.dim)
+
+    def fit_transform(self, X, y=None):
+        return self.fit(X, y).transform(X)
+
+    def __call__(self, diagram):
+        return signature_vector(diagram, self.dim, self.log, self.ecc)
