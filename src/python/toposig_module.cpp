@@ -11,12 +11,17 @@
 #include "Text_input.h"
 
 #include <CGAL/Topological_signatures_3.h>
+#include <CGAL/Topological_signatures_3/Segmentation/face_features.h>
+#include <CGAL/Topological_signatures_3/Segmentation/face_labeling.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/match_shapes.h>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <cstdio>
+#include <fstream>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -322,6 +327,135 @@ py::tuple read_mesh(const std::string& path)
   return py::make_tuple(V, F);
 }
 
+py::array_t<std::int64_t> match(const Py_mesh& source, const Py_mesh& target, bool use_signature, int basis_size,
+                                int functional_map_size, bool zoomout)
+{
+  std::vector<Vertex> images(source.mesh.number_of_vertices());
+  auto map = boost::make_iterator_property_map(images.begin(), get(boost::vertex_index, source.mesh));
+  {
+    py::gil_scoped_release release;
+    TS::match_shapes<CGAL::Parallel_if_available_tag>(source.mesh, target.mesh, map,
+                                                      TS::parameters::use_signature(use_signature)
+                                                          .basis_size(basis_size)
+                                                          .functional_map_size(functional_map_size)
+                                                          .use_zoomout(zoomout));
+  }
+  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(images.size()));
+  for (std::size_t i = 0; i < images.size(); ++i) out.mutable_data()[i] = static_cast<std::int64_t>(images[i].idx());
+  return out;
+}
+
+/// A trained face labeler: the model of `train_face_labeling_model()`.
+struct Py_labeler
+{
+  TS::Face_labeling_model model;
+};
+
+typedef boost::graph_traits<Mesh>::face_descriptor Face;
+
+std::vector<std::vector<double> > face_features(const Mesh& mesh, const TS::Face_feature_options& options)
+{
+  std::vector<std::vector<double> > rows(mesh.number_of_faces());
+  TS::compute_face_features<CGAL::Parallel_if_available_tag>(
+      mesh, boost::make_iterator_property_map(rows.begin(), get(boost::face_index, mesh)), options);
+  return rows;
+}
+
+Py_labeler train_labeler(const std::vector<Py_mesh*>& meshes, const std::vector<Index_array>& labels,
+                         const std::string& classifier, bool use_signature, bool use_hks,
+                         std::optional<double> smoothness, int trees)
+{
+  if (meshes.size() != labels.size())
+    throw std::invalid_argument("train_labeler needs one label array per mesh (" + std::to_string(meshes.size()) +
+                                " meshes, " + std::to_string(labels.size()) + " label arrays)");
+  if (meshes.empty()) throw std::invalid_argument("train_labeler needs at least one mesh");
+  TS::Face_classifier kind;
+  if (classifier == "forest") kind = TS::Face_classifier::random_forest;
+  else if (classifier == "xgboost") kind = TS::Face_classifier::boosted_trees;
+  else if (classifier == "knn") kind = TS::Face_classifier::nearest_neighbours;
+  else throw std::invalid_argument("classifier must be \"forest\", \"xgboost\" or \"knn\", not \"" + classifier + "\"");
+  TS::Face_feature_options options;
+  options.with_signature = use_signature;
+  options.with_hks = use_hks;
+  std::vector<std::vector<int> > label_values;
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    const Index_array& a = labels[k];
+    if (a.ndim() != 1 || static_cast<std::size_t>(a.shape(0)) != meshes[k]->mesh.number_of_faces())
+      throw std::invalid_argument("labels[" + std::to_string(k) + "] must hold one label per face (" +
+                                  std::to_string(meshes[k]->mesh.number_of_faces()) + " faces)");
+    std::vector<int> values;
+    for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+      if (a.data()[i] < 0 || a.data()[i] > 1023)
+        throw std::invalid_argument("labels[" + std::to_string(k) + "] holds " + std::to_string(a.data()[i]) +
+                                    ": labels go from 0 to 1023");
+      values.push_back(static_cast<int>(a.data()[i]));
+    }
+    label_values.push_back(std::move(values));
+  }
+  Py_labeler labeler;
+  {
+    py::gil_scoped_release release;
+    TS::Face_labeling_training_set set(options);
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+      const Mesh& mesh = meshes[k]->mesh;
+      std::vector<std::vector<double> > rows = face_features(mesh, options);
+      set.add_shape(mesh, boost::make_iterator_property_map(rows.begin(), get(boost::face_index, mesh)),
+                    boost::make_iterator_property_map(label_values[k].begin(), get(boost::face_index, mesh)));
+    }
+    const auto np = TS::parameters::face_classifier(kind).number_of_trees(trees);
+    labeler.model = smoothness ? TS::train_face_labeling_model<CGAL::Parallel_if_available_tag>(set, np.smoothness(*smoothness))
+                               : TS::train_face_labeling_model<CGAL::Parallel_if_available_tag>(set, np);
+  }
+  return labeler;
+}
+
+py::array_t<std::int64_t> label(const Py_labeler& labeler, const Py_mesh& m)
+{
+  std::vector<int> found(m.mesh.number_of_faces());
+  {
+    py::gil_scoped_release release;
+    std::vector<std::vector<double> > rows = face_features(m.mesh, labeler.model.features);
+    TS::label_faces<CGAL::Parallel_if_available_tag>(
+        labeler.model, m.mesh, boost::make_iterator_property_map(rows.begin(), get(boost::face_index, m.mesh)),
+        boost::make_iterator_property_map(found.begin(), get(boost::face_index, m.mesh)));
+  }
+  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(found.size()));
+  std::copy(found.begin(), found.end(), out.mutable_data());
+  return out;
+}
+
+void save_labeler(const Py_labeler& labeler, const std::string& path)
+{
+  // Written whole or not at all: a temporary file, renamed when complete.
+  const std::string temporary = path + ".part";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw toposig::Usage_error("cannot open " + path + " for writing");
+    TS::write_face_labeling_model(out, labeler.model);
+    if (!out.flush()) {
+      std::remove(temporary.c_str());
+      throw toposig::Usage_error("cannot open " + path + ": writing failed");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw toposig::Usage_error("cannot open " + path + " to write the model");
+  }
+}
+
+Py_labeler load_labeler(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw toposig::Usage_error("cannot open model file " + path + ": no such file or no permission");
+  Py_labeler labeler;
+  try {
+    labeler.model = TS::read_face_labeling_model(in);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return labeler;
+}
+
 } // namespace
 
 PYBIND11_MODULE(_toposig, m)
@@ -359,4 +493,15 @@ PYBIND11_MODULE(_toposig, m)
         py::arg("ecc") = false);
   m.def("bottleneck_distance", &bottleneck_distance, py::arg("a"), py::arg("b"));
   m.def("bottleneck_matching", &bottleneck_matching, py::arg("a"), py::arg("b"));
+  m.def("match", &match, py::arg("source"), py::arg("target"), py::arg("use_signature") = true,
+        py::arg("basis_size") = 120, py::arg("functional_map_size") = 30, py::arg("zoomout") = true);
+  py::class_<Py_labeler>(m, "Labeler")
+      .def("label", &label, py::arg("mesh"))
+      .def("save", &save_labeler, py::arg("path"))
+      .def_static("load", &load_labeler, py::arg("path"))
+      .def_property_readonly("label_count", [](const Py_labeler& l) { return l.model.label_count; })
+      .def_property_readonly("feature_names", [](const Py_labeler& l) { return l.model.feature_names; });
+  m.def("train_labeler", &train_labeler, py::arg("meshes"), py::arg("labels"), py::arg("classifier") = "forest",
+        py::arg("use_signature") = true, py::arg("use_hks") = true, py::arg("smoothness") = py::none(),
+        py::arg("trees") = 100);
 }

@@ -222,3 +222,48 @@ def test_ctrl_c_interrupts_a_long_call():
             toposig.signatures(mesh, threads=1)
     finally:
         timer.cancel()
+
+
+def moved_copy(V, F, seed):
+    """The mesh turned, scaled, moved and renumbered: its vertices, faces and the truth
+    (vertex i of the original is vertex truth[i] of the copy)."""
+    rng = np.random.default_rng(seed)
+    angle = 0.7
+    R = np.array([[np.cos(angle), -np.sin(angle), 0], [np.sin(angle), np.cos(angle), 0], [0, 0, 1]])
+    truth = rng.permutation(len(V))
+    W = np.empty_like(V)
+    W[truth] = 2.0 * V @ R.T + [1.0, -2.0, 0.5]
+    return W, truth[F], truth
+
+
+def test_match_recovers_a_moved_renumbered_copy(hand):
+    V, F = hand
+    W, G, truth = moved_copy(V, F, 3)
+    image = toposig.match((V, F), (W, G))
+    assert image.dtype == np.int64 and image.shape == (len(V),)
+    assert np.mean(image == truth) > 0.9
+
+
+def test_labeler_round_trip(tmp_path):
+    V, F = toposig.read_mesh(ELEPHANT)
+    axis = np.argmax(np.ptp(V, axis=0))
+    t = (V[F, axis].mean(axis=1) - V[:, axis].min()) / np.ptp(V[:, axis])
+    labels = np.where(t < 0.4, 0, np.where(t < 0.7, 1, 2))
+    labeler = toposig.train_labeler([(V, F)], [labels], trees=20, smoothness=0.1)
+    assert labeler.label_count == 3
+    W, G, truth = moved_copy(V, F, 5)
+    found = labeler.label((W, G))  # faces in the same order: G is F renumbered
+    assert found.shape == (len(F),) and np.mean(found == labels) > 0.9
+    labeler.save(str(tmp_path / "model.txt"))
+    again = toposig.Labeler.load(str(tmp_path / "model.txt"))
+    assert np.array_equal(again.label((W, G)), found)
+    data = open(tmp_path / "model.txt", "rb").read()
+    open(tmp_path / "cut.txt", "wb").write(data[: len(data) // 2])
+    with pytest.raises(ValueError):
+        toposig.Labeler.load(str(tmp_path / "cut.txt"))
+    with pytest.raises(OSError):
+        toposig.Labeler.load(str(tmp_path / "none.txt"))
+    with pytest.raises(ValueError, match="one label per face"):
+        toposig.train_labeler([(V, F)], [labels[:-1]])
+    with pytest.raises(ValueError, match="classifier must be"):
+        toposig.train_labeler([(V, F)], [labels], classifier="svm")

@@ -20,11 +20,11 @@ import functools
 import numpy as np
 
 from . import _toposig
-from ._toposig import Mesh
+from ._toposig import Labeler, Mesh
 
 __all__ = ["Mesh", "read_mesh", "geodesic_distances", "persistence_diagram", "persistence_diagrams",
            "signatures", "signature_vector", "bottleneck_distance", "bottleneck_matching",
-           "TopologicalSignature"]
+           "TopologicalSignature", "match", "train_labeler", "Labeler"]
 
 Mesh.__doc__ = """Mesh(V, F, distance="dijkstra")
 
@@ -137,6 +137,51 @@ def bottleneck_matching(a, b):
     """(distance, pairs): the bottleneck distance and an optimal matching, int64 of shape (k, 2),
     each row (index in a, index in b), -1 for the diagonal."""
     return _toposig.bottleneck_matching(_diagram(a, "a"), _diagram(b, "b"))
+
+
+def _as_mesh(mesh, name):
+    """A Mesh, from a Mesh or a (V, F) pair."""
+    if isinstance(mesh, Mesh):
+        return mesh
+    try:
+        V, F = mesh
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a Mesh or a (V, F) pair") from None
+    return Mesh(np.asarray(V, dtype=np.float64), _indices(F, "F"))
+
+
+def match(source, target, use_signature=True, basis_size=120, functional_map_size=30, zoomout=True):
+    """A point-to-point map from ``source`` to ``target`` (each a Mesh or a (V, F) pair, triangle
+    meshes): int64 of shape (n_source,), the target vertex of each source vertex.  Functional maps
+    with the signature (``use_signature``), HKS and WKS as probe functions, on ``basis_size``
+    Laplace-Beltrami eigenfunctions, a ``functional_map_size`` map, refined by ZoomOut."""
+    return _toposig.match(_as_mesh(source, "source"), _as_mesh(target, "target"), bool(use_signature),
+                          int(basis_size), int(functional_map_size), bool(zoomout))
+
+
+def train_labeler(meshes, labels, classifier="forest", use_signature=True, use_hks=True, smoothness=None,
+                  trees=100):
+    """A face labeler trained on ``meshes`` (Meshes or (V, F) pairs) and their ``labels`` (one int
+    array of one label per face, from 0 to 1023, each): per-face features (classical, heat kernel
+    signature, topological signature), a classifier ("forest", "xgboost" or "knn"), and the CRF
+    weight ``smoothness`` (chosen by leave-one-shape-out when None and there are several meshes).
+    Returns a :class:`Labeler`: ``label(mesh)`` gives int64 of shape (m,), ``save(path)`` and
+    ``Labeler.load(path)`` keep it in the tool's model file format."""
+    meshes = [_as_mesh(m, "meshes[%d]" % k) for k, m in enumerate(meshes)]
+    labels = [_indices(l, "labels[%d]" % k) for k, l in enumerate(labels)]
+    return _toposig.train_labeler(meshes, labels, str(classifier), bool(use_signature), bool(use_hks),
+                                  None if smoothness is None else float(smoothness), int(trees))
+
+
+_label = Labeler.label
+
+
+def _labeler_label(self, mesh):
+    """The label of each face of ``mesh`` (a Mesh or a (V, F) pair): int64 of shape (m,)."""
+    return _label(self, _as_mesh(mesh, "mesh"))
+
+
+Labeler.label = _labeler_label
 
 
 class TopologicalSignature:
