@@ -45,6 +45,9 @@ def _takes_mesh(function):
             raise TypeError(f"{function.__name__}() takes a Mesh, or the arrays V and F, as its first arguments")
         mesh = Mesh(np.asarray(args[0], dtype=np.float64), _indices(args[1], "F"))
         return function(mesh, *args[2:], **kwargs)
+    wrapper.__doc__ = (function.__doc__ or "") + (
+        "\n\n    ``mesh``: a :class:`Mesh`, or the arrays ``V`` (n, 3) and ``F`` (m, 3) as the first two"
+        "\n    arguments (``f(V, F, ...)``).")
     return wrapper
 
 
@@ -181,6 +184,7 @@ def _labeler_label(self, mesh):
     return _label(self, _as_mesh(mesh, "mesh"))
 
 
+_labeler_label.__name__ = _labeler_label.__qualname__ = "label"
 Labeler.label = _labeler_label
 
 
