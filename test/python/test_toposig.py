@@ -69,6 +69,13 @@ def test_diagrams_equal_the_tool(tmp_path, hand):
     assert np.array_equal(one, diagrams[1])
     assert np.count_nonzero(np.isinf(one[:, 1])) == 1 and saddles[np.isinf(one[:, 1])][0] == -1
     assert saddles.dtype == np.int64 and peaks.shape == (len(one),)
+    # The distances are those of the tool's diagrams, bit for bit: each death is the distance
+    # at its peak, each finite birth the distance at its saddle; the essential point is born at the farthest vertex.
+    f = toposig.geodesic_distances(*hand, 7)
+    finite = np.isfinite(one[:, 1])
+    assert np.array_equal(f[peaks[finite]], one[finite, 1])
+    assert np.array_equal(f[saddles[finite]], one[finite, 0])
+    assert one[~finite, 0][0] == f.max() == f[peaks[~finite]][0]  # the farthest vertex
 
 
 def test_distances_against_scipy(hand):
