@@ -101,7 +101,8 @@ typedef CGAL::Pointer_property_map<Point_d>::type Map_d;
 typedef CGAL::Search_traits_adapter<std::size_t, Map_d, Base_d> Traits_d;
 
 template <typename Metric>
-static std::vector<std::size_t> brute_force(const std::vector<double>& rows, std::size_t d, const double* q, std::size_t k)
+static std::vector<std::size_t> brute_force(const std::vector<double>& rows, std::size_t d, const double* q,
+                                            std::size_t k)
 {
   std::vector<std::pair<double, std::size_t> > all;
   for (std::size_t i = 0; i * d < rows.size(); ++i) {
