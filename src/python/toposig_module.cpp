@@ -6,6 +6,7 @@
 // mesh is asked for, and holds the scikit-learn transformer.
 
 #include "Distance_backend_names.h"
+#include "Label_files.h"
 #include "Mesh_io.h"
 #include "Polygon_soup_mesh.h"
 #include "Text_input.h"
@@ -20,8 +21,6 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
-#include <cstdio>
-#include <fstream>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -58,8 +57,10 @@ std::string checked_distance(const std::string& name)
 }
 
 /// Vertex indices from any array of integers, or of floats that are whole numbers.
-Index_array index_array(const py::array& a, const char* name)
+Index_array index_array(const py::object& object, const char* name)
 {
+  const py::array a = py::array::ensure(object);
+  if (!a) throw std::invalid_argument(std::string(name) + " must be an array of vertex indices");
   const char kind = a.dtype().kind();
   if (kind == 'f') {
     const py::array_t<double, py::array::forcecast> values(a);
@@ -74,7 +75,7 @@ Index_array index_array(const py::array& a, const char* name)
   return Index_array::ensure(a);
 }
 
-Py_mesh make_mesh(const Double_array& V, const py::array& F_any, const std::string& distance)
+Py_mesh make_mesh(const Double_array& V, const py::object& F_any, const std::string& distance)
 {
   const Index_array F = index_array(F_any, "F");
   if (V.ndim() != 2 || V.shape(1) != 3)
@@ -105,14 +106,8 @@ Py_mesh make_mesh(const Double_array& V, const py::array& F_any, const std::stri
   return m;
 }
 
-Index_array one_index(std::int64_t i)
-{
-  Index_array a(1);
-  a.mutable_data()[0] = i;
-  return a;
-}
-
-std::vector<Vertex> vertex_list(const Py_mesh& m, const std::optional<Index_array>& vertices)
+/// The vertices of `vertices` (one index, or a 1-dimensional array of them), every vertex if none.
+std::vector<Vertex> vertex_list(const Py_mesh& m, const std::optional<py::object>& vertices, const char* name)
 {
   std::vector<Vertex> list;
   const std::int64_t n = static_cast<std::int64_t>(m.mesh.number_of_vertices());
@@ -120,13 +115,14 @@ std::vector<Vertex> vertex_list(const Py_mesh& m, const std::optional<Index_arra
     for (Vertex v : m.mesh.vertices()) list.push_back(v);
     return list;
   }
-  if (vertices->ndim() != 1) throw std::invalid_argument("vertices must be a 1-dimensional array of vertex indices");
-  auto a = vertices->unchecked<1>();
-  for (py::ssize_t i = 0; i < vertices->shape(0); ++i) {
-    if (a(i) < 0 || a(i) >= n)
-      throw std::invalid_argument("vertex " + std::to_string(a(i)) + " is out of range: the mesh has " +
+  const Index_array a = index_array(*vertices, name);
+  if (a.ndim() > 1) throw std::invalid_argument(std::string(name) + " must be a 1-dimensional array of vertex indices");
+  for (py::ssize_t i = 0; i < a.size(); ++i) {
+    const std::int64_t v = a.data()[i];
+    if (v < 0 || v >= n)
+      throw std::invalid_argument("vertex " + std::to_string(v) + " is out of range: the mesh has " +
                                   std::to_string(n) + " vertices");
-    list.push_back(Vertex(static_cast<Mesh::size_type>(a(i))));
+    list.push_back(Vertex(static_cast<Mesh::size_type>(v)));
   }
   return list;
 }
@@ -185,11 +181,11 @@ auto signature_parameters(std::size_t dim, bool log, bool ecc, std::optional<dou
       .ball_radius(ball_radius ? *ball_radius : std::numeric_limits<double>::infinity());
 }
 
-py::array_t<double> signatures(const Py_mesh& m, const std::optional<Index_array>& vertices, std::size_t dim,
+py::array_t<double> signatures(const Py_mesh& m, const std::optional<py::object>& vertices, std::size_t dim,
                                bool log, bool ecc, std::optional<double> ball_radius, int threads)
 {
   if (threads < 0) throw std::invalid_argument("threads must be 0 (all cores) or more");
-  const std::vector<Vertex> base = vertex_list(m, vertices);
+  const std::vector<Vertex> base = vertex_list(m, vertices, "vertices");
   std::vector<std::vector<double> > rows(m.mesh.number_of_vertices());
   auto map = boost::make_iterator_property_map(rows.begin(), get(boost::vertex_index, m.mesh));
   interruptible([&](auto callback) {
@@ -207,10 +203,10 @@ py::array_t<double> signatures(const Py_mesh& m, const std::optional<Index_array
   return out;
 }
 
-py::list persistence_diagrams(const Py_mesh& m, const std::optional<Index_array>& vertices, int threads)
+py::list persistence_diagrams(const Py_mesh& m, const std::optional<py::object>& vertices, int threads)
 {
   if (threads < 0) throw std::invalid_argument("threads must be 0 (all cores) or more");
-  const std::vector<Vertex> base = vertex_list(m, vertices);
+  const std::vector<Vertex> base = vertex_list(m, vertices, "vertices");
   std::vector<TS::Persistence_diagram> diagrams(m.mesh.number_of_vertices());
   auto map = boost::make_iterator_property_map(diagrams.begin(), get(boost::vertex_index, m.mesh));
   interruptible([&](auto callback) {
@@ -228,9 +224,10 @@ py::list persistence_diagrams(const Py_mesh& m, const std::optional<Index_array>
   return out;
 }
 
-py::object persistence_diagram(const Py_mesh& m, std::int64_t vertex, bool return_vertices)
+py::object persistence_diagram(const Py_mesh& m, const py::object& vertex, bool return_vertices)
 {
-  const std::vector<Vertex> base = vertex_list(m, one_index(vertex));
+  if (index_array(vertex, "vertex").ndim() != 0) throw std::invalid_argument("vertex must be one vertex index");
+  const std::vector<Vertex> base = vertex_list(m, vertex, "vertex");
   TS::Persistence_diagram d;
   {
     py::gil_scoped_release release;
@@ -249,11 +246,10 @@ py::object persistence_diagram(const Py_mesh& m, std::int64_t vertex, bool retur
   return py::make_tuple(diagram_array(d), saddles, peaks);
 }
 
-py::array_t<double> geodesic_distances(const Py_mesh& m, const Index_array& sources)
+py::array_t<double> geodesic_distances(const Py_mesh& m, const py::object& sources)
 {
-  const bool one = sources.ndim() == 0;
-  const Index_array flat = one ? one_index(*sources.data()) : sources;
-  const std::vector<Vertex> list = vertex_list(m, flat);
+  const bool one = index_array(sources, "sources").ndim() == 0;
+  const std::vector<Vertex> list = vertex_list(m, sources, "sources");
   const std::size_t n = m.mesh.number_of_vertices();
   py::array_t<double> out(one ? std::vector<py::ssize_t>{static_cast<py::ssize_t>(n)}
                               : std::vector<py::ssize_t>{static_cast<py::ssize_t>(list.size()), static_cast<py::ssize_t>(n)});
@@ -361,7 +357,7 @@ std::vector<std::vector<double> > face_features(const Mesh& mesh, const TS::Face
   return rows;
 }
 
-Py_labeler train_labeler(const std::vector<Py_mesh*>& meshes, const std::vector<Index_array>& labels,
+Py_labeler train_labeler(const std::vector<Py_mesh*>& meshes, const std::vector<py::object>& labels,
                          const std::string& classifier, bool use_signature, bool use_hks,
                          std::optional<double> smoothness, int trees)
 {
@@ -379,7 +375,7 @@ Py_labeler train_labeler(const std::vector<Py_mesh*>& meshes, const std::vector<
   options.with_hks = use_hks;
   std::vector<std::vector<int> > label_values;
   for (std::size_t k = 0; k < meshes.size(); ++k) {
-    const Index_array& a = labels[k];
+    const Index_array a = index_array(labels[k], "labels");
     if (a.ndim() != 1 || static_cast<std::size_t>(a.shape(0)) != meshes[k]->mesh.number_of_faces())
       throw std::invalid_argument("labels[" + std::to_string(k) + "] must hold one label per face (" +
                                   std::to_string(meshes[k]->mesh.number_of_faces()) + " faces)");
@@ -424,50 +420,23 @@ py::array_t<std::int64_t> label(const Py_labeler& labeler, const Py_mesh& m)
   return out;
 }
 
-void save_labeler(const Py_labeler& labeler, const std::string& path)
-{
-  // Written whole or not at all: a temporary file, renamed when complete.
-  const std::string temporary = path + ".part";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw toposig::Usage_error("cannot open " + path + " for writing");
-    TS::write_face_labeling_model(out, labeler.model);
-    if (!out.flush()) {
-      std::remove(temporary.c_str());
-      throw toposig::Usage_error("cannot open " + path + ": writing failed");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw toposig::Usage_error("cannot open " + path + " to write the model");
-  }
-}
+void save_labeler(const Py_labeler& labeler, const std::string& path) { toposig::write_model(path, labeler.model); }
 
-Py_labeler load_labeler(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw toposig::Usage_error("cannot open model file " + path + ": no such file or no permission");
-  Py_labeler labeler;
-  try {
-    labeler.model = TS::read_face_labeling_model(in);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
-  return labeler;
-}
+Py_labeler load_labeler(const std::string& path) { return Py_labeler{toposig::read_model(path)}; }
 
 } // namespace
 
 PYBIND11_MODULE(_toposig, m)
 {
   m.doc() = "Stable topological signatures for points on 3D shapes (the C++ core of the toposig package).";
-  // The tool's error kinds: an unreadable file is an OSError, bad input a ValueError.
+  // The tool's error kinds: a file that cannot be opened or written is an OSError, bad input a ValueError.
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const toposig::Usage_error& e) {
       const std::string what = e.what();
-      if (what.rfind("cannot open", 0) == 0 || what.find("is a directory") != std::string::npos)
+      if (what.rfind("cannot open", 0) == 0 || what.rfind("cannot write", 0) == 0 ||
+          what.find("is a directory") != std::string::npos)
         PyErr_SetString(PyExc_OSError, e.what());
       else
         PyErr_SetString(PyExc_ValueError, e.what());

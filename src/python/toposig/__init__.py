@@ -43,33 +43,11 @@ def _takes_mesh(function):
             return function(*args, **kwargs)
         if len(args) < 2:
             raise TypeError(f"{function.__name__}() takes a Mesh, or the arrays V and F, as its first arguments")
-        mesh = Mesh(np.asarray(args[0], dtype=np.float64), _indices(args[1], "F"))
-        return function(mesh, *args[2:], **kwargs)
+        return function(Mesh(args[0], args[1]), *args[2:], **kwargs)
     wrapper.__doc__ = (function.__doc__ or "") + (
         "\n\n    ``mesh``: a :class:`Mesh`, or the arrays ``V`` (n, 3) and ``F`` (m, 3) as the first two"
         "\n    arguments (``f(V, F, ...)``).")
     return wrapper
-
-
-def _indices(a, name):
-    a = np.asarray(a)
-    if a.dtype.kind == "f":
-        if not np.all(np.isfinite(a)) or np.any(a != np.round(a)):
-            raise ValueError(f"{name} must hold whole vertex indices")
-    elif a.size and a.dtype.kind not in "iu":
-        raise ValueError(f"{name} must hold vertex indices (integers), not {a.dtype}")
-    return a.astype(np.int64, copy=False)
-
-
-def _index(i, name):
-    a = _indices(i, name)
-    if a.ndim != 0:
-        raise ValueError(f"{name} must be one vertex index")
-    return int(a)
-
-
-def _vertices(vertices):
-    return None if vertices is None else _indices(np.atleast_1d(vertices), "vertices")
 
 
 def read_mesh(path):
@@ -82,7 +60,7 @@ def read_mesh(path):
 def geodesic_distances(mesh, sources):
     """The distance from each source to every vertex: shape (n,) for one source (an int), (k, n)
     for k sources; ``inf`` on other connected components."""
-    return _toposig.geodesic_distances(mesh, _indices(sources, "sources"))
+    return _toposig.geodesic_distances(mesh, sources)
 
 
 @_takes_mesh
@@ -91,14 +69,14 @@ def persistence_diagram(mesh, vertex, return_vertices=False):
     float64 of shape (p, 2), (birth, death) in distance units, the essential point
     (eccentricity, inf) included.  With ``return_vertices``, also the saddle and peak vertex of
     each point, int64 of shape (p,) each (-1 for the essential point's saddle)."""
-    return _toposig.persistence_diagram(mesh, _index(vertex, "vertex"), bool(return_vertices))
+    return _toposig.persistence_diagram(mesh, vertex, bool(return_vertices))
 
 
 @_takes_mesh
 def persistence_diagrams(mesh, vertices=None, threads=0):
     """The diagram of each of ``vertices`` (default: every vertex), as a list of (p, 2) arrays,
     ready for ``gudhi.bottleneck_distance`` or ``gudhi.representations``.  ``threads``: 0 for all cores."""
-    return _toposig.persistence_diagrams(mesh, _vertices(vertices), int(threads))
+    return _toposig.persistence_diagrams(mesh, vertices, int(threads))
 
 
 @_takes_mesh
@@ -108,7 +86,7 @@ def signatures(mesh, vertices=None, dim=10, log=True, ecc=False, ball_radius=Non
     (the default); ``ecc``: a leading eccentricity term (it counts in ``dim``); ``ball_radius``:
     the local signatures of the geodesic balls of that radius (in the units of V); ``threads``: 0
     for all cores (the result does not depend on it)."""
-    return _toposig.signatures(mesh, _vertices(vertices), int(dim), bool(log), bool(ecc),
+    return _toposig.signatures(mesh, vertices, int(dim), bool(log), bool(ecc),
                                None if ball_radius is None else float(ball_radius), int(threads))
 
 
@@ -116,16 +94,7 @@ def signature_vector(diagram, dim=10, log=True, ecc=False):
     """The signature of any diagram (an array-like of shape (p, 2), GUDHI's included): float64 of
     shape (dim,), sorted decreasingly, padded with zeros.  It does not depend on the order of the
     points, and ``|X - Y|_inf <= 2 d_bottleneck`` (Theorem 3.2, on the log-scaled diagrams)."""
-    return _toposig.signature_vector(_diagram(diagram, "diagram"), int(dim), bool(log), bool(ecc))
-
-
-def _diagram(d, name):
-    d = np.asarray(d, dtype=np.float64)
-    if d.size == 0:
-        return d.reshape(0, 2)
-    if d.ndim != 2 or d.shape[1] != 2:
-        raise ValueError(f"{name} must be of shape (p, 2), not {d.shape}")
-    return d
+    return _toposig.signature_vector(diagram, int(dim), bool(log), bool(ecc))
 
 
 def bottleneck_distance(a, b):
@@ -133,13 +102,13 @@ def bottleneck_distance(a, b):
     essential points): finite points matched to each other or to the diagonal in the l-infinity
     cost, essential points among themselves by birth; ``inf`` when the numbers of essential points
     differ, as GUDHI's ``bottleneck_distance(a, b, 0)``."""
-    return _toposig.bottleneck_distance(_diagram(a, "a"), _diagram(b, "b"))
+    return _toposig.bottleneck_distance(a, b)
 
 
 def bottleneck_matching(a, b):
     """(distance, pairs): the bottleneck distance and an optimal matching, int64 of shape (k, 2),
     each row (index in a, index in b), -1 for the diagonal."""
-    return _toposig.bottleneck_matching(_diagram(a, "a"), _diagram(b, "b"))
+    return _toposig.bottleneck_matching(a, b)
 
 
 def _as_mesh(mesh, name):
@@ -150,7 +119,7 @@ def _as_mesh(mesh, name):
         V, F = mesh
     except (TypeError, ValueError):
         raise TypeError(f"{name} must be a Mesh or a (V, F) pair") from None
-    return Mesh(np.asarray(V, dtype=np.float64), _indices(F, "F"))
+    return Mesh(V, F)
 
 
 def match(source, target, use_signature=True, basis_size=120, functional_map_size=30, zoomout=True):
@@ -171,7 +140,6 @@ def train_labeler(meshes, labels, classifier="forest", use_signature=True, use_h
     Returns a :class:`Labeler`: ``label(mesh)`` gives int64 of shape (m,), ``save(path)`` and
     ``Labeler.load(path)`` keep it in the tool's model file format."""
     meshes = [_as_mesh(m, "meshes[%d]" % k) for k, m in enumerate(meshes)]
-    labels = [_indices(l, "labels[%d]" % k) for k, l in enumerate(labels)]
     return _toposig.train_labeler(meshes, labels, str(classifier), bool(use_signature), bool(use_hks),
                                   None if smoothness is None else float(smoothness), int(trees))
 

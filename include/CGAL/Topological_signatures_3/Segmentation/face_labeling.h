@@ -60,7 +60,7 @@ std::vector<double> feature_matrix(const TriangleMesh& tm, FaceFeatureMap featur
   rows.reserve(static_cast<std::size_t>(num_faces(tm)) * columns);
   std::size_t i = 0;
   for (auto f : faces(tm)) {
-    const std::vector<double> row = get(features, f);
+    const std::vector<double>& row = get(features, f); // no copy when the map returns a reference
     if (row.size() != columns)
       throw std::invalid_argument("face " + std::to_string(i) + " has " + std::to_string(row.size()) +
                                   " features where the model has " + std::to_string(columns));

@@ -30,14 +30,12 @@ namespace internal {
 struct Squared_euclidean_metric
 {
   static double add(double sum, double difference) { return sum + difference * difference; }
-  static double of_radius(double r) { return r * r; }
 };
 
 /// `max_i |x_i - y_i|`, the Chebyshev (l-infinity) distance.
 struct Chebyshev_metric
 {
   static double add(double sum, double difference) { return (std::max)(sum, std::abs(difference)); }
-  static double of_radius(double r) { return r; }
 };
 
 /// Every node keeps the bounding box of its points and, unless it is a leaf,
@@ -163,7 +161,7 @@ public:
   void ball(const double* q, double radius, std::vector<std::size_t>& ids) const
   {
     ids.clear();
-    if (!empty()) ball(0, q, Squared_euclidean_metric::of_radius(radius), ids);
+    if (!empty()) ball(0, q, radius * radius, ids);
   }
 
 private:
