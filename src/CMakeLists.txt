@@ -3,6 +3,8 @@
 #   io/        mesh, diagram, array, index-file, matching and labeling files,
 #              the per-face features' file cache, output files, progress
 #   toposig/   the commands, one file each, and main()
+#   view/      the page of `toposig view` (HTML, style, script), compiled into
+#              the tool with three.js
 
 add_library(toposig_io STATIC
   io/Array_io.cpp
@@ -15,6 +17,7 @@ add_library(toposig_io STATIC
   io/Mesh_io.cpp
   io/Mesh_picture.cpp
   io/Output_file.cpp
+  io/Page_data.cpp
   io/Ply_check.cpp
   io/Progress.cpp
   io/Sampling.cpp
@@ -44,6 +47,31 @@ endif()
 
 # CLI11 (Debian libcli11-dev, header-only): each option declared once, its help
 # and checks from that declaration.
+# The page of `toposig view` goes into the tool as strings, with three.js and
+# its OrbitControls (Debian libjs-three): the tool alone writes whole pages.
+find_file(TOPOSIG_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
+  DOC "three.min.js (three.js UMD build, r111 or a later one that keeps examples/js)")
+get_filename_component(three_directory "${TOPOSIG_THREE_JS}" DIRECTORY)
+find_file(TOPOSIG_ORBIT_CONTROLS_JS OrbitControls.js PATHS "${three_directory}/examples/js/controls" NO_DEFAULT_PATH
+  DOC "OrbitControls.js of three.js, the non-module build")
+set(view_files
+  page=${CMAKE_CURRENT_SOURCE_DIR}/view/view.html
+  style=${CMAKE_CURRENT_SOURCE_DIR}/view/view.css
+  view=${CMAKE_CURRENT_SOURCE_DIR}/view/view.js)
+if(TOPOSIG_THREE_JS AND TOPOSIG_ORBIT_CONTROLS_JS)
+  list(APPEND view_files three=${TOPOSIG_THREE_JS} orbit_controls=${TOPOSIG_ORBIT_CONTROLS_JS})
+else()
+  message(STATUS "three.js not found: toposig view will say that it cannot write pages (Debian: libjs-three)")
+endif()
+set(view_inputs ${view_files})
+list(TRANSFORM view_inputs REPLACE "^[^=]*=" "")
+string(REPLACE ";" "," view_assets_argument "${view_files}")
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/View_assets.cpp
+  COMMAND ${CMAKE_COMMAND} "-DASSETS=${view_assets_argument}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/View_assets.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/view/embed_assets.cmake
+  DEPENDS ${view_inputs} ${CMAKE_CURRENT_SOURCE_DIR}/view/embed_assets.cmake
+  COMMENT "Embedding the page of toposig view")
+
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(toposig
   toposig/main.cpp
@@ -64,7 +92,10 @@ add_executable(toposig
   toposig/Render_command.cpp
   toposig/Signatures_command.cpp
   toposig/Stability_command.cpp
-  toposig/Train_command.cpp)
+  toposig/Train_command.cpp
+  toposig/View_command.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/View_assets.cpp)
+target_include_directories(toposig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/view)
 target_link_libraries(toposig PRIVATE toposig_io CGAL::Topological_signatures_3_XGBoost_support CLI11::CLI11)
 install(TARGETS toposig RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -92,6 +92,23 @@ if(TOPOSIG_PYTHON)
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TOPOSIG_TOOL=$<TARGET_FILE:toposig>;TOPOSIG_DATA=${TOPOSIG_TEST_DATA}")
 endif()
 
+# The page of `toposig view` in Debian's chromium and firefox-esr, driven by
+# puppeteer-core (installed by `npm ci` in test/browser: see .ci/setup).
+if(TOPOSIG_THREE_JS AND TOPOSIG_ORBIT_CONTROLS_JS)
+  set(browser_environment TOPOSIG_TOOL=$<TARGET_FILE:toposig> TOPOSIG_EXAMPLE_DATA=${TOPOSIG_EXAMPLE_DATA}
+      TOPOSIG_TEST_CLI=${CMAKE_CURRENT_SOURCE_DIR}/cli TOPOSIG_TEST_PYTHON=${TOPOSIG_TEST_PYTHON}
+      TOPOSIG_BROWSER_WORK=${CMAKE_CURRENT_BINARY_DIR}/browser)
+  add_test(NAME browser_view COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh view.test.mjs)
+  set_tests_properties(browser_view PROPERTIES TIMEOUT 900 ENVIRONMENT "${browser_environment}")
+  # The page's size and speed on the largest mesh at hand (the armadillo of the
+  # shared data when present): reported, failing only on a page that does not work.
+  add_test(NAME browser_view_benchmark COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh view_benchmark.mjs)
+  set_tests_properties(browser_view_benchmark PROPERTIES TIMEOUT 900 ENVIRONMENT "${browser_environment}")
+else()
+  add_test(NAME browser_view COMMAND bash -c
+    "echo 'toposig was built without three.js, so it writes no page to test (Debian: libjs-three)'; exit 1")
+endif()
+
 # Install into the build tree, then build an example against the installed package.
 set(TOPOSIG_TEST_PREFIX ${CMAKE_BINARY_DIR}/test_install)
 add_test(NAME install_package

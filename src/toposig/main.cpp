@@ -58,14 +58,14 @@ int main(int argc, char** argv)
   // (a file called "label") is an argument, not a second command.
   toposig.require_subcommand(0, 1);
   toposig.footer("toposig COMMAND --help gives the options of each command.  With no mesh argument, info, "
-                 "signatures, diagrams, plot-diagram, render and stability run on the mesh carried with the "
+                 "signatures, diagrams, plot-diagram, render, stability and view run on the mesh carried with the "
                  "package.");
   std::vector<Command> commands = {
       add_info_command(toposig),       add_signatures_command(toposig), add_diagrams_command(toposig),
       add_bottleneck_command(toposig), add_stability_command(toposig),  add_plot_diagram_command(toposig),
       add_render_command(toposig),     add_features_command(toposig),   add_train_command(toposig),
       add_label_command(toposig),      add_evaluate_command(toposig),   add_match_command(toposig),
-      add_evaluate_map_command(toposig), add_learn_weights_command(toposig)};
+      add_evaluate_map_command(toposig), add_learn_weights_command(toposig), add_view_command(toposig)};
   const std::string first = argc > 1 ? argv[1] : "";
   if (argc < 2) { // a usage error: the help goes with the other errors
     std::cerr << toposig.help();

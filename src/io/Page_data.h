@@ -1,0 +1,46 @@
+// Copyright (c) 2026 The Topological_signatures_3 authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef TOPOSIG_PAGE_DATA_H
+#define TOPOSIG_PAGE_DATA_H
+
+// The data of a self-contained HTML page: binary arrays in little-endian
+// order, as base64 inside JSON, and JSON strings safe inside a <script> element.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace toposig {
+
+/// Bytes of numbers in little-endian order, whatever the machine's, so that a
+/// page's typed arrays read them back on any browser.
+class Little_endian_bytes
+{
+  std::vector<unsigned char> m_bytes;
+  void append_bits(std::uint64_t bits, int bytes);
+
+public:
+  void append_uint32(std::uint32_t x) { append_bits(x, 4); }
+  void append_float32(float x);
+  void append_float64(double x);
+  std::size_t size() const { return m_bytes.size(); }
+  /// The bytes in base64 (RFC 4648, with padding).
+  std::string base64() const;
+};
+
+/// `text` as a JSON string, quotes included; `<` is written `\u003c`, so that
+/// no `</script>` ends the element that holds the JSON.
+std::string json_string(const std::string& text);
+
+/// `text` for HTML text or an attribute value: `&`, `<`, `>` and `"` as entities.
+std::string html_text(const std::string& text);
+
+/// `page` with each `@NAME@` replaced by `values[NAME]` (in one pass: a value
+/// is never searched for markers); throws std::logic_error for a marker
+/// without a value.
+std::string fill_template(const std::string& page, const std::vector<std::pair<std::string, const std::string*> >& values);
+
+} // namespace toposig
+
+#endif // TOPOSIG_PAGE_DATA_H
