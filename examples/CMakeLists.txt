@@ -37,6 +37,9 @@ endif()
 # The forest comparison reads the features that psb_table1.py cached, through the tool's library.
 add_executable(forest_comparison benchmark/forest_comparison.cpp)
 target_link_libraries(forest_comparison PRIVATE toposig_io CGAL::Topological_signatures_3_XGBoost_support)
+add_executable(subdivide_mesh benchmark/subdivide_mesh.cpp)
+target_link_libraries(subdivide_mesh PRIVATE CGAL::CGAL)
+
 add_executable(signature_benchmark benchmark/signature_benchmark.cpp)
 target_link_libraries(signature_benchmark PRIVATE CGAL::Topological_signatures_3)
 # The package's kd-tree against CGAL's Kd_tree on the package's queries.

@@ -8,6 +8,7 @@
 
 add_library(toposig_io STATIC
   io/Array_io.cpp
+  io/Checkpoint.cpp
   io/Diagram_io.cpp
   io/Diagram_svg.cpp
   io/Face_feature_files.cpp
@@ -77,6 +78,10 @@ add_executable(toposig
   toposig/main.cpp
   toposig/Options.cpp
   toposig/Base_vertex_job.cpp
+  toposig/Chunk_runner.cpp
+  toposig/Mpi_session.cpp
+  toposig/Vertex_outputs.cpp
+  toposig/Merge_command.cpp
   toposig/Feature_options_cli.cpp
   toposig/Bottleneck_command.cpp
   toposig/Diagrams_command.cpp
@@ -96,6 +101,20 @@ add_executable(toposig
   toposig/View_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/View_assets.cpp)
 target_include_directories(toposig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/view)
+# MPI (Debian libopenmpi-dev): signatures and diagrams share their chunks among
+# the ranks of `mpirun -np R toposig ...`; without it the tool runs as one process.
+option(TOPOSIG_WITH_MPI "Build toposig with MPI when it is found" ON)
+if(TOPOSIG_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(TOPOSIG_WITH_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(toposig PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(toposig PRIVATE TOPOSIG_WITH_MPI)
+  set(TOPOSIG_MPI_BUILT ON CACHE INTERNAL "toposig is built with MPI")
+else()
+  message(STATUS "toposig without MPI (Debian: libopenmpi-dev)")
+  set(TOPOSIG_MPI_BUILT OFF CACHE INTERNAL "toposig is built with MPI")
+endif()
 target_link_libraries(toposig PRIVATE toposig_io CGAL::Topological_signatures_3_XGBoost_support CLI11::CLI11)
 install(TARGETS toposig RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

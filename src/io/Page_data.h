@@ -4,8 +4,9 @@
 #ifndef TOPOSIG_PAGE_DATA_H
 #define TOPOSIG_PAGE_DATA_H
 
-// The data of a self-contained HTML page: binary arrays in little-endian
-// order, as base64 inside JSON, and JSON strings safe inside a <script> element.
+// Binary data in little-endian order (the arrays of a self-contained HTML
+// page, as base64 inside JSON; the chunks of a checkpoint), and JSON strings
+// safe inside a <script> element.
 
 #include <cstdint>
 #include <string>
@@ -21,10 +22,13 @@ class Little_endian_bytes
   void append_bits(std::uint64_t bits, int bytes);
 
 public:
+  void append_byte(unsigned char x) { m_bytes.push_back(x); }
   void append_uint32(std::uint32_t x) { append_bits(x, 4); }
+  void append_uint64(std::uint64_t x) { append_bits(x, 8); }
   void append_float32(float x);
   void append_float64(double x);
   std::size_t size() const { return m_bytes.size(); }
+  const std::vector<unsigned char>& bytes() const { return m_bytes; }
   /// The bytes in base64 (RFC 4648, with padding).
   std::string base64() const;
 };

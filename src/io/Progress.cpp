@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Progress.h"
+
+#include <algorithm>
 #include "Output_file.h"
 
 #include <cstdio>
@@ -46,7 +48,7 @@ Progress::Progress(const std::string& label, std::size_t total, bool enabled)
 void Progress::update(std::size_t done)
 {
   if (!m_enabled) return;
-  m_done = done;
+  m_done = std::min(done, m_total); // a caller's count past the total would underflow the bar
   const auto now = std::chrono::steady_clock::now();
   if (m_terminal) { // redrawn at most ten times a second, and at the end
     if (m_done == m_total || now - m_last_line >= std::chrono::milliseconds(100)) {

@@ -2,10 +2,12 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Base_vertex_job.h"
+#include "Mpi_session.h"
 #include "Output_file.h"
 #include "Sampling.h"
 #include "Text_input.h"
 
+#include <filesystem>
 #include <limits>
 
 namespace toposig {
@@ -38,13 +40,33 @@ void Base_vertex_options::add_to(CLI::App* app)
   app->add_flag("--quiet", quiet,
                 "no progress on standard error (shown for more than 100 base vertices: a bar on a terminal, "
                 "else a line every 10 % or 5 s)");
+  CLI::Option* checkpoint_option =
+      add_value(app, "--checkpoint", checkpoint,
+                "keep each finished chunk of base vertices in DIR: the same command run again after a crash or a "
+                "kill computes only the chunks missing")
+          ->type_name("DIR");
+  add_value(app, "--chunks", chunks,
+            "compute only share I of N of the chunks into --checkpoint (job arrays; toposig merge writes the output)")
+      ->type_name("I/N")
+      ->needs(checkpoint_option);
+  add_integer(app, "--chunk-size", chunk_size, 1, 1 << 30,
+              "base vertices per chunk of --checkpoint, --chunks and MPI (default 256); the outputs do not depend "
+              "on it")
+      ->type_name("C");
 }
 
 Base_vertex_job::Base_vertex_job(const Base_vertex_options& options)
     : distance(options.distance), threads(static_cast<std::size_t>(options.threads)), output(options.output),
-      quiet(options.quiet)
+      quiet(options.quiet), checkpoint(options.checkpoint), share(options.chunks),
+      chunk_size(static_cast<std::size_t>(options.chunk_size))
 {
+  if (!share.empty() && !output.empty())
+    throw Usage_error("--chunks computes a share of the chunks into --checkpoint: no -o (toposig merge writes it)");
+  if (!share.empty()) share_of_chunks(share, 0); // its form, before the mesh is read
+  // Only rank 0 of an MPI job prints progress.
+  if (Mpi_session::instance().rank() != 0) quiet = true;
   const std::string path = options.mesh.path();
+  mesh_path = path;
   mesh = read_mesh(path);
   require_vertices_and_edges(mesh, path);
   sampled = options.sample_option->count() > 0;
@@ -65,6 +87,40 @@ Base_vertex_job::Base_vertex_job(const Base_vertex_options& options)
   } else {
     for (auto v : mesh.vertices()) base_vertices.push_back(v);
   }
+}
+
+Base_vertex_job::Base_vertex_job(const Chunked_run& run, const std::string& output_path)
+    : output(output_path), chosen_vertices(run.chosen_vertices), sampled(run.sampled)
+{
+  mesh = read_mesh(run.mesh_path);
+  if (mesh_hash(mesh) != run.mesh_hash)
+    throw Usage_error(run.mesh_path + " changed since the checkpoint was made (its points or faces differ)");
+  if (run.base_vertices.empty()) throw Usage_error("the checkpoint's manifest lists no base vertex");
+  for (std::size_t i : run.base_vertices) {
+    if (i >= mesh.number_of_vertices())
+      throw Usage_error("the checkpoint's manifest lists vertex " + std::to_string(i) + ", not in " + run.mesh_path);
+    base_vertices.push_back(Mesh::Vertex_index(static_cast<Mesh::size_type>(i)));
+  }
+}
+
+bool Base_vertex_job::in_chunks() const { return !checkpoint.empty() || Mpi_session::instance().size() > 1; }
+
+bool Base_vertex_job::writes_output() const { return share.empty() && Mpi_session::instance().rank() == 0; }
+
+Chunked_run Base_vertex_job::chunked_run(const std::string& command, const std::string& options) const
+{
+  Chunked_run run;
+  run.command = command;
+  run.options = (options.empty() ? "" : options + " ") + "distance=" + distance;
+  std::error_code error;
+  run.mesh_path = std::filesystem::absolute(mesh_path, error).string();
+  run.mesh_hash = mesh_hash(mesh);
+  for (Mesh::Vertex_index v : base_vertices) run.base_vertices.push_back(static_cast<std::size_t>(v));
+  run.chunk_size = chunk_size;
+  run.chosen_vertices = chosen_vertices;
+  run.sampled = sampled;
+  run.make_chunks(mesh);
+  return run;
 }
 
 void Base_vertex_job::write_vertex_ids() const

@@ -7,6 +7,7 @@
 // What `signatures` and `diagrams` share: the mesh, the base vertices, the
 // backend, the threads, the output and the progress.
 
+#include "Checkpoint.h"
 #include "Mesh_io.h"
 #include "Options.h"
 #include "Distance_backend_names.h"
@@ -33,6 +34,8 @@ struct Base_vertex_options
   CLI::Option* vertices_option = nullptr;
   CLI::Option* vertices_file_option = nullptr;
   CLI::Option* sample_option = nullptr;
+  std::string checkpoint, chunks;
+  long long chunk_size = 256;
 
   void add_to(CLI::App* app);
 };
@@ -41,6 +44,7 @@ struct Base_vertex_options
 struct Base_vertex_job
 {
   Mesh mesh;
+  std::string mesh_path;
   std::vector<Mesh::Vertex_index> base_vertices;
   std::string distance;
   std::size_t threads = 0;
@@ -48,8 +52,21 @@ struct Base_vertex_job
   bool chosen_vertices = false; // --vertices, --vertices-file or --sample
   bool sampled = false;
   bool quiet = false;
+  std::string checkpoint, share; // --checkpoint DIR, --chunks I/N
+  std::size_t chunk_size = 256;
 
   explicit Base_vertex_job(const Base_vertex_options& options);
+
+  /// The job of a checkpoint's run (for merge): its mesh read again, which
+  /// must not have changed, and its base vertices.
+  Base_vertex_job(const Chunked_run& run, const std::string& output);
+
+  /// Whether the base vertices go through chunks: with --checkpoint, or on several MPI ranks.
+  bool in_chunks() const;
+  /// Whether this process writes the output: not for a share (--chunks), nor on MPI ranks other than 0.
+  bool writes_output() const;
+  /// The run of `command` with the options that change its values, for the checkpoint's key.
+  Chunked_run chunked_run(const std::string& command, const std::string& options) const;
 
   /// With -o FILE and chosen vertices, FILE.vertices.txt lists them, one per line.
   void write_vertex_ids() const;
@@ -59,7 +76,20 @@ struct Base_vertex_job
   /// vertices, unless --quiet) through the library's callback.
   template <typename Run>
   void run_with_progress(const std::string& label, Run run) const;
+
+  /// Calls `run(np)` with the named parameters of `vertices` as base vertices
+  /// and of the chosen backend, without progress (a chunk's).
+  template <typename Run>
+  void run_vertices(const std::vector<Mesh::Vertex_index>& vertices, Run run) const;
 };
+
+template <typename Run>
+void Base_vertex_job::run_vertices(const std::vector<Mesh::Vertex_index>& vertices, Run run) const
+{
+  namespace TS = CGAL::Topological_signatures_3;
+  auto np = TS::parameters::base_vertices(std::cref(vertices)).number_of_threads(threads);
+  with_distance_backend(distance, [&](auto backend) { run(np.distance_backend(backend)); });
+}
 
 template <typename Run>
 void Base_vertex_job::run_with_progress(const std::string& label, Run run) const

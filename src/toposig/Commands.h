@@ -35,6 +35,7 @@ Command add_match_command(CLI::App& toposig);
 Command add_evaluate_map_command(CLI::App& toposig);
 Command add_learn_weights_command(CLI::App& toposig);
 Command add_view_command(CLI::App& toposig); // refuses to run when built without three.js
+Command add_merge_command(CLI::App& toposig);
 
 } // namespace toposig
 

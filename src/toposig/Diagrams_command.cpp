@@ -3,13 +3,12 @@
 
 // `toposig diagrams`: the persistence diagram of each base vertex.
 
-#include "Array_io.h"
 #include "Base_vertex_job.h"
+#include "Chunk_runner.h"
 #include "Commands.h"
-#include "Diagram_io.h"
 #include "Output_file.h"
+#include "Vertex_outputs.h"
 
-#include <cstdio>
 #include <memory>
 
 namespace toposig {
@@ -30,47 +29,24 @@ int run_diagrams(const Diagrams_options& o)
   const Base_vertex_job job(o.base);
   const bool npy = o.npy_option->count() > 0;
   const bool text = !npy || !job.output.empty();
-  Output_file output(text ? job.output : std::string()); // before the computation, as for the signatures
+  // Before the computation, as for the signatures.
+  std::unique_ptr<Output_file> output(text && job.writes_output() ? new Output_file(job.output) : nullptr);
   std::vector<TS::Persistence_diagram> diagrams(job.mesh.number_of_vertices());
-  auto diagram_map = boost::make_iterator_property_map(diagrams.begin(), get(boost::vertex_index, job.mesh));
-  job.run_with_progress("toposig diagrams", [&](const auto& np) {
-    TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(job.mesh, diagram_map, np);
-  });
-
-  // One NPY per base vertex on request: float64, shape (points, 2), inf as the
-  // death of the essential point. A file that cannot be written removes those
-  // written before it, so that a failed run leaves no partial set.
-  if (npy) {
-    std::vector<std::string> written;
-    try {
-      for (Mesh::Vertex_index v : job.base_vertices) {
-        std::vector<std::vector<double> > points;
-        for (const TS::Persistence_point& p : diagrams[v]) points.push_back({p.birth, p.death});
-        std::vector<const std::vector<double>*> rows;
-        for (const auto& point : points) rows.push_back(&point);
-        const std::string path = o.npy_prefix + std::to_string(static_cast<std::size_t>(v)) + ".npy";
-        Output_file file(path);
-        write_npy(file.stream(), rows, 2);
-        file.commit();
-        written.push_back(path);
-      }
-    } catch (...) {
-      for (const std::string& path : written) std::remove(path.c_str());
-      throw;
+  if (job.in_chunks()) {
+    std::vector<std::vector<double> > rows(diagrams.size());
+    const bool writes = run_diagrams_in_chunks(job, "diagrams", "", row_of_diagram, rows);
+    if (!writes) return 0;
+    for (Mesh::Vertex_index v : job.base_vertices) {
+      diagrams[v] = diagram_of_row(rows[v]);
+      std::vector<double>().swap(rows[v]); // the output once in memory
     }
+  } else {
+    auto diagram_map = boost::make_iterator_property_map(diagrams.begin(), get(boost::vertex_index, job.mesh));
+    job.run_with_progress("toposig diagrams", [&](const auto& np) {
+      TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(job.mesh, diagram_map, np);
+    });
   }
-  if (!text) return 0;
-  std::ostream& out = output.stream();
-  for (Mesh::Vertex_index v : job.base_vertices)
-    for (const TS::Persistence_point& p : diagrams[v]) {
-      out << static_cast<std::size_t>(v) << ' ';
-      out << format_number(p.birth);
-      out << ' ';
-      out << format_number(p.death);
-      out << '\n';
-    }
-  if (job.sampled && !job.output.empty() && job.output != "-") job.write_vertex_ids();
-  output.commit();
+  write_diagrams(job, diagrams, npy, o.npy_prefix, output.get());
   return 0;
 }
 

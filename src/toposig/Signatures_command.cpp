@@ -3,12 +3,13 @@
 
 // `toposig signatures`: the vector signature of each base vertex.
 
-#include "Array_io.h"
 #include "Base_vertex_job.h"
+#include "Chunk_runner.h"
 #include "Commands.h"
 #include "Diagram_io.h"
 #include "Output_file.h"
 #include "Text_input.h"
+#include "Vertex_outputs.h"
 
 #include <cctype>
 #include <filesystem>
@@ -34,29 +35,19 @@ struct Signatures_options
   CLI::Option* color_by_option = nullptr;
 };
 
-/// The format: --format, or from the extension of -o: .npy, .ply, else csv.
-std::string output_format(const Signatures_options& o)
-{
-  if (!o.format.empty()) return o.format;
-  return has_extension(o.base.output, ".npy") ? "npy" : has_extension(o.base.output, ".ply") ? "ply" : "csv";
-}
-
 int run_signatures(const Signatures_options& o)
 {
   const long long dim = o.dim;
   // The format and colour component are checked before the (long) computation.
-  const bool to_stdout = o.base.output.empty() || o.base.output == "-";
-  const std::string format = output_format(o);
-  if (format != "csv" && to_stdout)
-    throw Usage_error("--format " + format + " is binary and needs -o FILE (only csv goes to standard output)");
-  if (o.color_by_option->count() > 0 && format != "ply") throw Usage_error("--color-by applies to --format ply only");
-  if (o.color_by >= dim)
-    throw Usage_error("--color-by " + std::to_string(o.color_by) + " is out of range: the signatures have " +
-                      std::to_string(dim) + " components, 0 to " + std::to_string(dim - 1));
+  const std::string format = signature_format(o.format, o.base.output);
+  check_signature_output(format, o.color_by_option->count() > 0, o.color_by, dim, o.base.output);
   const Base_vertex_job job(o.base);
+  if (job.in_chunks() && o.relative_option->count() > 0)
+    throw Usage_error("--relative-ball-radius needs every diagram before any signature: not with --checkpoint, "
+                      "--chunks or MPI");
   // Opened before the computation: an unwritable output fails at once, and an
   // interrupted run removes the temporary file.
-  Output_file output(job.output);
+  std::unique_ptr<Output_file> output(job.writes_output() ? new Output_file(job.output) : nullptr);
 
   // All signatures are computed (in parallel) before any is written: the output
   // is in the order of the base vertices whatever the threads do.
@@ -68,7 +59,20 @@ int run_signatures(const Signatures_options& o)
         .add_eccentricity_term(o.ecc)
         .ball_radius(radius);
   };
-  if (o.relative_option->count() == 0) {
+  if (job.in_chunks()) {
+    const std::string options = "dim=" + std::to_string(dim) + " log=" + (o.no_log ? "0" : "1") +
+                                " ecc=" + (o.ecc ? "1" : "0") + " ball_radius=" + format_number(o.ball_radius);
+    const auto vector_parameters = with_vector_parameters(TS::parameters::default_values(), o.ball_radius);
+    const bool writes = run_diagrams_in_chunks(
+        job, "signatures", options,
+        [&](const TS::Persistence_diagram& d) {
+          std::vector<double> row;
+          TS::signature_vector(d, std::back_inserter(row), vector_parameters);
+          return row;
+        },
+        signatures);
+    if (!writes) return 0;
+  } else if (o.relative_option->count() == 0) {
     job.run_with_progress("toposig signatures", [&](const auto& np) {
       TS::compute_vertex_signatures<CGAL::Parallel_if_available_tag>(job.mesh, signature_map,
                                                                      with_vector_parameters(np, o.ball_radius));
@@ -95,42 +99,8 @@ int run_signatures(const Signatures_options& o)
           diagrams[v], std::back_inserter(signatures[v]),
           with_vector_parameters(TS::parameters::default_values(), o.relative_ball_radius * mean_eccentricity));
   }
-
-  if (format == "npy") {
-    std::vector<const std::vector<double>*> rows;
-    for (Mesh::Vertex_index v : job.base_vertices) rows.push_back(&signatures[v]);
-    write_npy(output.stream(), rows, static_cast<std::size_t>(dim));
-    if (job.chosen_vertices) {
-      job.write_vertex_ids();
-    } else { // rows are then all the vertices: a list left by an earlier run would mislead
-      std::error_code ignored;
-      std::filesystem::remove(job.output + ".vertices.txt", ignored);
-    }
-    output.commit();
-    return 0;
-  }
-  if (format == "ply") {
-    write_ply(output.stream(), job.mesh, signatures, static_cast<std::size_t>(dim),
-              static_cast<std::size_t>(o.color_by));
-    if (job.sampled) job.write_vertex_ids();
-    output.commit();
-    return 0;
-  }
-
-  std::ostream& out = output.stream();
-  out << "vertex";
-  for (long long k = 0; k < dim; ++k) out << ",s" << k;
-  out << '\n';
-  for (Mesh::Vertex_index v : job.base_vertices) {
-    out << static_cast<std::size_t>(v);
-    for (double x : signatures[v]) {
-      out << ',';
-      out << format_number(x);
-    }
-    out << '\n';
-  }
-  if (job.sampled && !to_stdout) job.write_vertex_ids();
-  output.commit();
+  write_signatures(job, signatures, format, static_cast<std::size_t>(dim), static_cast<std::size_t>(o.color_by),
+                   *output);
   return 0;
 }
 

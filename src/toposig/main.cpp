@@ -4,6 +4,7 @@
 // toposig: stable topological signatures for points on 3D shapes, from the command line.
 
 #include "Commands.h"
+#include "Mpi_session.h"
 #include "Options.h"
 #include "Output_file.h"
 #include "Text_input.h"
@@ -42,9 +43,8 @@ void refuse_extra_arguments(const CLI::App& app)
   }
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+// The tool, once MPI (if any) is started.
+int run_tool(int argc, char** argv)
 {
   using namespace toposig;
   // Ctrl-C leaves no temporary output file behind, and exits with status 130.
@@ -65,7 +65,8 @@ int main(int argc, char** argv)
       add_bottleneck_command(toposig), add_stability_command(toposig),  add_plot_diagram_command(toposig),
       add_render_command(toposig),     add_features_command(toposig),   add_train_command(toposig),
       add_label_command(toposig),      add_evaluate_command(toposig),   add_match_command(toposig),
-      add_evaluate_map_command(toposig), add_learn_weights_command(toposig), add_view_command(toposig)};
+      add_evaluate_map_command(toposig), add_learn_weights_command(toposig), add_view_command(toposig),
+      add_merge_command(toposig)};
   const std::string first = argc > 1 ? argv[1] : "";
   if (argc < 2) { // a usage error: the help goes with the other errors
     std::cerr << toposig.help();
@@ -83,6 +84,12 @@ int main(int argc, char** argv)
     return 2;
   }
   const std::string who = "toposig " + first;
+  const Mpi_session& mpi = Mpi_session::instance();
+  if (mpi.size() > 1 && first != "signatures" && first != "diagrams") {
+    if (mpi.rank() == 0)
+      std::cerr << who << " does not run on several MPI ranks: only signatures and diagrams do\n";
+    return 2;
+  }
   try {
     toposig.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -110,14 +117,15 @@ int main(int argc, char** argv)
       else if (message.size() > 8 && message.compare(message.size() - 8, 8, " missing") == 0)
         message = "option " + option + " needs a value";
     }
-    std::cerr << who << ": " << printable(message) << '\n';
+    if (mpi.rank() == 0) std::cerr << who << ": " << printable(message) << '\n';
     return 2;
   }
   try {
     refuse_extra_arguments(*chosen->app);
     return finish(chosen->run(), who);
   } catch (const Usage_error& e) {
-    std::cerr << who << ": " << e.what() << '\n';
+    // The same on every rank of an MPI job: said once.
+    if (mpi.rank() == 0) std::cerr << who << ": " << e.what() << '\n';
     return 2;
   } catch (const CGAL::Topological_signatures_3::Invalid_face_labeling_model& e) {
     // A model file that XGBoost cannot load: a file that cannot be read as asked.
@@ -133,4 +141,17 @@ int main(int argc, char** argv)
     std::cerr << who << ": error: " << e.what() << '\n';
     return 1;
   }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  toposig::Mpi_session& mpi = toposig::Mpi_session::instance();
+  mpi.start(&argc, &argv);
+  const int status = run_tool(argc, argv);
+  // A rank that fails ends the whole job: the others may be waiting for it.
+  if (status != 0 && mpi.size() > 1) mpi.abort(status);
+  mpi.finish();
+  return status;
 }

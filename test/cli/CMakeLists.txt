@@ -8,7 +8,7 @@ file(GLOB TOPOSIG_CLI_TABLE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TOPOSIG_CLI_TABLE_FILES})
 
 # toposig_add_cli_cases(TABLE [VARIABLE=VALUE...]): one ctest test TABLE_NAME per row NAME of the
-# table TABLE that this build can run (the render cases need cairo, the view cases three.js), with the row's timeout and
+# table TABLE that this build can run (the render cases need cairo, the view cases three.js, the MPI cases mpirun), with the row's timeout and
 # the environment given (the tool to test among it); sets TOPOSIG_CLI_TESTS to their names.
 function(toposig_add_cli_cases table)
   set(runner ${PROJECT_SOURCE_DIR}/test/cli/test_cli.py)
@@ -28,8 +28,15 @@ function(toposig_add_cli_cases table)
   else()
     set(with_three 0)
   endif()
+  find_program(TOPOSIG_MPIRUN mpirun)
+  if(TOPOSIG_MPI_BUILT AND TOPOSIG_MPIRUN)
+    set(with_mpi 1)
+  else()
+    set(with_mpi 0)
+  endif()
   set(environment TOPOSIG_TEST_DATA=${TOPOSIG_TEST_DATA} TOPOSIG_EXAMPLE_DATA=${TOPOSIG_EXAMPLE_DATA}
-      TOPOSIG_WITH_CAIRO=${with_cairo} TOPOSIG_WITH_THREE=${with_three} PYTHONDONTWRITEBYTECODE=1)
+      TOPOSIG_WITH_CAIRO=${with_cairo} TOPOSIG_WITH_THREE=${with_three} TOPOSIG_WITH_MPI=${with_mpi}
+      PYTHONDONTWRITEBYTECODE=1)
   execute_process(COMMAND ${CMAKE_COMMAND} -E env ${environment} ${TOPOSIG_TEST_PYTHON} ${runner}
                           --list ${table}
                   OUTPUT_VARIABLE listing ERROR_VARIABLE errors RESULT_VARIABLE failed)

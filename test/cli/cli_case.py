@@ -46,7 +46,7 @@ class Case:
     it does.  `stdout_to` appends the standard output to that file instead of capturing it;
     `interrupt` sends Ctrl-C.  `timeout` is in seconds, for the whole case.  `requires` names
     what the build or the machine must have for the case to run: "cairo", "no cairo",
-    "three.js", "no three.js", "rsvg-convert" or "/dev/full"."""
+    "three.js", "no three.js", "mpi", "rsvg-convert" or "/dev/full"."""
     name: str
     command: list
     status: int

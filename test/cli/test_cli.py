@@ -34,6 +34,8 @@ def available():
     """What the `requires` of a row may ask for and this build and machine have."""
     have = {"cairo" if os.environ.get("TOPOSIG_WITH_CAIRO") == "1" else "no cairo",
             "three.js" if os.environ.get("TOPOSIG_WITH_THREE") == "1" else "no three.js"}
+    if os.environ.get("TOPOSIG_WITH_MPI") == "1":
+        have.add("mpi")
     if shutil.which("rsvg-convert"):
         have.add("rsvg-convert")
     if os.path.exists("/dev/full"):

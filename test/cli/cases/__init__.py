@@ -2,11 +2,11 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 """The tables of CLI cases, by name: `cli` (the ctest tests cli_NAME), split by command into the
 modules of this folder, and `sanitized` (sanitized_NAME).  A case is one row: see cli_case.Case."""
-from cases import diagrams, general, labeling, matching, mesh_files, render, sanitized, signatures, view
+from cases import checkpoint, diagrams, general, labeling, matching, mesh_files, render, sanitized, signatures, view
 
 TABLES = {
     "cli": (general.CASES + signatures.CASES + diagrams.CASES + mesh_files.CASES + labeling.CASES + matching.CASES
-            + render.CASES + view.CASES),
+            + render.CASES + view.CASES + checkpoint.CASES),
     "sanitized": sanitized.CASES,
 }
 
