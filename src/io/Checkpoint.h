@@ -44,7 +44,10 @@ struct Chunked_run
   std::size_t chunk_count() const { return chunk_offsets.empty() ? 0 : chunk_offsets.size() - 1; }
   std::size_t chunk_length(std::size_t k) const { return chunk_offsets[k + 1] - chunk_offsets[k]; }
   /// The vertex of row i of chunk k.
-  std::size_t chunk_vertex(std::size_t k, std::size_t i) const { return base_vertices[chunk_order[chunk_offsets[k] + i]]; }
+  std::size_t chunk_vertex(std::size_t k, std::size_t i) const
+  {
+    return base_vertices[chunk_order[chunk_offsets[k] + i]];
+  }
   std::vector<std::size_t> chunk_vertices(std::size_t k) const;
   std::string key() const;
 };

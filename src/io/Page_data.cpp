@@ -85,7 +85,8 @@ std::string html_text(const std::string& text)
   return out;
 }
 
-std::string fill_template(const std::string& page, const std::vector<std::pair<std::string, const std::string*> >& values)
+std::string fill_template(const std::string& page,
+                          const std::vector<std::pair<std::string, const std::string*> >& values)
 {
   std::string out;
   std::size_t at = 0;

@@ -43,7 +43,8 @@ std::string html_text(const std::string& text);
 /// `page` with each `@NAME@` replaced by `values[NAME]` (in one pass: a value
 /// is never searched for markers); throws std::logic_error for a marker
 /// without a value.
-std::string fill_template(const std::string& page, const std::vector<std::pair<std::string, const std::string*> >& values);
+std::string fill_template(const std::string& page,
+                          const std::vector<std::pair<std::string, const std::string*> >& values);
 
 } // namespace toposig
 

@@ -60,7 +60,8 @@ void triangulate(const Mesh& mesh, Little_endian_bytes& triangles, std::vector<s
 /// A mesh as the page draws and picks it: name, vertices, float32 positions,
 /// triangles; with `edges`, the edges and their float64 lengths, the very
 /// weights of the Dijkstra backend, so that the page's fields equal the tool's.
-std::string shape_json(const Mesh& mesh, const std::string& name, bool edges, std::vector<std::size_t>& face_of_triangle)
+std::string shape_json(const Mesh& mesh, const std::string& name, bool edges,
+                       std::vector<std::size_t>& face_of_triangle)
 {
   Little_endian_bytes positions, triangles;
   for (Mesh::Vertex_index v : mesh.vertices())
@@ -143,7 +144,8 @@ int run_view(const View_options& o)
 
   std::vector<std::size_t> face_of_triangle, target_faces;
   std::string data = "{\"format\":1,\"distance\":" + json_string(o.distance) + ",\"vertex\":" +
-                     std::to_string(o.vertex) + ",\"mesh\":" + shape_json(mesh, file_name(path), true, face_of_triangle);
+                     std::to_string(o.vertex) + ",\"mesh\":" +
+                     shape_json(mesh, file_name(path), true, face_of_triangle);
   data += ",\"signature\":{\"dimension\":" + std::to_string(o.dim) + ",\"log_scaling\":" +
           (o.no_log ? "false" : "true") + ",\"eccentricity_term\":" + (o.ecc ? "true" : "false") +
           ",\"values\":\"" + signatures.base64() + "\"}";

@@ -244,7 +244,8 @@
   function webglAvailable() {
     try {
       const canvas = document.createElement('canvas');
-      return !!(window.WebGLRenderingContext && (canvas.getContext('webgl') || canvas.getContext('experimental-webgl')));
+      const context = canvas.getContext('webgl') || canvas.getContext('experimental-webgl');
+      return !!(window.WebGLRenderingContext && context);
     } catch (e) {
       return false;
     }
@@ -360,7 +361,8 @@
   // The vertex nearest to where the ray through a pixel first meets the surface.
   View.prototype.pick = function (clientX, clientY) {
     const rect = this.renderer.domElement.getBoundingClientRect();
-    const ndc = new THREE.Vector2(2 * (clientX - rect.left) / rect.width - 1, 1 - 2 * (clientY - rect.top) / rect.height);
+    const ndc = new THREE.Vector2(2 * (clientX - rect.left) / rect.width - 1,
+      1 - 2 * (clientY - rect.top) / rect.height);
     const raycaster = new THREE.Raycaster();
     raycaster.setFromCamera(ndc, this.camera);
     const hits = raycaster.intersectObject(this.mesh);
@@ -389,7 +391,9 @@
   function clickTimes(eventTime) {
     state.lastClick = {shownMs: performance.now() - eventTime, paintedMs: null};
     const click = state.lastClick;
-    requestAnimationFrame(function () { setTimeout(function () { click.paintedMs = performance.now() - eventTime; }); });
+    requestAnimationFrame(function () {
+      setTimeout(function () { click.paintedMs = performance.now() - eventTime; });
+    });
   }
 
   // Calls `onPick(vertex, shiftKey)` on a click that is not the end of a drag.
@@ -417,6 +421,10 @@
     return e;
   }
 
+  function svgText(parent, x, y, className, anchor, text) {
+    svgElement('text', {x: x, y: y, 'class': className, 'text-anchor': anchor}, parent).textContent = text;
+  }
+
   function digits(x) { return x === Infinity ? 'inf' : x.toPrecision(17); }
 
   function short(x) { return x === Infinity ? '\u221e' : Number(x.toPrecision(4)).toString(); }
@@ -441,12 +449,12 @@
     svgElement('rect', {x: margin, y: margin, width: inner, height: inner, 'class': 'frame'}, svg);
     svgElement('line', {x1: x(0), y1: y(0), x2: x(top), y2: y(top), 'class': 'diagonal'}, svg);
     svgElement('line', {x1: margin, y1: infinityY, x2: margin + inner, y2: infinityY, 'class': 'infinity'}, svg);
-    svgElement('text', {x: margin - 6, y: infinityY + 4, 'class': 'tick', 'text-anchor': 'end'}, svg).textContent = '\u221e';
+    svgText(svg, margin - 6, infinityY + 4, 'tick', 'end', '\u221e');
     for (const t of [0, top / 2, top]) {
-      svgElement('text', {x: x(t), y: margin + inner + 14, 'class': 'tick', 'text-anchor': 'middle'}, svg).textContent = short(t);
-      svgElement('text', {x: margin - 4, y: y(t) + 4, 'class': 'tick', 'text-anchor': 'end'}, svg).textContent = short(t);
+      svgText(svg, x(t), margin + inner + 14, 'tick', 'middle', short(t));
+      svgText(svg, margin - 4, y(t) + 4, 'tick', 'end', short(t));
     }
-    svgElement('text', {x: margin + inner / 2, y: margin + inner + 30, 'class': 'axis', 'text-anchor': 'middle'}, svg).textContent = 'birth';
+    svgText(svg, margin + inner / 2, margin + inner + 30, 'axis', 'middle', 'birth');
     svgElement('text', {x: 10, y: margin + inner / 2, 'class': 'axis', 'text-anchor': 'middle',
       transform: 'rotate(-90 10 ' + (margin + inner / 2) + ')'}, svg).textContent = 'death';
     for (const p of diagram) {
@@ -470,11 +478,12 @@
     if (!(top > 0)) top = 1;
     const step = (width - left - margin) / values.length;
     svgElement('line', {x1: left, y1: height - margin, x2: width - margin, y2: height - margin, 'class': 'frame'}, svg);
-    svgElement('text', {x: left - 4, y: margin + 4, 'class': 'tick', 'text-anchor': 'end'}, svg).textContent = short(top);
-    svgElement('text', {x: left - 4, y: height - margin, 'class': 'tick', 'text-anchor': 'end'}, svg).textContent = '0';
+    svgText(svg, left - 4, margin + 4, 'tick', 'end', short(top));
+    svgText(svg, left - 4, height - margin, 'tick', 'end', '0');
     for (let i = 0; i < values.length; ++i) {
       const h = inner * Math.max(0, values[i]) / top;
-      const bar = svgElement('rect', {x: left + i * step + 1, y: height - margin - h, width: Math.max(1, step - 2), height: h,
+      const bar = svgElement('rect', {x: left + i * step + 1, y: height - margin - h, width: Math.max(1, step - 2),
+        height: h,
         'class': 'bar', 'data-index': i, 'data-value': digits(values[i])}, svg);
       svgElement('title', {}, bar).textContent = 's' + i + ' = ' + digits(values[i]);
       if (values.length <= 20)
@@ -490,11 +499,12 @@
     const svg = svgElement('svg', {width: 280, height: 40}, bar);
     const defs = svgElement('defs', {}, svg);
     const gradient = svgElement('linearGradient', {id: 'viridis-gradient'}, defs);
-    for (let i = 0; i <= 10; ++i) svgElement('stop', {offset: (10 * i) + '%', 'stop-color': cssColour(viridis(i / 10))}, gradient);
+    for (let i = 0; i <= 10; ++i)
+      svgElement('stop', {offset: (10 * i) + '%', 'stop-color': cssColour(viridis(i / 10))}, gradient);
     svgElement('rect', {x: 10, y: 4, width: 260, height: 14, fill: 'url(#viridis-gradient)'}, svg);
-    svgElement('text', {x: 10, y: 34, 'class': 'tick'}, svg).textContent = short(lo);
-    svgElement('text', {x: 140, y: 34, 'class': 'tick', 'text-anchor': 'middle'}, svg).textContent = title;
-    svgElement('text', {x: 270, y: 34, 'class': 'tick', 'text-anchor': 'end'}, svg).textContent = short(hi);
+    svgText(svg, 10, 34, 'tick', 'start', short(lo));
+    svgText(svg, 140, 34, 'tick', 'middle', title);
+    svgText(svg, 270, 34, 'tick', 'end', short(hi));
   }
 
   // ---- putting it together -------------------------------------------------------------
@@ -602,13 +612,16 @@
     document.getElementById('second-panel').hidden = !second;
     if (first) {
       drawDiagram(document.getElementById('diagram'), first.diagram, 'persistence diagram of vertex ' + first.vertex);
-      drawSignature(document.getElementById('signature'), signatureOf(first.vertex), 'signature of vertex ' + first.vertex);
+      drawSignature(document.getElementById('signature'), signatureOf(first.vertex),
+        'signature of vertex ' + first.vertex);
       document.getElementById('eccentricity').textContent = short(first.diagram[first.diagram.length - 1][0]);
       document.getElementById('point-count').textContent = String(first.diagram.length);
     }
     if (second) {
-      drawDiagram(document.getElementById('diagram-second'), second.diagram, 'persistence diagram of vertex ' + second.vertex);
-      drawSignature(document.getElementById('signature-second'), signatureOf(second.vertex), 'signature of vertex ' + second.vertex);
+      drawDiagram(document.getElementById('diagram-second'), second.diagram,
+        'persistence diagram of vertex ' + second.vertex);
+      drawSignature(document.getElementById('signature-second'), signatureOf(second.vertex),
+        'signature of vertex ' + second.vertex);
       const x = signatureOf(first.vertex), y = signatureOf(second.vertex);
       let largest = 0;
       for (let i = 0; i < D; ++i) largest = Math.max(largest, Math.abs(x[i] - y[i]));
@@ -636,7 +649,8 @@
     const s = ballStatistics();
     document.getElementById('radius-value').textContent = short(state.radius);
     info.textContent = s.inside + ' vertices within ' + short(state.radius) + '; the rest of the surface in ' +
-      s.components + (s.components === 1 ? ' piece' : ' pieces') + ', one per point of the diagram alive at this radius';
+      s.components + (s.components === 1 ? ' piece' : ' pieces') +
+      ', one per point of the diagram alive at this radius';
     info.setAttribute('data-radius', digits(state.radius));
     info.setAttribute('data-components', String(s.components));
     info.setAttribute('data-inside', String(s.inside));
@@ -722,7 +736,8 @@
   function fragment() {
     const vertex = /(?:^#|&)vertex=(\d+)/.exec(location.hash), radius = /&radius=([0-9.eE+-]+)/.exec(location.hash);
     const v = vertex ? Number(vertex[1]) : null;
-    return {vertex: v !== null && v < n ? v : null, radius: radius && isFinite(Number(radius[1])) ? Number(radius[1]) : null};
+    return {vertex: v !== null && v < n ? v : null,
+      radius: radius && isFinite(Number(radius[1])) ? Number(radius[1]) : null};
   }
   function showFragment() {
     const f = fragment();

@@ -11,7 +11,8 @@ import fs from 'node:fs';
 import {after, before, describe, test} from 'node:test';
 
 import {
-  canvasRegion, cliHelpers, examples, launchChromium, launchFirefox, openPage, pageDiagram, pageSignature, pictureContent,
+  canvasRegion, cliHelpers, examples, launchChromium, launchFirefox, openPage, pageDiagram, pageSignature,
+  pictureContent,
   python, text, toolDiagram, toolSignature, toposig, visibleVertex, work
 } from './browser.mjs';
 
@@ -85,7 +86,8 @@ describe('chromium with WebGL', () => {
     await page.evaluate(() => { location.hash = '#vertex=300&radius=0.55'; });
     await page.waitForFunction(() => document.getElementById('ball-info').getAttribute('data-radius') !== null);
     assert.equal(await text(page, '#selected-vertex'), '300');
-    const info = await page.$eval('#ball-info', (e) => [e.getAttribute('data-radius'), e.getAttribute('data-components')]);
+    const info = await page.$eval('#ball-info',
+      (e) => [e.getAttribute('data-radius'), e.getAttribute('data-components')]);
     assert.equal(Number(info[0]), 0.55);
     assert.equal(Number(info[1]), aliveAt(toolDiagram(hand, 300), 0.55));
     assert.deepEqual(errors, []);

@@ -45,7 +45,10 @@ try {
     const target = await visibleVertex(page, away);
     away.push(target);
     await page.mouse.click(target.x, target.y);
-    await page.waitForFunction(() => window.toposigView.lastClick() && window.toposigView.lastClick().paintedMs !== null);
+    await page.waitForFunction(() => {
+      const click = window.toposigView.lastClick();
+      return click && click.paintedMs !== null;
+    });
     const click = await page.evaluate(() => window.toposigView.lastClick());
     assert.equal(await text(page, '#selected-vertex'), String(target.vertex));
     if (i === 0) continue; // the first click also compiles the page's code
