@@ -79,7 +79,7 @@ add_executable(toposig
   toposig/Options.cpp
   toposig/Base_vertex_job.cpp
   toposig/Chunk_runner.cpp
-  toposig/Mpi_session.cpp
+  toposig/Mpi_job.cpp
   toposig/Vertex_outputs.cpp
   toposig/Merge_command.cpp
   toposig/Feature_options_cli.cpp

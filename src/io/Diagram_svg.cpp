@@ -4,6 +4,7 @@
 #include "Diagram_svg.h"
 
 #include "Array_io.h"
+#include "Page_data.h"
 #include "Text_input.h"
 
 #include <algorithm>
@@ -19,21 +20,6 @@ namespace toposig {
 namespace TS = CGAL::Topological_signatures_3;
 
 namespace {
-
-std::string xml_escaped(const std::string& text)
-{
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-    case '&': out += "&amp;"; break;
-    case '<': out += "&lt;"; break;
-    case '>': out += "&gt;"; break;
-    case '"': out += "&quot;"; break;
-    default: out += c;
-    }
-  }
-  return out;
-}
 
 // Coordinates and sizes in the SVG: 3 digits are plenty at this resolution.
 std::string px(double x)

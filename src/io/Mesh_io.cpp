@@ -608,4 +608,12 @@ void require_vertices_and_edges(const Mesh& mesh, const std::string& path)
                       "(0, inf); give a surface mesh");
 }
 
+Mesh read_mesh_to_draw(const std::string& path)
+{
+  Mesh mesh = read_mesh(path);
+  require_vertices_and_edges(mesh, path);
+  if (mesh.number_of_faces() == 0) throw Usage_error(path + " has no faces to draw");
+  return mesh;
+}
+
 } // namespace toposig

@@ -23,6 +23,9 @@ Mesh read_mesh(const std::string& path);
 /// every diagram would be the single point (0, +inf), an answer to no question.
 void require_vertices_and_edges(const Mesh& mesh, const std::string& path);
 
+/// A mesh to draw: read, with vertices, edges and faces (throws Usage_error otherwise).
+Mesh read_mesh_to_draw(const std::string& path);
+
 /// The mesh carried with the package, used when no mesh is given.
 std::string default_mesh_path();
 

@@ -67,7 +67,7 @@ std::string json_string(const std::string& text)
   return out + "\"";
 }
 
-std::string html_text(const std::string& text)
+std::string xml_escaped(const std::string& text)
 {
   std::string out;
   for (char c : text) {

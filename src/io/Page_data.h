@@ -5,8 +5,8 @@
 #define TOPOSIG_PAGE_DATA_H
 
 // Binary data in little-endian order (the arrays of a self-contained HTML
-// page, as base64 inside JSON; the chunks of a checkpoint), and JSON strings
-// safe inside a <script> element.
+// page, as base64 inside JSON; the chunks of a checkpoint), JSON strings safe
+// inside a <script> element, and text escaped for HTML and XML (SVG).
 
 #include <cstdint>
 #include <string>
@@ -37,8 +37,9 @@ public:
 /// no `</script>` ends the element that holds the JSON.
 std::string json_string(const std::string& text);
 
-/// `text` for HTML text or an attribute value: `&`, `<`, `>` and `"` as entities.
-std::string html_text(const std::string& text);
+/// `text` for HTML or XML (SVG) text or an attribute value: `&`, `<`, `>` and
+/// `"` as entities.
+std::string xml_escaped(const std::string& text);
 
 /// `page` with each `@NAME@` replaced by `values[NAME]` (in one pass: a value
 /// is never searched for markers); throws std::logic_error for a marker

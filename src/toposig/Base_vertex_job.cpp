@@ -2,13 +2,14 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "Base_vertex_job.h"
-#include "Mpi_session.h"
+#include "Mpi_job.h"
 #include "Output_file.h"
 #include "Sampling.h"
 #include "Text_input.h"
 
 #include <filesystem>
 #include <limits>
+#include <utility>
 
 namespace toposig {
 
@@ -64,7 +65,7 @@ Base_vertex_job::Base_vertex_job(const Base_vertex_options& options)
     throw Usage_error("--chunks computes a share of the chunks into --checkpoint: no -o (toposig merge writes it)");
   if (!share.empty()) share_of_chunks(share, 0); // its form, before the mesh is read
   // Only rank 0 of an MPI job prints progress.
-  if (Mpi_session::instance().rank() != 0) quiet = true;
+  if (Mpi_job::instance().rank() != 0) quiet = true;
   const std::string path = options.mesh.path();
   mesh_path = path;
   mesh = read_mesh(path);
@@ -89,6 +90,12 @@ Base_vertex_job::Base_vertex_job(const Base_vertex_options& options)
   }
 }
 
+Base_vertex_job::Base_vertex_job(Mesh all, const std::string& backend, std::size_t thread_count, bool no_progress)
+    : mesh(std::move(all)), distance(backend), threads(thread_count), quiet(no_progress)
+{
+  for (Mesh::Vertex_index v : mesh.vertices()) base_vertices.push_back(v);
+}
+
 Base_vertex_job::Base_vertex_job(const Chunked_run& run, const std::string& output_path)
     : output(output_path), chosen_vertices(run.chosen_vertices), sampled(run.sampled)
 {
@@ -103,9 +110,9 @@ Base_vertex_job::Base_vertex_job(const Chunked_run& run, const std::string& outp
   }
 }
 
-bool Base_vertex_job::in_chunks() const { return !checkpoint.empty() || Mpi_session::instance().size() > 1; }
+bool Base_vertex_job::in_chunks() const { return !checkpoint.empty() || Mpi_job::instance().size() > 1; }
 
-bool Base_vertex_job::writes_output() const { return share.empty() && Mpi_session::instance().rank() == 0; }
+bool Base_vertex_job::writes_output() const { return share.empty() && Mpi_job::instance().rank() == 0; }
 
 Chunked_run Base_vertex_job::chunked_run(const std::string& command, const std::string& options) const
 {

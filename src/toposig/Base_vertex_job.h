@@ -57,6 +57,9 @@ struct Base_vertex_job
 
   explicit Base_vertex_job(const Base_vertex_options& options);
 
+  /// Every vertex of `mesh` a base vertex (the page of view).
+  Base_vertex_job(Mesh mesh, const std::string& distance, std::size_t threads, bool quiet);
+
   /// The job of a checkpoint's run (for merge): its mesh read again, which
   /// must not have changed, and its base vertices.
   Base_vertex_job(const Chunked_run& run, const std::string& output);
@@ -94,17 +97,15 @@ void Base_vertex_job::run_vertices(const std::vector<Mesh::Vertex_index>& vertic
 template <typename Run>
 void Base_vertex_job::run_with_progress(const std::string& label, Run run) const
 {
-  namespace TS = CGAL::Topological_signatures_3;
   // Small runs are over in a moment, and their output is often read with their
   // standard error (a terminal, a test): no progress for them.
   Progress progress(label, base_vertices.size(), !quiet && base_vertices.size() > 100);
-  auto np = TS::parameters::base_vertices(std::cref(base_vertices))
-                .number_of_threads(threads)
-                .progress_callback([&progress](std::size_t done, std::size_t) {
-                  progress.update(done);
-                  return true;
-                });
-  with_distance_backend(distance, [&](auto backend) { run(np.distance_backend(backend)); });
+  run_vertices(base_vertices, [&](const auto& np) {
+    run(np.progress_callback([&progress](std::size_t done, std::size_t) {
+      progress.update(done);
+      return true;
+    }));
+  });
   progress.finish();
 }
 

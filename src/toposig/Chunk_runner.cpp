@@ -4,7 +4,7 @@
 #include "Chunk_runner.h"
 
 #include "Base_vertex_job.h"
-#include "Mpi_session.h"
+#include "Mpi_job.h"
 #include "Progress.h"
 #include "Text_input.h"
 
@@ -42,7 +42,6 @@ struct Run_context
 /// goes to `finished` (from the thread that completed it, under the lock).
 class Chunk_assembly
 {
-  const Chunked_run& m_run;
   std::vector<Chunk_rows> m_rows;
   std::vector<std::size_t> m_missing_rows;
   std::unordered_map<std::size_t, std::vector<std::pair<std::size_t, std::size_t> > > m_slots; // vertex: (chunk, row)
@@ -51,7 +50,7 @@ class Chunk_assembly
 
 public:
   Chunk_assembly(const Chunked_run& run, const std::vector<std::size_t>& chunks)
-      : m_run(run), m_rows(run.chunk_count()), m_missing_rows(run.chunk_count(), 0)
+      : m_rows(run.chunk_count()), m_missing_rows(run.chunk_count(), 0)
   {
     for (std::size_t k : chunks) {
       m_rows[k].resize(run.chunk_length(k));
@@ -248,13 +247,15 @@ void work_on_chunks(const Run_context& context, const std::string& key, const st
   }
 }
 
-} // namespace
-
+/// The chunks that `folder` lacks (all of them without a folder) shared among
+/// the ranks: handed out in batches that shrink as the work runs out, so that
+/// a slow rank does not hold the job; rank 0 computes too, keeps the folder
+/// and fills `rows`. True on rank 0.
 bool run_chunks_on_ranks(const Base_vertex_job& job, const Chunked_run& run, const std::string& label,
                          const Row_computation& compute, const Checkpoint_folder* folder,
                          std::vector<std::vector<double> >& rows)
 {
-  const Mpi_session& mpi = Mpi_session::instance();
+  const Mpi_job& mpi = Mpi_job::instance();
   const Run_context context{job, run, label, compute};
   if (!job.share.empty()) throw Usage_error("--chunks shares the chunks among separate runs: not under MPI");
   // Every rank read the same mesh and options: their keys must agree.
@@ -359,13 +360,19 @@ bool run_chunks_on_ranks(const Base_vertex_job& job, const Chunked_run& run, con
   return true;
 }
 
+} // namespace
+
 #else
+
+namespace {
 
 bool run_chunks_on_ranks(const Base_vertex_job&, const Chunked_run&, const std::string&, const Row_computation&,
                          const Checkpoint_folder*, std::vector<std::vector<double> >&)
 {
   throw std::logic_error("this toposig was built without MPI");
 }
+
+} // namespace
 
 #endif
 
@@ -382,7 +389,7 @@ void read_all_chunks(const Checkpoint_folder& folder, std::vector<std::vector<do
 bool run_in_chunks(const Base_vertex_job& job, const Chunked_run& run, const std::string& label,
                    const Row_computation& compute, std::vector<std::vector<double> >& rows)
 {
-  const Mpi_session& mpi = Mpi_session::instance();
+  const Mpi_job& mpi = Mpi_job::instance();
   std::optional<Checkpoint_folder> folder;
   if (!job.checkpoint.empty() && mpi.rank() == 0) folder.emplace(job.checkpoint, run);
   if (mpi.size() > 1) return run_chunks_on_ranks(job, run, label, compute, folder ? &*folder : nullptr, rows);

@@ -97,9 +97,7 @@ int run_render(const Render_options& o)
   }
 
   const std::string path = o.mesh.path();
-  const Mesh mesh = read_mesh(path);
-  require_vertices_and_edges(mesh, path);
-  if (mesh.number_of_faces() == 0) throw Usage_error(path + " has no faces to draw");
+  const Mesh mesh = read_mesh_to_draw(path);
   Output_file output(output_path); // before the computation: an unwritable output fails at once
 
   auto file_name = [](const std::string& p) { return p.substr(p.find_last_of('/') + 1); };

@@ -4,14 +4,13 @@
 // `toposig view`: one self-contained HTML page to explore a mesh's geodesic
 // fields, persistence diagrams and signatures in a browser.
 
+#include "Base_vertex_job.h"
 #include "Commands.h"
-#include "Distance_backend_names.h"
 #include "Label_files.h"
 #include "Mesh_io.h"
 #include "Options.h"
 #include "Output_file.h"
 #include "Page_data.h"
-#include "Progress.h"
 #include "Text_input.h"
 #include "View_assets.h"
 
@@ -82,11 +81,10 @@ std::string shape_json(const Mesh& mesh, const std::string& name, bool edges,
   return json + "}";
 }
 
-Mesh read_mesh_to_draw(const std::string& path)
+/// A mesh to draw whose vertex indices fit the page's 32-bit arrays.
+Mesh read_mesh_for_page(const std::string& path)
 {
-  Mesh mesh = read_mesh(path);
-  require_vertices_and_edges(mesh, path);
-  if (mesh.number_of_faces() == 0) throw Usage_error(path + " has no faces to draw");
+  Mesh mesh = read_mesh_to_draw(path);
   if (mesh.number_of_vertices() > std::numeric_limits<std::uint32_t>::max())
     throw Usage_error(path + " has too many vertices for a page");
   return mesh;
@@ -101,7 +99,8 @@ int run_view(const View_options& o)
   // The command line and the inputs are checked before the (long) computation.
   const std::string output_path = picture_output_path(o.output, ".html");
   const std::string path = o.mesh.path();
-  const Mesh mesh = read_mesh_to_draw(path);
+  const Base_vertex_job job(read_mesh_for_page(path), o.distance, static_cast<std::size_t>(o.threads), o.quiet);
+  const Mesh& mesh = job.mesh;
   const std::size_t n = mesh.number_of_vertices();
   if (static_cast<unsigned long long>(o.vertex) >= n)
     throw Usage_error("--vertex " + std::to_string(o.vertex) + " is out of range: " + path + " has " +
@@ -111,7 +110,7 @@ int run_view(const View_options& o)
   Mesh target;
   std::vector<std::size_t> image;
   if (!o.map.empty()) {
-    target = read_mesh_to_draw(o.target);
+    target = read_mesh_for_page(o.target);
     image = read_vertex_map(o.map, n, target.number_of_vertices());
   }
   Output_file output(output_path); // before the computation: an unwritable output fails at once
@@ -122,19 +121,9 @@ int run_view(const View_options& o)
   const auto signature_np = TS::parameters::signature_dimension(static_cast<std::size_t>(o.dim))
                                 .use_log_scaling(!o.no_log)
                                 .add_eccentricity_term(o.ecc);
-  {
-    Progress progress("toposig view", n, !o.quiet && n > 100);
-    auto np = TS::parameters::number_of_threads(static_cast<std::size_t>(o.threads))
-                  .progress_callback([&progress](std::size_t done, std::size_t) {
-                    progress.update(done);
-                    return true;
-                  });
-    with_distance_backend(o.distance, [&](auto backend) {
-      TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(mesh, diagram_map,
-                                                                               np.distance_backend(backend));
-    });
-    progress.finish();
-  }
+  job.run_with_progress("toposig view", [&](const auto& np) {
+    TS::compute_vertex_persistence_diagrams<CGAL::Parallel_if_available_tag>(mesh, diagram_map, np);
+  });
   Little_endian_bytes signatures;
   for (const TS::Persistence_diagram& d : diagrams) {
     std::vector<double> s;
@@ -179,7 +168,7 @@ int run_view(const View_options& o)
   }
   data += "}";
 
-  const std::string title = html_text(file_name(path) + " - toposig view");
+  const std::string title = xml_escaped(file_name(path) + " - toposig view");
   const std::string empty;
   auto asset = [&](const char* name) -> const std::string* {
     const auto it = assets.find(name);

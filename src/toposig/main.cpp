@@ -4,18 +4,20 @@
 // toposig: stable topological signatures for points on 3D shapes, from the command line.
 
 #include "Commands.h"
-#include "Mpi_session.h"
+#include "Mpi_job.h"
 #include "Options.h"
 #include "Output_file.h"
 #include "Text_input.h"
 
 #include <CGAL/Topological_signatures_3/Segmentation/Invalid_face_labeling_model.h>
 
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <new>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -84,7 +86,7 @@ int run_tool(int argc, char** argv)
     return 2;
   }
   const std::string who = "toposig " + first;
-  const Mpi_session& mpi = Mpi_session::instance();
+  const Mpi_job& mpi = Mpi_job::instance();
   if (mpi.size() > 1 && first != "signatures" && first != "diagrams") {
     if (mpi.rank() == 0)
       std::cerr << who << " does not run on several MPI ranks: only signatures and diagrams do\n";
@@ -147,11 +149,16 @@ int run_tool(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-  toposig::Mpi_session& mpi = toposig::Mpi_session::instance();
+  toposig::Mpi_job& mpi = toposig::Mpi_job::instance();
   mpi.start(&argc, &argv);
   const int status = run_tool(argc, argv);
   // A rank that fails ends the whole job: the others may be waiting for it.
-  if (status != 0 && mpi.size() > 1) mpi.abort(status);
+  // An error on every rank (a usage error) is said by rank 0 alone: the
+  // others leave it a moment to say it before the job ends.
+  if (status != 0 && mpi.size() > 1) {
+    if (mpi.rank() != 0) std::this_thread::sleep_for(std::chrono::seconds(1));
+    mpi.abort(status);
+  }
   mpi.finish();
   return status;
 }

@@ -109,6 +109,12 @@
 
   // ---- the diagram: 0-dimensional persistence of the superlevel sets ----------
 
+  // The root of v's set in a union-find forest, halving the path on the way.
+  function findRoot(parent, v) {
+    while (parent[v] !== v) { parent[v] = parent[parent[v]]; v = parent[v]; }
+    return v;
+  }
+
   // The reachable vertices by decreasing value, ties by smaller index first; a
   // vertex joins the components of its earlier neighbours into the one with
   // the earliest peak (the elder rule), and each other one dies there as the
@@ -131,10 +137,6 @@
     const rank = new Int32Array(n).fill(-1);
     for (let i = 0; i < order.length; ++i) rank[order[i]] = i;
     const parent = new Int32Array(n), peak = new Int32Array(n);
-    function find(v) {
-      while (parent[v] !== v) { parent[v] = parent[parent[v]]; v = parent[v]; }
-      return v;
-    }
     const points = [];
     const roots = [];
     for (let i = 0; i < order.length; ++i) {
@@ -143,7 +145,7 @@
       for (let k = graph.offsets[v]; k < graph.offsets[v + 1]; ++k) {
         const u = graph.neighbours[k];
         if (rank[u] < 0 || rank[u] >= i) continue;
-        const r = find(u);
+        const r = findRoot(parent, u);
         if (roots.indexOf(r) < 0) roots.push(r);
       }
       if (roots.length === 0) { parent[v] = v; peak[v] = v; continue; }
@@ -567,7 +569,6 @@
     const parent = new Int32Array(n);
     let inside = 0, components = 0;
     for (let v = 0; v < n; ++v) parent[v] = v;
-    function find(v) { while (parent[v] !== v) { parent[v] = parent[parent[v]]; v = parent[v]; } return v; }
     for (let v = 0; v < n; ++v) {
       if (f[v] === Infinity) continue;
       if (f[v] <= r) { ++inside; continue; }
@@ -575,7 +576,7 @@
       for (let k = graph.offsets[v]; k < graph.offsets[v + 1]; ++k) {
         const u = graph.neighbours[k];
         if (f[u] === Infinity || f[u] <= r) continue;
-        const a = find(u), b = find(v);
+        const a = findRoot(parent, u), b = findRoot(parent, v);
         if (a !== b) { parent[a] = b; --components; }
       }
     }

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Topological_signatures_3 authors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
-#include "Mpi_session.h"
+#include "Mpi_job.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -12,22 +12,13 @@
 
 namespace toposig {
 
-Mpi_session& Mpi_session::instance()
+Mpi_job& Mpi_job::instance()
 {
-  static Mpi_session session;
-  return session;
+  static Mpi_job job;
+  return job;
 }
 
-bool Mpi_session::built_with_mpi()
-{
-#ifdef TOPOSIG_WITH_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
-void Mpi_session::start(int* argc, char*** argv)
+void Mpi_job::start(int* argc, char*** argv)
 {
 #ifdef TOPOSIG_WITH_MPI
   // Open MPI's, MPICH's and Slurm's launchers set these.
@@ -52,7 +43,7 @@ void Mpi_session::start(int* argc, char*** argv)
 #endif
 }
 
-void Mpi_session::finish()
+void Mpi_job::finish()
 {
 #ifdef TOPOSIG_WITH_MPI
   if (m_started) MPI_Finalize();
@@ -60,7 +51,7 @@ void Mpi_session::finish()
 #endif
 }
 
-void Mpi_session::abort(int status)
+void Mpi_job::abort(int status)
 {
   std::cerr.flush();
 #ifdef TOPOSIG_WITH_MPI
