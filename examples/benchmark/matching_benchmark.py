@@ -3,12 +3,16 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 """Shape matching on the TOSCA pairs (the paper's Figure 10), through toposig.
 
-For each pair of pairs.tsv: `toposig match` with and without the signature
-(the map before refinement and after ZoomOut), `toposig evaluate-map` on the
-four maps; then per class the mean error, the fractions within 0.05 and 0.1,
-strict and symmetry-aware, the timings, and the averaged cumulative curves as
-SVG.  TOSCA is read from its folder and never copied into the repository; all
-outputs go to OUT (in the build folder).
+For each pair of pairs.tsv: `toposig match --single` with and without the
+signature (the map before refinement and after ZoomOut), and `toposig match`
+as shipped (its candidate maps and the one it chooses by their quality without
+ground truth); `toposig evaluate-map` on all the maps; then per class the mean
+error, the fractions within 0.05 and 0.1, strict and symmetry-aware, the
+timings, and the averaged cumulative curves as SVG; for the chosen maps, the
+share within 0.05, the worst pair, how often the choice is the best candidate,
+and the ROC of each quality measure as a detector of failed maps.  TOSCA is
+read from its folder and never copied into the repository; all outputs go to
+OUT (in the build folder).
 
 The probe functions are weighted as in the paper (learned descriptor weights),
 held out by class: for each class, `toposig learn-weights` on all the pairs of
@@ -90,7 +94,12 @@ for c in classes:
     in_class = [p for p in pairs if class_of(p[0]) == c]
     chosen += in_class[: args.limit] if args.limit else in_class
 
-VARIANTS = [("with", []), ("without", ["--without-signature"])]
+VARIANTS = [("with", ["--single"]), ("without", ["--single", "--without-signature"])]
+# A map fails when its mean symmetry-aware error is above this (the ROC's positives).
+FAILURE = 0.04
+# A choice counts as the best candidate when its error is within this of the least.
+PICK_TOLERANCE = 0.001
+QUALITIES = ["distortion", "coverage", "orthogonality", "commutativity"]
 SIGNATURE_OPTIONS = ("--signature-dim", "--signature-weight")  # refused with --without-signature
 
 
@@ -123,7 +132,8 @@ def weights_flags(c, variant, flags):
             if class_of(a) != c:
                 training += [mesh(a), mesh(b), vts(a), vts(b)]
         out, seconds = run([args.toposig, "learn-weights", "--output", path, "--cache", cache_dir,
-                            "--regularization", args.regularization] + flags + variant_args(learn_extra, flags) +
+                            "--regularization", args.regularization] + [f for f in flags if f != "--single"] +
+                           variant_args(learn_extra, flags) +
                            training)
         print("weights for %s, %s the signature: %s" % (c, variant, out.strip().splitlines()[-1]), flush=True)
     return ["--probe-weights", path]
@@ -132,6 +142,28 @@ def weights_flags(c, variant, flags):
 STAGES = ["initial", "refined"]
 line_re = re.compile(r"map (\S+): mean (\S+) symmetry-aware (\S+); within 0.05: (\S+) symmetry-aware (\S+); "
                      r"within 0.1: (\S+) symmetry-aware (\S+)")
+
+
+def match_candidates(a, b):
+    """`toposig match` as shipped: its candidates (quality and true errors) and the one it chose."""
+    stem = os.path.join(maps_dir, "%s_%s_chosen" % (a, b))
+    flags = weights_flags(class_of(a), "with", [])
+    out, seconds = run([args.toposig, "match", mesh(a), mesh(b), "--output", stem + ".txt", "--cache", cache_dir,
+                        "--candidates", stem + ".csv", "--candidate-maps", stem + ".cand"] + extra + flags)
+    m = re.search(r"functional map and refinement in (\S+) s", out)
+    with open(stem + ".csv") as f:
+        candidates = list(csv.DictReader(f))
+    files = [stem + ".cand%d.txt" % i for i in range(len(candidates))]
+    out, _ = run([args.toposig, "evaluate-map", mesh(a), mesh(b)] + files +
+                 ["--truth", vts(a), vts(b), "--sym", vts(b, True)])
+    numbers = [line_re.search(l) for l in out.splitlines() if l.startswith("map ")]
+    rows = []
+    for c, n in zip(candidates, numbers):
+        rows.append({"name": c["name"], "chosen": c["chosen"] == "1",
+                     "quality": {q: float(c[q]) for q in QUALITIES},
+                     "mean": float(n.group(2)), "mean_sym": float(n.group(3)),
+                     "within005": float(n.group(4)), "within005_sym": float(n.group(5))})
+    return {"candidates": rows, "matching": float(m.group(1)) if m else None, "wall": seconds}
 results = []
 for a, b in chosen:
     files, timings = [], {}
@@ -162,11 +194,13 @@ for a, b in chosen:
                 "within01": float(m.group(6)), "within01_sym": float(m.group(7)),
                 "curve": [float(r[1 + column]) for r in rows[1:]],
                 "curve_sym": [float(r[2 + column]) for r in rows[1:]]}
+    record["choice"] = match_candidates(a, b)
     results.append(record)
     e = record["errors"]
-    print("%-10s %-10s sym mean: with %.4f -> %.4f, without %.4f -> %.4f; sym <= 0.05 with refined %.3f"
+    kept = [c for c in record["choice"]["candidates"] if c["chosen"]][0]
+    print("%-10s %-10s sym mean: with %.4f -> %.4f, without %.4f -> %.4f; sym <= 0.05 with refined %.3f, chosen %.3f"
           % (a, b, e["with/initial"]["mean_sym"], e["with/refined"]["mean_sym"], e["without/initial"]["mean_sym"],
-             e["without/refined"]["mean_sym"], e["with/refined"]["within005_sym"]), flush=True)
+             e["without/refined"]["mean_sym"], e["with/refined"]["within005_sym"], kept["within005_sym"]), flush=True)
 
 # The timing of one pair end to end, from the mesh files to the map written,
 # signature included, without the cache.
@@ -206,6 +240,51 @@ for c in classes + ["all"]:
 summary["classes_improved_before_refinement"] = improved
 summary["number_of_classes"] = len(classes)
 summary["refined_with_signature_sym_within005_over_pairs"] = summary["classes"]["all"]["with/refined"]["within005_sym"]
+
+
+# The choice among the candidates, and each quality measure as a detector of failed maps.
+def roc(scores, failed):
+    """(false positive rate, true positive rate, threshold) from the strictest threshold, and the area under it."""
+    points, positives, negatives = [(0.0, 0.0, float("inf"))], sum(failed), len(failed) - sum(failed)
+    order = sorted(range(len(scores)), key=lambda i: -scores[i])
+    tp = fp = 0
+    for rank, i in enumerate(order):
+        tp += failed[i]
+        fp += not failed[i]
+        if rank + 1 == len(order) or scores[order[rank + 1]] != scores[i]:
+            points.append((fp / max(negatives, 1), tp / max(positives, 1), scores[i]))
+    area = sum((x1 - x0) * (y0 + y1) / 2 for (x0, y0, _), (x1, y1, _) in zip(points, points[1:]))
+    return points, area
+
+
+chosen_rows = [[c for c in r["choice"]["candidates"] if c["chosen"]][0] for r in results]
+picked_best = sum(c["mean_sym"] <= min(x["mean_sym"] for x in r["choice"]["candidates"]) + PICK_TOLERANCE
+                  for c, r in zip(chosen_rows, results))
+worst = max(range(len(results)), key=lambda i: chosen_rows[i]["mean_sym"])
+choice = {"within005_sym": average([c["within005_sym"] for c in chosen_rows]),
+          "within005": average([c["within005"] for c in chosen_rows]),
+          "best_candidate_within005_sym": average([max(x["within005_sym"] for x in r["choice"]["candidates"])
+                                                   for r in results]),
+          "worst_pair": results[worst]["pair"], "worst_mean_sym": chosen_rows[worst]["mean_sym"],
+          "picked_best": picked_best / len(results), "pick_tolerance": PICK_TOLERANCE,
+          "candidates_per_pair": average([len(r["choice"]["candidates"]) for r in results]),
+          "matching_seconds": average([r["choice"]["matching"] for r in results]),
+          "single_matching_seconds": average([r["timings"]["with"]["matching"] for r in results]),
+          "failure": FAILURE, "roc": {}}
+every = [c for r in results for c in r["choice"]["candidates"]]
+failed = [c["mean_sym"] > FAILURE for c in every]
+with open(os.path.join(args.out, "roc.csv"), "w") as f:
+    f.write("measure,false_positive_rate,true_positive_rate,threshold\n")
+    for q in QUALITIES:
+        # Larger means worse for every measure but coverage.
+        scores = [-c["quality"][q] if q == "coverage" else c["quality"][q] for c in every]
+        points, area = roc(scores, failed)
+        best = max(points, key=lambda p: p[1] - p[0])
+        choice["roc"][q] = {"auc": area, "youden_threshold": -best[2] if q == "coverage" else best[2],
+                            "true_positive_rate": best[1], "false_positive_rate": best[0]}
+        for x, y, t in points:
+            f.write("%s,%.6f,%.6f,%.17g\n" % (q, x, y, -t if q == "coverage" else t))
+summary["choice"] = choice
 
 
 # The curves: one SVG per class, symmetry-aware (solid) and strict (dashed).
@@ -262,3 +341,15 @@ print("classes where the signature lowers the symmetry-aware mean error before r
 print("after ZoomOut, with the signature, fraction of points with symmetry-aware error <= 0.05 (mean over pairs): %.4f"
       % summary["refined_with_signature_sym_within005_over_pairs"])
 print("pair %s -> %s without cache, signature included, load to map written: %.2f s" % (ta, tb, cold))
+print("chosen maps (%.1f candidates per pair): symmetry-aware <= 0.05 %.4f (best candidate of each pair %.4f); "
+      "worst pair %s -> %s, mean symmetry-aware error %.4f; the best candidate (within %g) in %.3f of the pairs; "
+      "matching %.2f s (one map %.2f s)" % (
+          choice["candidates_per_pair"], choice["within005_sym"], choice["best_candidate_within005_sym"],
+          choice["worst_pair"][0], choice["worst_pair"][1], choice["worst_mean_sym"], PICK_TOLERANCE,
+          choice["picked_best"], choice["matching_seconds"], choice["single_matching_seconds"]))
+for q in QUALITIES:
+    r = choice["roc"][q]
+    print("%s as a detector of maps with mean symmetry-aware error > %g (%d of %d candidate maps): AUC %.3f; "
+          "best threshold %.4g (true positive rate %.3f, false positive rate %.3f)" % (
+              q, FAILURE, sum(failed), len(failed), r["auc"], r["youden_threshold"], r["true_positive_rate"],
+              r["false_positive_rate"]))

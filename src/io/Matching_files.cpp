@@ -44,7 +44,8 @@ bool find_matrix(const Shape_cache& cache, const std::string& key, Eigen::Matrix
 std::string matching_cache_key(int basis_size, int hks_times, int wks_energies, int signature_dimension)
 {
   // v3: vertices on no non-degenerate triangle are left out of the basis.
-  return "matching-v3:k" + std::to_string(basis_size) + ":h" + std::to_string(hks_times) + ":w" +
+  // v4: with the surface graph.
+  return "matching-v4:k" + std::to_string(basis_size) + ":h" + std::to_string(hks_times) + ":w" +
          std::to_string(wks_energies) + ":d" + std::to_string(signature_dimension);
 }
 
@@ -72,6 +73,18 @@ bool load_matching_shape(const Shape_cache& cache, const std::string& key, TS::M
   shape.basis.mass.setFromTriplets(diagonal.begin(), diagonal.end());
   shape.basis.area = areas(0, 0);
   shape.original_area = areas(1, 0);
+  // The surface graph: one row (from, to, length) per directed edge.
+  Eigen::MatrixXd arcs;
+  if (!find_matrix(cache, key + ".graph", arcs) || arcs.cols() != 3) return false;
+  std::vector<std::vector<std::pair<std::size_t, double>>> adjacency(vertices);
+  for (Eigen::Index r = 0; r < arcs.rows(); ++r) {
+    const double from = arcs(r, 0), to = arcs(r, 1);
+    if (!(from >= 0 && from < double(vertices) && to >= 0 && to < double(vertices)) || from != std::floor(from) ||
+        to != std::floor(to) || !(arcs(r, 2) >= 0))
+      return false;
+    adjacency[static_cast<std::size_t>(from)].emplace_back(static_cast<std::size_t>(to), arcs(r, 2));
+  }
+  shape.surface_graph = std::make_shared<const CGAL::Topological_signatures_3::internal::Compact_graph>(adjacency);
   return true;
 }
 
@@ -87,6 +100,14 @@ void store_matching_shape(const Shape_cache& cache, const std::string& key, cons
   store(".hks", shape.hks);
   store(".wks", shape.wks);
   if (shape.signatures.size() != 0) store(".signatures", shape.signatures);
+  if (shape.surface_graph) {
+    const auto& g = *shape.surface_graph;
+    Eigen::MatrixXd arcs(static_cast<Eigen::Index>(g.targets.size()), 3);
+    for (std::size_t i = 0; i + 1 < g.offsets.size(); ++i)
+      for (std::size_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e)
+        arcs.row(static_cast<Eigen::Index>(e)) << double(i), double(g.targets[e]), g.weights[e];
+    store(".graph", arcs);
+  }
 }
 
 Mesh read_triangle_mesh(const std::string& path)

@@ -323,22 +323,46 @@ py::tuple read_mesh(const std::string& path)
   return py::make_tuple(V, F);
 }
 
-py::array_t<std::int64_t> match(const Py_mesh& source, const Py_mesh& target, bool use_signature, int basis_size,
-                                int functional_map_size, bool zoomout)
+py::dict quality_dict(const TS::Map_quality& q)
 {
-  std::vector<Vertex> images(source.mesh.number_of_vertices());
-  auto map = boost::make_iterator_property_map(images.begin(), get(boost::vertex_index, source.mesh));
+  py::dict d;
+  d["distortion"] = q.distortion;
+  d["coverage"] = q.coverage;
+  d["orthogonality"] = q.orthogonality;
+  d["commutativity"] = q.commutativity;
+  return d;
+}
+
+// The map of the chosen candidate; with `return_quality`, also its quality and the candidates'.
+py::object match(const Py_mesh& source, const Py_mesh& target, bool use_signature, int basis_size,
+                 int functional_map_size, bool zoomout, bool compare_candidates, bool return_quality)
+{
+  TS::Matching_result result;
   {
     py::gil_scoped_release release;
-    TS::match_shapes<CGAL::Parallel_if_available_tag>(source.mesh, target.mesh, map,
-                                                      TS::parameters::use_signature(use_signature)
-                                                          .basis_size(basis_size)
-                                                          .functional_map_size(functional_map_size)
-                                                          .use_zoomout(zoomout));
+    const auto np = TS::parameters::use_signature(use_signature)
+                        .basis_size(basis_size)
+                        .functional_map_size(functional_map_size)
+                        .use_zoomout(zoomout)
+                        .compare_candidates(compare_candidates);
+    const TS::Matching_shape s = TS::prepare_matching_shape<CGAL::Parallel_if_available_tag>(source.mesh, np);
+    const TS::Matching_shape t = TS::prepare_matching_shape<CGAL::Parallel_if_available_tag>(target.mesh, np);
+    result = TS::match_prepared_shapes<CGAL::Parallel_if_available_tag>(s, t, np);
   }
-  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(images.size()));
-  for (std::size_t i = 0; i < images.size(); ++i) out.mutable_data()[i] = static_cast<std::int64_t>(images[i].idx());
-  return out;
+  const TS::Point_to_point_map& map = result.final_map();
+  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(map.size()));
+  for (std::size_t i = 0; i < map.size(); ++i) out.mutable_data()[i] = static_cast<std::int64_t>(map[i]);
+  if (!return_quality) return std::move(out);
+  py::dict quality = quality_dict(result.quality);
+  quality["chosen"] = result.candidates[result.chosen].name;
+  py::list candidates;
+  for (const TS::Matching_candidate& c : result.candidates) {
+    py::dict d = quality_dict(c.quality);
+    d["name"] = c.name;
+    candidates.append(d);
+  }
+  quality["candidates"] = candidates;
+  return py::make_tuple(out, quality);
 }
 
 /// A trained face labeler: the model of `train_face_labeling_model()`.
@@ -463,7 +487,8 @@ PYBIND11_MODULE(_toposig, m)
   m.def("bottleneck_distance", &bottleneck_distance, py::arg("a"), py::arg("b"));
   m.def("bottleneck_matching", &bottleneck_matching, py::arg("a"), py::arg("b"));
   m.def("match", &match, py::arg("source"), py::arg("target"), py::arg("use_signature") = true,
-        py::arg("basis_size") = 120, py::arg("functional_map_size") = 30, py::arg("zoomout") = true);
+        py::arg("basis_size") = 120, py::arg("functional_map_size") = 30, py::arg("zoomout") = true,
+        py::arg("compare_candidates") = true, py::arg("return_quality") = false);
   py::class_<Py_labeler>(m, "Labeler")
       .def("label", &label, py::arg("mesh"))
       .def("save", &save_labeler, py::arg("path"))

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 namespace toposig {
 
@@ -22,7 +23,8 @@ namespace {
 
 struct Match_options
 {
-  std::string source, target, output, initial_output, refine_map, probe_weights;
+  std::string source, target, output, initial_output, refine_map, probe_weights, candidates, candidate_maps;
+  double warn_distortion = default_warning_distortion;
   Matching_options matching;
   CLI::Option *zoomout_start_option = nullptr, *zoomout_step_option = nullptr;
 };
@@ -30,6 +32,20 @@ struct Match_options
 void write_map(Output_file& file, const TS::Point_to_point_map& map)
 {
   for (std::size_t t : map) file.stream() << t << '\n';
+  file.commit();
+}
+
+// One row per candidate: its name, its scores, whether it was chosen.
+void write_candidates(Output_file& file, const TS::Matching_result& result)
+{
+  std::ostream& out = file.stream();
+  out << "candidate,name,distortion,coverage,orthogonality,commutativity,chosen\n";
+  out.precision(17);
+  for (std::size_t i = 0; i < result.candidates.size(); ++i) {
+    const TS::Matching_candidate& c = result.candidates[i];
+    out << i << ",\"" << c.name << "\"," << c.quality.distortion << ',' << c.quality.coverage << ','
+        << c.quality.orthogonality << ',' << c.quality.commutativity << ',' << (i == result.chosen ? 1 : 0) << '\n';
+  }
   file.commit();
 }
 
@@ -53,6 +69,8 @@ int run_match(Match_options& o)
   Output_file map_file(o.output);
   std::unique_ptr<Output_file> initial_file;
   if (!o.initial_output.empty()) initial_file = std::make_unique<Output_file>(o.initial_output);
+  std::unique_ptr<Output_file> candidates_file;
+  if (!o.candidates.empty()) candidates_file = std::make_unique<Output_file>(o.candidates);
   // A map to refine is read before the shapes are prepared, so that a bad file
   // fails at once; refining uses the bases only, not the signatures.
   const bool refine = !o.refine_map.empty();
@@ -67,7 +85,24 @@ int run_match(Match_options& o)
       refine ? TS::refine_point_to_point_map<Matching_concurrency_tag>(source, target, given, named_parameters(p))
              : TS::match_prepared_shapes<Matching_concurrency_tag>(source, target, named_parameters(p));
   if (!quiet) std::cout << "functional map and refinement in " << seconds_since(matching) << " s\n";
+  const TS::Map_quality& q = result.quality;
+  std::cout << "map quality: geodesic distortion " << q.distortion << ", coverage " << q.coverage
+            << " (orthogonality " << q.orthogonality << ", commutativity " << q.commutativity << ")";
+  if (result.candidates.size() > 1)
+    std::cout << ", chosen among " << result.candidates.size() << " candidates: "
+              << result.candidates[result.chosen].name;
+  std::cout << '\n';
+  if (q.distortion > o.warn_distortion)
+    std::cerr << "warning: the map's geodesic distortion " << q.distortion << " is above " << o.warn_distortion
+              << ": it may be wrong on a part of the shape (see --candidates)\n";
+  // Every file opened before any is complete: one that cannot be written leaves none.
+  std::vector<std::unique_ptr<Output_file>> candidate_files;
+  if (!o.candidate_maps.empty())
+    for (std::size_t i = 0; i < result.candidates.size(); ++i)
+      candidate_files.push_back(std::make_unique<Output_file>(o.candidate_maps + std::to_string(i) + ".txt"));
+  for (std::size_t i = 0; i < candidate_files.size(); ++i) write_map(*candidate_files[i], result.candidates[i].map);
   if (initial_file) write_map(*initial_file, result.initial);
+  if (candidates_file) write_candidates(*candidates_file, result);
   write_map(map_file, result.final_map());
   if (!quiet) std::cout << "total " << seconds_since(start) << " s\n";
   return 0;
@@ -94,6 +129,18 @@ Command add_match_command(CLI::App& toposig)
   add_value(app, "-o,--output", o->output, "the refined map")->type_name("MAP")->required();
   add_value(app, "--initial-output", o->initial_output, "also the map before refinement (ICP and ZoomOut)")
       ->type_name("F");
+  add_value(app, "--candidates", o->candidates,
+            "also the candidate maps compared, one CSV row each: name, geodesic distortion, coverage, "
+            "orthogonality and commutativity residuals, whether chosen")
+      ->type_name("CSV");
+  add_value(app, "--candidate-maps", o->candidate_maps,
+            "also each candidate's map, in PREFIX0.txt, PREFIX1.txt, ... (the rows of --candidates)")
+      ->type_name("PREFIX");
+  app->add_flag("--single", o->matching.single_candidate,
+                "one candidate only, the map of the options as given (no comparison)");
+  add_non_negative(app, "--warn-distortion", o->warn_distortion,
+                   "warn when the chosen map's geodesic distortion is above this")
+      ->type_name("D");
   Matching_options& m = o->matching;
   m.add_to(app, true);
   CLI::Option* weights =

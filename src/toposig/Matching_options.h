@@ -17,6 +17,10 @@
 
 namespace toposig {
 
+/// Above this geodesic distortion, `match` warns that the map is likely wrong
+/// in places (set on the TOSCA pairs: see matching.md).
+constexpr double default_warning_distortion = 0.062;
+
 /// The library's functions run on all cores.
 typedef CGAL::Parallel_if_available_tag Matching_concurrency_tag;
 
@@ -31,6 +35,7 @@ struct Matching_options
   double commutativity_weight = 1, descriptor_commutativity_weight = 0.1;
   long long icp_iterations = 0, zoomout_start = 20, zoomout_step = 5;
   bool no_zoomout = false;
+  bool single_candidate = false;
   std::string cache;
   bool quiet = false;
   CLI::Option *fmap_size_option = nullptr, *signature_weight_option = nullptr;
@@ -59,7 +64,8 @@ inline auto named_parameters(const Matching_options& o)
       .icp_iterations(static_cast<int>(o.icp_iterations))
       .use_zoomout(!o.no_zoomout)
       .zoomout_start(static_cast<int>(o.zoomout_start))
-      .zoomout_step(static_cast<int>(o.zoomout_step));
+      .zoomout_step(static_cast<int>(o.zoomout_step))
+      .compare_candidates(!o.single_candidate);
 }
 
 /// A triangle mesh with more vertices than the basis asks.

@@ -8,6 +8,8 @@
 // on a mesh and a rigidly moved, re-indexed copy, where the true map is known;
 // the learned probe weights: the objective's gradient against finite
 // differences, and a probe the true map does not preserve weighted down; the
+// quality of a map without ground truth against closed cases and a second
+// shortest-path algorithm, and the choice among candidate maps; the
 // interface: the named parameters checked by name, the images in a vertex
 // property map, any triangle mesh type and its maps, the concurrency tags.
 
@@ -15,6 +17,7 @@
 #include <boost/test/included/unit_test.hpp>
 
 #include <CGAL/Topological_signatures_3/Shape_matching/map_evaluation.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/map_quality.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/match_shapes.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/probe_weight_learning.h>
 #include <CGAL/Topological_signatures_3/distance_backends.h>
@@ -537,6 +540,7 @@ BOOST_AUTO_TEST_CASE(bad_named_parameters_are_refused_by_name_before_any_work)
   refused(TS::parameters::icp_iterations(-1), "icp_iterations");
   refused(TS::parameters::zoomout_start(0), "zoomout_start");
   refused(TS::parameters::zoomout_step(0), "zoomout_step");
+  refused(TS::parameters::quality_samples(1), "quality_samples");
   refused(TS::parameters::probe_weights(std::vector<double>(59, 1.)), "probe_weights");
   std::vector<double> weights(60, 1.);
   weights[3] = -2;
@@ -642,6 +646,239 @@ BOOST_AUTO_TEST_CASE(learned_weights_turn_down_a_probe_the_true_map_does_not_pre
   std::vector<double> fewer = r.weights;
   fewer.pop_back();
   BOOST_CHECK_THROW(TS::match_prepared_shapes(s, t, np.probe_weights(fewer)), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(map_quality)
+
+// All-pairs shortest paths of a surface graph by Floyd-Warshall: another
+// algorithm than the library's Dijkstra.
+std::vector<std::vector<double>> all_pairs(const TS::internal::Compact_graph& g)
+{
+  const std::size_t n = g.number_of_vertices();
+  std::vector<std::vector<double>> d(n, std::vector<double>(n, std::numeric_limits<double>::infinity()));
+  for (std::size_t i = 0; i < n; ++i) {
+    d[i][i] = 0;
+    for (std::size_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e)
+      d[i][g.targets[e]] = std::min(d[i][g.targets[e]], g.weights[e]);
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) d[i][j] = std::min(d[i][j], d[i][k] + d[k][j]);
+  return d;
+}
+
+BOOST_AUTO_TEST_CASE(quality_of_the_identity_of_a_collapse_and_of_a_scramble)
+{
+  const Mesh m = unit_sphere(1); // 42 vertices
+  const std::size_t n = m.number_of_vertices();
+  const auto np = TS::parameters::basis_size(20).functional_map_size(12).use_signature(false);
+  const TS::Matching_shape s = TS::prepare_matching_shape(m, np);
+  BOOST_REQUIRE(s.surface_graph);
+  BOOST_CHECK_EQUAL(s.surface_graph->number_of_vertices(), n);
+  TS::Point_to_point_map identity(n), collapse(n, 5), scramble(n);
+  std::iota(identity.begin(), identity.end(), std::size_t(0));
+  for (std::size_t i = 0; i < n; ++i) scramble[i] = (i * 11 + 4) % n; // a permutation: 11 and 42 are coprime
+  const auto every_vertex = TS::parameters::quality_samples(static_cast<int>(n)).functional_map_size(12);
+  const TS::Map_quality same = TS::map_quality(s, s, identity, every_vertex);
+  BOOST_CHECK_SMALL(same.distortion, 1e-12); // d(x, y) and d(y, x) from two runs
+  BOOST_CHECK_EQUAL(same.coverage, 1.);
+  BOOST_CHECK_SMALL(same.orthogonality, 1e-9); // C = Phi^T M Phi = I
+  BOOST_CHECK_SMALL(same.commutativity, 1e-9);
+
+  // The distortion over every pair of vertices, from Floyd-Warshall.
+  const std::vector<std::vector<double>> d = all_pairs(*s.surface_graph);
+  auto brute_distortion = [&](const TS::Point_to_point_map& map) {
+    double sum = 0;
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j, ++pairs) sum += std::abs(d[i][j] - d[map[i]][map[j]]);
+    return sum / double(pairs);
+  };
+  for (const TS::Point_to_point_map& map : {collapse, scramble}) {
+    const TS::Map_quality q = TS::map_quality(s, s, map, every_vertex);
+    BOOST_CHECK_CLOSE(q.distortion, brute_distortion(map), 1e-9);
+    BOOST_CHECK(TS::map_quality<CGAL::Parallel_if_available_tag>(s, s, map, every_vertex).distortion == q.distortion);
+  }
+  const TS::Map_quality collapsed = TS::map_quality(s, s, collapse, every_vertex);
+  BOOST_CHECK_CLOSE(collapsed.coverage, 1. / double(n), 1e-12);
+  BOOST_CHECK_GT(collapsed.orthogonality, 0.5); // C^T C is of rank 1
+  // A permutation covers the whole target but keeps no distance.
+  const TS::Map_quality scrambled = TS::map_quality(s, s, scramble, every_vertex);
+  BOOST_CHECK_EQUAL(scrambled.coverage, 1.);
+  BOOST_CHECK_GT(scrambled.distortion, 0.1);
+
+  // Fewer samples: farthest-point samples, spread over the sphere, so the mean
+  // stays near that over all the pairs.
+  const TS::Map_quality sampled = TS::map_quality(s, s, scramble, TS::parameters::quality_samples(20));
+  BOOST_CHECK_CLOSE(sampled.distortion, scrambled.distortion, 25.);
+
+  // Refused: a shape without its graph, maps of the wrong size or out of the
+  // target, too few samples, a functional map larger than the bases.
+  TS::Matching_shape bare = s;
+  bare.surface_graph.reset();
+  BOOST_CHECK_THROW(TS::map_quality(bare, s, identity), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::map_quality(s, bare, identity), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::map_quality(s, s, TS::Point_to_point_map(n - 1, 0)), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::map_quality(s, s, TS::Point_to_point_map(n, n)), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::map_quality(s, s, identity, TS::parameters::quality_samples(1)), std::invalid_argument);
+  BOOST_CHECK_THROW(TS::map_quality(s, s, identity, TS::parameters::functional_map_size(21)), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(two_components_count_the_source_distance_of_a_pair_sent_apart)
+{
+  // Two tetrahedra far apart: a map that swaps the components of half the
+  // samples is distorted by the source distances of the pairs it separates.
+  const Mesh m = read(data("two_tetrahedra.off"));
+  const std::size_t n = m.number_of_vertices();
+  const TS::Matching_shape s = TS::prepare_matching_shape(m, TS::parameters::basis_size(4).functional_map_size(2)
+                                                                  .use_signature(false));
+  const std::vector<std::vector<double>> d = all_pairs(*s.surface_graph);
+  TS::Point_to_point_map map(n);
+  for (std::size_t i = 0; i < n; ++i) map[i] = i < 4 ? i : 0; // the second tetrahedron onto vertex 0
+  double sum = 0;
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (!std::isfinite(d[i][j])) continue; // across the source's components: not compared
+      ++pairs;
+      sum += std::isfinite(d[map[i]][map[j]]) ? std::abs(d[i][j] - d[map[i]][map[j]]) : d[i][j];
+    }
+  const TS::Map_quality q =
+      TS::map_quality(s, s, map, TS::parameters::quality_samples(static_cast<int>(n)).functional_map_size(2));
+  BOOST_CHECK_CLOSE(q.distortion, sum / double(pairs), 1e-9);
+  BOOST_CHECK_CLOSE(q.coverage, 4. / double(n), 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(the_candidate_of_widest_coverage_among_the_least_distorted_is_chosen)
+{
+  const Mesh m = read(data("elephant.off"));
+  std::vector<std::size_t> truth;
+  const Mesh copy = moved_reindexed_copy(m, truth, 11);
+  const auto np = TS::parameters::basis_size(40).functional_map_size(20);
+  const TS::Matching_shape s = TS::prepare_matching_shape(m, np), t = TS::prepare_matching_shape(copy, np);
+  auto check_choice = [&](const TS::Matching_result& r) {
+    BOOST_REQUIRE(r.chosen < r.candidates.size());
+    double least = r.candidates[0].quality.distortion;
+    for (const auto& c : r.candidates) least = std::min(least, c.quality.distortion);
+    // The rule, from the candidates' own scores: the widest coverage among the least distorted.
+    std::size_t expected = r.candidates.size();
+    for (std::size_t i = 0; i < r.candidates.size(); ++i)
+      if (r.candidates[i].quality.distortion <= 1.5 * least &&
+          (expected == r.candidates.size() ||
+           r.candidates[i].quality.coverage > r.candidates[expected].quality.coverage))
+        expected = i;
+    BOOST_CHECK_EQUAL(r.chosen, expected);
+    BOOST_CHECK(r.final_map() == r.candidates[r.chosen].map);
+    // Each candidate's quality is that of its map, as map_quality() gives it.
+    for (const auto& c : r.candidates) BOOST_CHECK_EQUAL(c.quality.coverage, TS::map_quality(s, t, c.map).coverage);
+  };
+  const TS::Matching_result r = TS::match_prepared_shapes(s, t, np);
+  std::vector<std::string> names;
+  for (const auto& c : r.candidates) names.push_back(c.name);
+  BOOST_TEST_MESSAGE("candidates: " << names.size() << ", chosen " << names[r.chosen]);
+  BOOST_REQUIRE_GE(names.size(), 2u);
+  BOOST_CHECK_EQUAL(names[0], "signature");
+  BOOST_CHECK_EQUAL(names[1], "no signature");
+  check_choice(r);
+  std::size_t exact = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) exact += r.final_map()[i] == truth[i];
+  BOOST_CHECK_GE(double(exact), 0.99 * double(truth.size()));
+  BOOST_CHECK_GT(r.quality.coverage, 0.98);
+  BOOST_CHECK_LT(r.quality.distortion, 1e-3);
+
+  // The same choice whatever the concurrency tag; one candidate without the
+  // comparison, the first one of the comparison.
+  const TS::Matching_result parallel = TS::match_prepared_shapes<CGAL::Parallel_if_available_tag>(s, t, np);
+  BOOST_CHECK(parallel.final_map() == r.final_map());
+  BOOST_CHECK_EQUAL(parallel.chosen, r.chosen);
+  const TS::Matching_result single = TS::match_prepared_shapes(s, t, np.compare_candidates(false));
+  BOOST_REQUIRE_EQUAL(single.candidates.size(), 1u);
+  BOOST_CHECK(single.final_map() == r.candidates[0].map);
+  BOOST_CHECK_EQUAL(single.quality.coverage, r.candidates[0].quality.coverage);
+
+  // With probe weights, each setting also with unit weights; without the
+  // signature, the other candidate has it (the shapes carry it).
+  const std::array<std::size_t, 3> counts = TS::probe_function_counts(np);
+  const std::vector<double> weights(counts[0] + counts[1] + counts[2], 1.5);
+  const TS::Matching_result weighted = TS::match_prepared_shapes(s, t, np.probe_weights(weights));
+  BOOST_REQUIRE_GE(weighted.candidates.size(), 4u);
+  BOOST_CHECK_EQUAL(weighted.candidates[0].name, "signature, given weights");
+  BOOST_CHECK_EQUAL(weighted.candidates[1].name, "no signature, given weights");
+  BOOST_CHECK_EQUAL(weighted.candidates[2].name, "signature, unit weights");
+  BOOST_CHECK_EQUAL(weighted.candidates[3].name, "no signature, unit weights");
+  check_choice(weighted);
+  const TS::Matching_result without = TS::match_prepared_shapes(s, t, np.use_signature(false));
+  BOOST_REQUIRE_GE(without.candidates.size(), 2u);
+  BOOST_CHECK_EQUAL(without.candidates[1].name, "signature");
+
+  // A refined given map carries its quality; a shape without its graph is refused.
+  const TS::Matching_result refined = TS::refine_point_to_point_map(s, t, truth, np);
+  BOOST_CHECK_EQUAL(refined.candidates.size(), 1u);
+  BOOST_CHECK_GT(refined.quality.coverage, 0.98);
+  TS::Matching_shape bare = t;
+  bare.surface_graph.reset();
+  BOOST_CHECK_THROW(TS::match_prepared_shapes(s, bare, np), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(a_symmetric_target_gets_a_flipped_candidate)
+{
+  // An elongated, bent ellipsoid with one mirror symmetry (y -> -y), intrinsic:
+  // the probes have no energy on the eigenfunctions it negates (fewer than half
+  // of the first ones, as on an animal), and the flip of the first candidate is
+  // another near-isometry, which covers the target as well.
+  Mesh m = unit_sphere(3);
+  for (Vertex v : m.vertices()) {
+    const Point& p = m.point(v);
+    m.point(v) = Point(p.x() + 0.2 * p.x() * p.x(), 0.35 * p.y(), 0.3 * p.z() + 0.3 * p.x() * p.x());
+  }
+  std::vector<std::size_t> truth;
+  const Mesh copy = moved_reindexed_copy(m, truth, 3);
+  const auto np = TS::parameters::basis_size(30).functional_map_size(12).zoomout_start(12).use_signature(false);
+  const TS::Matching_shape s = TS::prepare_matching_shape(m, np), t = TS::prepare_matching_shape(copy, np);
+  const TS::Matching_result r = TS::match_prepared_shapes(s, t, np);
+  BOOST_REQUIRE_GE(r.candidates.size(), 2u);
+  const TS::Matching_candidate& flipped = r.candidates.back();
+  BOOST_CHECK_EQUAL(flipped.name, "no signature, flipped");
+  BOOST_CHECK_GT(flipped.quality.coverage, 0.9);
+  BOOST_CHECK_LT(flipped.quality.distortion, 0.02);
+
+  // The signs found are those of the mirror: phi_j(mirror(x)) = sign_j phi_j(x).
+  const std::size_t n = m.number_of_vertices();
+  std::vector<std::size_t> mirror(n);
+  for (Vertex v : m.vertices()) {
+    const Point& p = m.point(v);
+    double best = std::numeric_limits<double>::infinity();
+    for (Vertex w : m.vertices()) {
+      const Point& q = m.point(w);
+      const double d = CGAL::squared_distance(q, Point(p.x(), -p.y(), p.z()));
+      if (d < best) {
+        best = d;
+        mirror[v.idx()] = w.idx();
+      }
+    }
+    BOOST_REQUIRE_SMALL(best, 1e-20); // the subdivided icosahedron is mirror symmetric
+  }
+  const TS::internal::Matching_parameters p = TS::internal::matching_parameters(np);
+  const Eigen::MatrixXd B = TS::spectral_coefficients(s.basis, 12, TS::internal::probe_functions(s, p));
+  const Eigen::VectorXd signs = TS::internal::symmetry_signs(B);
+  BOOST_REQUIRE_EQUAL(signs.size(), 12);
+  std::size_t antisymmetric = 0;
+  for (Eigen::Index j = 0; j < 12; ++j) {
+    double same = 0, norm = 0;
+    for (std::size_t x = 0; x < n; ++x) {
+      const double here = s.basis.eigenvectors(static_cast<Eigen::Index>(x), j);
+      same += here * s.basis.eigenvectors(static_cast<Eigen::Index>(mirror[x]), j);
+      norm += here * here;
+    }
+    BOOST_CHECK_CLOSE(std::abs(same / norm), 1., 1e-3); // simple eigenvalues: each function is (anti)symmetric
+    BOOST_CHECK_EQUAL(signs[j], same > 0 ? 1. : -1.);
+    antisymmetric += same < 0;
+  }
+  BOOST_CHECK_GT(antisymmetric, 0u);
+  BOOST_TEST_MESSAGE("ellipsoid: first distortion " << r.candidates[0].quality.distortion << ", flipped "
+                                                      << flipped.quality.distortion);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

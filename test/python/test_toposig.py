@@ -249,6 +249,19 @@ def test_match_recovers_a_moved_renumbered_copy(hand):
     image = toposig.match((V, F), (W, G))
     assert image.dtype == np.int64 and image.shape == (len(V),)
     assert np.mean(image == truth) > 0.9
+    # The quality of the chosen map, and its candidates: a near-isometry covers
+    # the target; one candidate without the comparison, the same map.
+    again, quality = toposig.match((V, F), (W, G), return_quality=True)
+    assert (again == image).all()
+    assert quality["coverage"] > 0.9 and 0 <= quality["distortion"] < 0.01
+    names = [c["name"] for c in quality["candidates"]]
+    assert names[:2] == ["signature", "no signature"] and quality["chosen"] in names
+    single, alone = toposig.match((V, F), (W, G), compare_candidates=False, return_quality=True)
+    assert [c["name"] for c in alone["candidates"]] == ["as given"]
+    assert np.mean(single == truth) > 0.9
+    # Two different shapes: a distorted map that covers less of its target.
+    _, failed = toposig.match((V, F), toposig.read_mesh(ELEPHANT), return_quality=True)
+    assert failed["distortion"] > 10 * quality["distortion"] and failed["coverage"] < quality["coverage"]
 
 
 def test_labeler_round_trip(tmp_path):

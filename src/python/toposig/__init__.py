@@ -122,13 +122,22 @@ def _as_mesh(mesh, name):
     return Mesh(V, F)
 
 
-def match(source, target, use_signature=True, basis_size=120, functional_map_size=30, zoomout=True):
+def match(source, target, use_signature=True, basis_size=120, functional_map_size=30, zoomout=True,
+          compare_candidates=True, return_quality=False):
     """A point-to-point map from ``source`` to ``target`` (each a Mesh or a (V, F) pair, triangle
     meshes): int64 of shape (n_source,), the target vertex of each source vertex.  Functional maps
     with the signature (``use_signature``), HKS and WKS as probe functions, on ``basis_size``
-    Laplace-Beltrami eigenfunctions, a ``functional_map_size`` map, refined by ZoomOut."""
+    Laplace-Beltrami eigenfunctions, a ``functional_map_size`` map, refined by ZoomOut; with
+    ``compare_candidates``, the best of a few candidate maps by their quality without ground truth
+    (with and without the signature, a left-right flip), at the cost of one map each.  With
+    ``return_quality``, returns ``(map, quality)``: a dict of the chosen map's ``distortion``
+    (geodesic, over sqrt(area)), ``coverage`` (share of the target's vertices that are images, over
+    its largest possible value),
+    ``orthogonality`` and ``commutativity`` (residuals of its functional map), the ``chosen``
+    candidate's name and the ``candidates`` (a list of such dicts with their ``name``)."""
     return _toposig.match(_as_mesh(source, "source"), _as_mesh(target, "target"), bool(use_signature),
-                          int(basis_size), int(functional_map_size), bool(zoomout))
+                          int(basis_size), int(functional_map_size), bool(zoomout), bool(compare_candidates),
+                          bool(return_quality))
 
 
 def train_labeler(meshes, labels, classifier="forest", use_signature=True, use_hks=True, smoothness=None,

@@ -1,7 +1,8 @@
 # Copyright (c) 2026 The Topological_signatures_3 authors.
 # SPDX-License-Identifier: LGPL-3.0-or-later
 """Shape matching: toposig match, evaluate-map and learn-weights."""
-from cli_case import (DATA, OUT, TOOL, Case, file_matches, line_count, lines, replace_each_line, script, tool, write)
+from cli_case import (DATA, EMPTY, EXAMPLES, OUT, TOOL, Case, exists, file_matches, line_count, lines,
+                      replace_each_line, same_files, script, tool, write)
 from cases.paths import BAD, ELEPHANT, KNOT, SCRIPT, TETRA, WRITE_SCRIPT
 
 # The options of the learn-weights cases and of the matches that use their weights.
@@ -9,9 +10,18 @@ LW_OPTIONS = ["--basis-size", "60", "--fmap-size", "30", "--quiet"]
 WEIGHTS_HEADER = "toposig-probe-weights 1 hks 25 wks 25 signature 10"
 
 
-def moved_copy(prefix):
-    """A rigidly moved, re-indexed copy of elephant.off and its true map (see make_moved_copy.py)."""
-    return script("make_moved_copy.py", ELEPHANT, f"{OUT}/{prefix}")
+HAND = EXAMPLES + "/hand.off"
+# What match prints of the chosen map, and its warning.
+QUALITY = r"map quality: geodesic distortion (\S+), coverage (\S+) \(orthogonality \S+, commutativity \S+\)"
+WARNING = r"^warning: the map's geodesic distortion \S+ is above \S+: it may be wrong on a part of the shape"
+CANDIDATES_HEADER = "candidate,name,distortion,coverage,orthogonality,commutativity,chosen\n"
+# At least 90 % of the points within 0.05 in evaluate-map's line.
+MOSTLY_WITHIN = r"within 0\.05: (1|0\.9[0-9]*) symmetry-aware"
+
+
+def moved_copy(prefix, mesh=ELEPHANT, *options):
+    """A rigidly moved, re-indexed copy of `mesh` and its true map (see make_moved_copy.py)."""
+    return script("make_moved_copy.py", mesh, f"{OUT}/{prefix}", *options)
 
 
 CASES = [
@@ -141,4 +151,51 @@ CASES = [
          setup=[write("id.map", lines(range(2080))), write("two.vts", lines([1, 2])),
                 write("three.vts", lines([1, 2, 3]))],
          stderr=r"different numbers of points \(2, 3\)"),
+    # The quality of the map and the choice among candidates, end to end: a mirror
+    # image of the hand, re-indexed (an intrinsic isometry: the exact map, every
+    # target vertex covered, no warning), and a jittered copy (near the exact map).
+    Case("match_reflected_copy",
+         [TOOL, "evaluate-map", HAND, f"{OUT}/mirror.off", f"{OUT}/mirror.map", "--truth", f"{OUT}/mirror.src.vts",
+          f"{OUT}/mirror.tgt.vts"], 0,
+         setup=[moved_copy("mirror", HAND, "--reflect"),
+                tool("match", HAND, f"{OUT}/mirror.off", "-o", f"{OUT}/mirror.map", "--candidates",
+                     f"{OUT}/mirror.csv", "--candidate-maps", f"{OUT}/mirror.cand", "--quiet",
+                     stdout=r"^map quality: geodesic distortion [0-9.e-]+, coverage 1 .*, chosen among [0-9] "
+                            r"candidates: signature\n$", stderr=EMPTY),
+                file_matches("mirror.csv", "^" + CANDIDATES_HEADER + r'0,"signature",[^\n]*,1\n1,"no signature",'),
+                same_files("mirror.cand0.txt", "mirror.map"), exists("mirror.cand1.txt")],
+         stdout=r"map [^ ]*mirror.map: mean 0 symmetry-aware 0. within 0.05: 1 "),
+    Case("match_jittered_copy",
+         [TOOL, "evaluate-map", HAND, f"{OUT}/jitter.off", f"{OUT}/jitter.map", "--truth", f"{OUT}/jitter.src.vts",
+          f"{OUT}/jitter.tgt.vts"], 0,
+         setup=[moved_copy("jitter", HAND, "--jitter", "0.3"),
+                tool("match", HAND, f"{OUT}/jitter.off", "-o", f"{OUT}/jitter.map", "--quiet",
+                     stdout="^" + QUALITY + ", chosen among [0-9] candidates: [a-z ,]+\n$", stderr=EMPTY)],
+         stdout=MOSTLY_WITHIN),
+    # Two different shapes: no good map exists, and match says so (and still writes its map).
+    Case("match_warns_of_a_failed_map", [TOOL, "match", HAND, ELEPHANT, "-o", f"{OUT}/wrong.map", "--quiet"], 0,
+         stdout="^" + QUALITY, stderr=WARNING, writes=["wrong.map"]),
+    Case("match_warning_threshold", [TOOL, "match", HAND, ELEPHANT, "-o", f"{OUT}/wrong.map", "--quiet",
+                                     "--warn-distortion", "10"], 0, stderr=EMPTY),
+    # One candidate with --single; the cache gives the same map and quality.
+    Case("match_single_candidate",
+         [TOOL, "match", HAND, f"{OUT}/single.off", "-o", f"{OUT}/again.map", "--single", "--cache", f"{OUT}/cache",
+          "--candidates", f"{OUT}/again.csv"], 0,
+         setup=[moved_copy("single", HAND),
+                tool("match", HAND, f"{OUT}/single.off", "-o", f"{OUT}/single.map", "--single", "--cache",
+                     f"{OUT}/cache", "--candidates", f"{OUT}/single.csv",
+                     stdout=r"source: 1197 vertices, basis and descriptors and signatures in ")],
+         stdout=r"source: 1197 vertices, from the cache in [^\n]*\n[\s\S]*" + QUALITY + r"\n",
+         then=[line_count("single.csv", 1, skip=1), file_matches("single.csv", r'\n0,"as given",[^\n]*,1\n$'),
+               same_files("single.map", "again.map"), same_files("single.csv", "again.csv")]),
+    Case("match_candidates_unwritable",
+         [TOOL, "match", HAND, HAND, "-o", f"{OUT}/never.map", "--candidates", f"{OUT}/no_such_folder/c.csv"], 2,
+         stderr=r"cannot write .*no_such_folder/c.csv: its folder .* does not exist", leaves_no=["never.map"]),
+    # A candidate map that cannot be written: found after the matching, and no output is left.
+    Case("match_candidate_maps_unwritable",
+         [TOOL, "match", HAND, HAND, "-o", f"{OUT}/never.map", "--candidates", f"{OUT}/never.csv", "--quiet",
+          "--candidate-maps", f"{OUT}/no_such_folder/c", "--basis-size", "20", "--without-signature"], 2,
+         stderr=r"cannot write .*no_such_folder/c0.txt", leaves_no=["never.map", "never.csv", "*.part*"]),
+    Case("match_bad_warning_threshold", [TOOL, "match", HAND, HAND, "-o", "x.map", "--warn-distortion", "nan"], 2,
+         stderr=r"--warn-distortion must be a finite number >= 0"),
 ]

@@ -5,11 +5,15 @@
 #define CGAL_TOPOLOGICAL_SIGNATURES_3_SHAPE_MATCHING_MATCH_SHAPES_H
 
 // The whole matching pipeline: per shape, the Laplace-Beltrami basis and the
-// probe functions (HKS, WKS, topological signature); per pair, the functional
-// map, its point-to-point map, and the refinements.
+// probe functions (HKS, WKS, topological signature); per pair, candidate
+// functional maps, their point-to-point maps and refinements, and the choice of
+// one by their quality without ground truth.
 
 #include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/Matching_shape.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/functional_map.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/internal/unfolded_edge_graph.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/map_quality.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/internal/Scaled_point_map.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/internal/matching_parameters.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/spectral_descriptors.h>
@@ -37,27 +41,34 @@ namespace CGAL {
 namespace Topological_signatures_3 {
 
 /// \ingroup PkgTopologicalSignatures3Matching
-/// What the matching needs of one shape, computed once per shape by
-/// `prepare_matching_shape()` (it may be cached): the basis and the probe
-/// functions of the mesh scaled to unit area (so that the descriptors of shapes
-/// of different sizes compare).  Row `i` of every matrix is the vertex of index
-/// `i` in the vertex index map the shape was prepared with.
-struct Matching_shape
+/// One of the maps that `match_prepared_shapes()` compares.
+struct Matching_candidate
 {
-  Laplace_beltrami_basis basis;  ///< of the unit-area mesh
-  Eigen::MatrixXd hks, wks;      ///< all times / energies, one column each
-  Eigen::MatrixXd signatures;    ///< vertices x D (empty when not computed)
-  double original_area = 0;      ///< area before scaling
+  /// What it was estimated with: "signature" or "no signature", then ", given
+  /// weights" or ", unit weights" when probe weights were given; the last may
+  /// be the first one's, then ", flipped": its left-right flip, when the target
+  /// shows an intrinsic symmetry.  Without `compare_candidates`, the one
+  /// candidate is "as given"; the refined map of `refine_point_to_point_map()`
+  /// is "given map".
+  std::string name;
+  Point_to_point_map map; ///< its last map (ZoomOut's, else ICP's, else the initial one)
+  Map_quality quality;    ///< of `map`
 };
 
 /// \ingroup PkgTopologicalSignatures3Matching
-/// The maps of one pair, by vertex indices (see `Point_to_point_map`).
+/// The maps of one pair, by vertex indices (see `Point_to_point_map`): those of
+/// the chosen candidate, its quality, and every candidate compared.
 struct Matching_result
 {
   Eigen::MatrixXd functional_map; ///< the estimated one, `functional_map_size` squared (after ICP if any)
   Point_to_point_map initial;     ///< of the estimated functional map (before ICP)
   Point_to_point_map icp;         ///< after ICP (empty without ICP)
   Point_to_point_map refined;     ///< after ZoomOut (empty without ZoomOut)
+  Map_quality quality;            ///< of `final_map()`
+  /// The candidates compared, in the order built (the first is the map of the
+  /// named parameters as given); one without `compare_candidates`.
+  std::vector<Matching_candidate> candidates;
+  std::size_t chosen = 0; ///< the index in `candidates` of the map returned
   /// The last map computed: ZoomOut's, else ICP's, else the initial one.
   const Point_to_point_map& final_map() const { return !refined.empty() ? refined : !icp.empty() ? icp : initial; }
 };
@@ -122,6 +133,7 @@ Matching_shape prepare_matching_shape(const TriangleMesh& mesh, const Matching_p
   shape.basis =
       laplace_beltrami_basis(cotangent_laplacian(mesh, parameters::vertex_point_map(scaled).vertex_index_map(vim)),
                              static_cast<std::size_t>(p.basis_size));
+  shape.surface_graph = unfolded_edge_graph(mesh, parameters::vertex_point_map(scaled).vertex_index_map(vim));
   shape.hks = heat_kernel_signatures(shape.basis, p.hks_times);
   shape.wks = wave_kernel_signatures(shape.basis, p.wks_energies);
   if (p.use_signature) {
@@ -214,27 +226,156 @@ void refine(const Matching_shape& source, const Matching_shape& target, const Ma
   }
 }
 
-// The estimated functional map of the weighted probes, its point-to-point map, refined.
-template <typename ConcurrencyTag>
-Matching_result match_prepared_shapes(const Matching_shape& source, const Matching_shape& target,
-                                      const Matching_parameters& p)
+// The estimated functional map of the weighted probes; `target_coefficients`
+// receives the probes' coefficients on the target basis.
+inline Eigen::MatrixXd estimated_functional_map(const Matching_shape& source, const Matching_shape& target,
+                                                const Matching_parameters& p, Eigen::MatrixXd& target_coefficients)
 {
   const Eigen::Index k = p.functional_map_size;
-  check_functional_map_size(source, target, k, "");
   const Eigen::MatrixXd FS = probe_functions(source, p), FT = probe_functions(target, p);
   const Eigen::MatrixXd A = spectral_coefficients(source.basis, k, FS);
-  const Eigen::MatrixXd B = spectral_coefficients(target.basis, k, FT);
+  target_coefficients = spectral_coefficients(target.basis, k, FT);
   std::vector<Eigen::MatrixXd> X, Y;
   if (p.descriptor_commutativity_weight > 0)
     for (Eigen::Index j = 0; j < FS.cols(); j += p.operator_stride) {
       X.push_back(multiplication_operator(source.basis, k, FS.col(j)));
       Y.push_back(multiplication_operator(target.basis, k, FT.col(j)));
     }
+  return estimate_functional_map(A, target_coefficients, source.basis.eigenvalues, target.basis.eigenvalues,
+                                 p.commutativity_weight, X, Y, p.descriptor_commutativity_weight);
+}
+
+// The signs of a left-right intrinsic symmetry R of the target on its first k
+// eigenfunctions (R phi_j = +-phi_j), from the probes' coefficients B (k x q):
+// the probes are intrinsic, so R keeps them, and their coefficients on an
+// antisymmetric eigenfunction vanish.  An eigenfunction is taken as
+// antisymmetric when its probe energy is below a fifth of the median one (on
+// symmetric shapes such as TOSCA's cats the antisymmetric ones are below 0.08 of
+// it, the symmetric ones above 0.4).  Empty when none is.
+inline Eigen::VectorXd symmetry_signs(const Eigen::MatrixXd& B)
+{
+  const Eigen::Index k = B.rows();
+  if (k < 3) return Eigen::VectorXd();
+  std::vector<double> energy(static_cast<std::size_t>(k - 1));
+  for (Eigen::Index j = 1; j < k; ++j) energy[static_cast<std::size_t>(j - 1)] = B.row(j).norm();
+  std::vector<double> sorted = energy;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  Eigen::VectorXd signs = Eigen::VectorXd::Ones(k);
+  bool flipped = false;
+  for (Eigen::Index j = 1; j < k; ++j)
+    if (energy[static_cast<std::size_t>(j - 1)] < 0.2 * median) {
+      signs[j] = -1;
+      flipped = true;
+    }
+  return flipped ? signs : Eigen::VectorXd();
+}
+
+// The maps of functional map `C`: its point-to-point map, refined.
+template <typename ConcurrencyTag>
+Matching_result maps_of_functional_map(const Matching_shape& source, const Matching_shape& target,
+                                       const Matching_parameters& p, const Eigen::MatrixXd& C)
+{
   Matching_result result;
-  result.functional_map = estimate_functional_map(A, B, source.basis.eigenvalues, target.basis.eigenvalues,
-                                                  p.commutativity_weight, X, Y, p.descriptor_commutativity_weight);
-  result.initial = point_to_point_map<ConcurrencyTag>(source.basis, target.basis, result.functional_map);
+  result.functional_map = C;
+  result.initial = point_to_point_map<ConcurrencyTag>(source.basis, target.basis, C);
   refine<ConcurrencyTag>(source, target, p, result);
+  return result;
+}
+
+// The probe settings of the candidates: as given, with the signature switched
+// (off, or on when both shapes have it), and each with unit weights when
+// weights were given.  The first is `p`.
+inline std::vector<std::pair<std::string, Matching_parameters>>
+candidate_parameters(const Matching_shape& source, const Matching_shape& target, const Matching_parameters& p)
+{
+  const std::size_t signature = static_cast<std::size_t>(p.signature_dimension);
+  const bool both_have_signature = source.signatures.cols() >= p.signature_dimension &&
+                                   target.signatures.cols() >= p.signature_dimension;
+  std::vector<Matching_parameters> settings{p};
+  if (p.use_signature || both_have_signature) {
+    Matching_parameters other = p;
+    other.use_signature = !p.use_signature;
+    if (!p.probe_weights.empty()) {
+      if (p.use_signature)
+        other.probe_weights.resize(p.probe_weights.size() - signature);
+      else
+        other.probe_weights.resize(p.probe_weights.size() + signature, 1.);
+    }
+    settings.push_back(other);
+  }
+  if (!p.probe_weights.empty())
+    for (std::size_t i = 0, given = settings.size(); i < given; ++i) {
+      Matching_parameters unit = settings[i];
+      unit.probe_weights.clear();
+      settings.push_back(unit);
+    }
+  std::vector<std::pair<std::string, Matching_parameters>> named;
+  for (const Matching_parameters& q : settings) {
+    std::string name = q.use_signature ? "signature" : "no signature";
+    if (!p.probe_weights.empty()) name += q.probe_weights.empty() ? ", unit weights" : ", given weights";
+    named.emplace_back(name, q);
+  }
+  return named;
+}
+
+// The candidate of largest coverage among those whose geodesic distortion is at
+// most 1.5 times the least (the first on ties).  On TOSCA the candidates'
+// distortions differ less than the distortion of the true map differs from 0
+// (its poses are far from isometric), so the distortion only rules out the
+// maps that fail on a whole part; between the others, the nearest to a
+// bijection is the most accurate most often (see matching.md).
+inline std::size_t chosen_candidate(const std::vector<Matching_candidate>& candidates)
+{
+  double least = candidates.front().quality.distortion;
+  for (const Matching_candidate& c : candidates) least = std::min(least, c.quality.distortion);
+  std::size_t chosen = candidates.size();
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (candidates[i].quality.distortion <= 1.5 * least &&
+        (chosen == candidates.size() || candidates[i].quality.coverage > candidates[chosen].quality.coverage))
+      chosen = i;
+  return chosen;
+}
+
+// The candidates of `p` (one without `compare_candidates`), each estimated,
+// converted, refined and scored; the result is the chosen one.
+template <typename ConcurrencyTag>
+Matching_result match_prepared_shapes(const Matching_shape& source, const Matching_shape& target,
+                                      const Matching_parameters& p)
+{
+  check_functional_map_size(source, target, p.functional_map_size, "");
+  const Distortion_reference reference =
+      checked_reference(source, target, static_cast<std::size_t>(p.quality_samples));
+  const std::vector<std::pair<std::string, Matching_parameters>> settings =
+      p.compare_candidates ? candidate_parameters(source, target, p)
+                           : std::vector<std::pair<std::string, Matching_parameters>>{{"as given", p}};
+  std::vector<Matching_result> results;
+  std::vector<Matching_candidate> candidates;
+  auto add = [&](const std::string& name, const Matching_parameters& q, const Eigen::MatrixXd& C) {
+    results.push_back(maps_of_functional_map<ConcurrencyTag>(source, target, q, C));
+    candidates.push_back({name, results.back().final_map(),
+                          internal::map_quality<ConcurrencyTag>(source, target, reference, results.back().final_map(),
+                                                                p.functional_map_size)});
+  };
+  Eigen::MatrixXd first, first_coefficients;
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    Eigen::MatrixXd B;
+    const Eigen::MatrixXd C = estimated_functional_map(source, target, settings[i].second, B);
+    add(settings[i].first, settings[i].second, C);
+    if (i == 0) {
+      first = C;
+      first_coefficients = std::move(B);
+    }
+  }
+  if (p.compare_candidates) {
+    const Eigen::VectorXd signs = symmetry_signs(first_coefficients);
+    if (signs.size() > 0) add(settings[0].first + ", flipped", p, first * signs.asDiagonal());
+  }
+  const std::size_t chosen = chosen_candidate(candidates);
+  Matching_result result = std::move(results[chosen]);
+  result.quality = candidates[chosen].quality;
+  result.candidates = std::move(candidates);
+  result.chosen = chosen;
   return result;
 }
 
@@ -342,6 +483,18 @@ Matching_shape prepare_matching_shape(const TriangleMesh& mesh,
 /// multiplication operators of the probes (`estimate_functional_map()`), its
 /// point-to-point map, then spectral ICP and ZoomOut as the named parameters ask.
 ///
+/// With `compare_candidates` (the default) it does so for several candidates
+/// and returns one, chosen by `map_quality()` without ground truth: the probes
+/// as given; with the signature switched (off, or on when both shapes carry
+/// it); each of these with unit weights when `probe_weights` are given; and the
+/// first one flipped left-right (its functional map times the signs of the
+/// target's eigenfunctions under an intrinsic symmetry, the ones on which the
+/// probes have almost no energy), when the target shows one.  Among the
+/// candidates whose geodesic distortion is at most 1.5 times the least, the one
+/// of widest coverage is chosen (see `Map_quality`).  The cost is that of one
+/// map per candidate: 2 or 3 without probe weights, 4 or 5 with them (half as
+/// many when the signature cannot be switched on: shapes prepared without it).
+///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), or `CGAL::Parallel_tag`
 ///         (needs TBB) for the nearest-neighbour searches on all cores; the
 ///         result does not depend on it.
@@ -445,6 +598,18 @@ Matching_shape prepare_matching_shape(const TriangleMesh& mesh,
 ///     \cgalParamType{a positive integer}
 ///     \cgalParamDefault{5}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{compare_candidates}
+///     \cgalParamDescription{whether several candidate maps are computed and one chosen by its quality (see
+///                           `match_prepared_shapes()`); `false`: the one map of the parameters as given}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{quality_samples}
+///     \cgalParamDescription{the number of sampled source vertices of the geodesic distortion (see `map_quality()`)}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{100}
+///     \cgalParamExtra{at least 2}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \return the maps by vertex indices: entry `i` of each is the index of the
@@ -452,8 +617,10 @@ Matching_shape prepare_matching_shape(const TriangleMesh& mesh,
 ///         prepared with.
 /// \throws std::invalid_argument for a bad named parameter (naming it), a
 ///         functional map larger than a basis, probe weights that do not fit
-///         the shapes' probe functions, or a shape prepared without the signature
-///         when `use_signature` is `true`.
+///         the shapes' probe functions, a shape prepared without the signature
+///         when `use_signature` is `true`, or a shape without its
+///         `surface_graph` (the quality of the map needs it, also without
+///         `compare_candidates`).
 /// \throws std::overflow_error when the estimated functional map is not finite
 ///         (descriptors or weights whose squares overflow).
 template <typename ConcurrencyTag = CGAL::Sequential_tag,
@@ -510,10 +677,17 @@ Matching_result match_prepared_shapes(const Matching_shape& source, const Matchi
 ///     \cgalParamType{a positive integer}
 ///     \cgalParamDefault{5}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{quality_samples}
+///     \cgalParamDescription{the number of sampled source vertices of the geodesic distortion (see `map_quality()`)}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{100}
+///     \cgalParamExtra{at least 2}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \throws std::invalid_argument for a bad named parameter, or a map that does
-///         not send each source vertex to a target vertex.
+/// \throws std::invalid_argument for a bad named parameter, a map that does
+///         not send each source vertex to a target vertex, or a shape without
+///         its `surface_graph`.
 template <typename ConcurrencyTag = CGAL::Sequential_tag,
           typename NamedParameters = parameters::Default_named_parameters>
 Matching_result refine_point_to_point_map(const Matching_shape& source, const Matching_shape& target,
@@ -521,10 +695,15 @@ Matching_result refine_point_to_point_map(const Matching_shape& source, const Ma
                                           const NamedParameters& np = parameters::default_values())
 {
   const internal::Matching_parameters p = internal::matching_parameters(np);
+  const internal::Distortion_reference reference =
+      internal::checked_reference(source, target, static_cast<std::size_t>(p.quality_samples));
   Matching_result result;
   result.initial = map;
   result.functional_map = functional_map_of(source.basis, target.basis, map, p.functional_map_size);
   internal::refine<ConcurrencyTag>(source, target, p, result);
+  result.quality = internal::map_quality<ConcurrencyTag>(source, target, reference, result.final_map(),
+                                                         p.functional_map_size);
+  result.candidates.push_back({"given map", result.final_map(), result.quality});
   return result;
 }
 
@@ -534,8 +713,10 @@ Matching_result refine_point_to_point_map(const Matching_shape& source, const Ma
 /// signatures and the topological signature of the vertices: both meshes are
 /// scaled to unit area, the functional map of the probes is estimated, turned
 /// into a point-to-point map and refined by spectral ICP and ZoomOut (Melzi et
-/// al. 2019).  `prepare_matching_shape()` then `match_prepared_shapes()` do the
-/// same in two stages.
+/// al. 2019), for several candidate settings, among which one map is chosen by
+/// its quality without ground truth (see `match_prepared_shapes()`).
+/// `prepare_matching_shape()` then `match_prepared_shapes()` do the same in two
+/// stages, and give the candidates and their quality.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), or `CGAL::Parallel_tag`
 ///         (needs TBB) for the signatures and the nearest-neighbour searches on
@@ -645,6 +826,18 @@ Matching_result refine_point_to_point_map(const Matching_shape& source, const Ma
 ///     \cgalParamDescription{the growth of the functional map at each ZoomOut step}
 ///     \cgalParamType{a positive integer}
 ///     \cgalParamDefault{5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{compare_candidates}
+///     \cgalParamDescription{whether several candidate maps are computed and one chosen by its quality (see
+///                           `match_prepared_shapes()`); `false`: the one map of the parameters as given}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{quality_samples}
+///     \cgalParamDescription{the number of sampled source vertices of the geodesic distortion (see `map_quality()`)}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{100}
+///     \cgalParamExtra{at least 2}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{a property map associating points to the vertices of the mesh}

@@ -43,6 +43,8 @@ struct Matching_parameters
   bool use_zoomout = true;
   int zoomout_start = 20; // the smaller of it and functional_map_size is used
   int zoomout_step = 5;
+  int quality_samples = 100;
+  bool compare_candidates = true;
 };
 
 /// The numbers of HKS, WKS and signature probe functions of `p`, in the order
@@ -130,6 +132,9 @@ Matching_parameters matching_parameters(const NamedParameters& np)
       choose_parameter(get_parameter(np, internal_np::zoomout_start), p.zoomout_start), "zoomout_start", 1);
   p.zoomout_step = checked_integer(choose_parameter(get_parameter(np, internal_np::zoomout_step), p.zoomout_step),
                                    "zoomout_step", 1);
+  p.quality_samples = checked_integer(
+      choose_parameter(get_parameter(np, internal_np::quality_samples), p.quality_samples), "quality_samples", 2);
+  p.compare_candidates = choose_parameter(get_parameter(np, internal_np::compare_candidates), p.compare_candidates);
 
   if constexpr (!is_default_parameter<NamedParameters, internal_np::probe_weights_t>::value) {
     const auto& weights = parameters::get_parameter_reference(np, internal_np::probe_weights);
