@@ -70,8 +70,9 @@ int main(int argc, char** argv)
 
   // Each shape is prepared once: unit-area scaling, basis, HKS, WKS, signatures.
   // The same named parameters serve every call: the estimated maps themselves
-  // are compared, without ZoomOut.
-  const auto np = TS::parameters::basis_size(60).use_zoomout(false);
+  // are compared, without ZoomOut, and each is the one map of its weights (no
+  // choice among candidates, which would try unit weights too).
+  const auto np = TS::parameters::basis_size(60).use_zoomout(false).compare_candidates(false);
   const TS::Matching_shape source = TS::prepare_matching_shape(mesh, np);
   const TS::Matching_shape train = TS::prepare_matching_shape(train_copy, np);
   const TS::Matching_shape test = TS::prepare_matching_shape(test_copy, np);
