@@ -6,18 +6,12 @@
 
 #include <CGAL/Topological_signatures_3/Shape_matching/Laplace_beltrami_basis.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/functional_map.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/internal/for_each_dijkstra_run.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/internal/unfolded_edge_graph.h>
-#include <CGAL/Topological_signatures_3/internal/Compact_dijkstra_solver.h>
 #include <CGAL/Topological_signatures_3/internal/for_each_base_vertex.h>
 #include <CGAL/Topological_signatures_3/parameters.h>
 
 #include <CGAL/tags.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +20,6 @@
 #include <utility>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -153,34 +146,12 @@ std::vector<Map_errors> evaluate_maps(const TriangleMesh& target, const std::vec
         (slot == 0 ? to_true : to_symmetric)[m][k] = d[maps[m][source_points[k]]] / unit;
   };
   if constexpr (parameters::is_default_parameter<NamedParameters, internal_np::distance_backend_t>::value) {
-    const std::shared_ptr<const internal::Compact_graph> graph = internal::unfolded_edge_graph(target, np);
-    auto run = [&](std::size_t begin, std::size_t end) {
-      internal::Compact_dijkstra_solver dijkstra(graph);
-      std::vector<double> d;
-      for (std::size_t i = begin; i < end; ++i) {
-        const std::size_t s = static_cast<std::size_t>(get(vim, sources[i]));
-        dijkstra(s, d);
-        record(s, d);
-      }
-    };
-#ifndef CGAL_LINKED_WITH_TBB
-    static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                  "Parallel_tag is enabled but TBB is unavailable.");
-    run(0, sources.size());
-#else
     const std::size_t threads =
         parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_threads), std::size_t(0));
-    if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && threads != 1) {
-      // At most `threads` threads, as for the other distances (for_each_base_vertex()).
-      tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : static_cast<int>(threads));
-      arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 16),
-                          [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
-      });
-    } else {
-      run(0, sources.size());
-    }
-#endif
+    internal::for_each_dijkstra_run<ConcurrencyTag>(
+        internal::unfolded_edge_graph(target, np), sources.size(), 16, threads,
+        [&](std::size_t i) { return static_cast<std::size_t>(get(vim, sources[i])); },
+        [&](std::size_t i, const std::vector<double>& d) { record(static_cast<std::size_t>(get(vim, sources[i])), d); });
   } else {
     auto np_sources = np.base_vertices(sources);
     typedef internal::Base_vertex_pipeline<TriangleMesh, decltype(np_sources)> Pipeline;

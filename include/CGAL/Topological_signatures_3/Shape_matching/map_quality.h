@@ -12,6 +12,7 @@
 
 #include <CGAL/Topological_signatures_3/Shape_matching/Matching_shape.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/functional_map.h>
+#include <CGAL/Topological_signatures_3/Shape_matching/internal/for_each_dijkstra_run.h>
 #include <CGAL/Topological_signatures_3/Shape_matching/internal/matching_parameters.h>
 #include <CGAL/Topological_signatures_3/internal/Compact_dijkstra_solver.h>
 #include <CGAL/Topological_signatures_3/internal/Compact_graph.h>
@@ -21,18 +22,12 @@
 
 #include <Eigen/Dense>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -134,31 +129,17 @@ double geodesic_distortion(const Distortion_reference& reference, const std::sha
   for (std::size_t i = 0; i < s; ++i) images[i] = map[reference.samples[i]];
   std::vector<double> sums(s, 0.);
   std::vector<std::size_t> counts(s, 0);
-  auto run = [&](std::size_t begin, std::size_t end) {
-    Compact_dijkstra_solver dijkstra(target);
-    std::vector<double> d;
-    for (std::size_t i = begin; i < end; ++i) {
-      dijkstra(images[i], d);
-      for (std::size_t j = i + 1; j < s; ++j) {
-        const double ds = reference.distances(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-        if (!std::isfinite(ds)) continue;
-        const double dt = d[images[j]];
-        sums[i] += std::isfinite(dt) ? std::abs(ds - dt) : ds;
-        ++counts[i];
-      }
-    }
-  };
-#ifndef CGAL_LINKED_WITH_TBB
-  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                "Parallel_tag is enabled but TBB is unavailable.");
-  run(0, s - 1);
-#else
-  if constexpr (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s - 1, 4),
-                      [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
-  else
-    run(0, s - 1);
-#endif
+  for_each_dijkstra_run<ConcurrencyTag>(
+      target, s - 1, 4, 0, [&](std::size_t i) { return images[i]; },
+      [&](std::size_t i, const std::vector<double>& d) {
+        for (std::size_t j = i + 1; j < s; ++j) {
+          const double ds = reference.distances(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+          if (!std::isfinite(ds)) continue;
+          const double dt = d[images[j]];
+          sums[i] += std::isfinite(dt) ? std::abs(ds - dt) : ds;
+          ++counts[i];
+        }
+      });
   double sum = 0;
   std::size_t count = 0;
   for (std::size_t i = 0; i < s; ++i) {
