@@ -145,7 +145,8 @@ line_re = re.compile(r"map (\S+): mean (\S+) symmetry-aware (\S+); within 0.05: 
 
 
 def match_candidates(a, b):
-    """`toposig match` as shipped: its candidates (quality and true errors) and the one it chose."""
+    """`toposig match` as shipped: its candidates (quality and true errors), the one it chose and its map
+    (the chosen candidate's, or that map refined on with --candidate-basis-size)."""
     stem = os.path.join(maps_dir, "%s_%s_chosen" % (a, b))
     flags = weights_flags(class_of(a), "with", [])
     out, seconds = run([args.toposig, "match", mesh(a), mesh(b), "--output", stem + ".txt", "--cache", cache_dir,
@@ -153,17 +154,18 @@ def match_candidates(a, b):
     m = re.search(r"functional map and refinement in (\S+) s", out)
     with open(stem + ".csv") as f:
         candidates = list(csv.DictReader(f))
-    files = [stem + ".cand%d.txt" % i for i in range(len(candidates))]
+    files = [stem + ".cand%d.txt" % i for i in range(len(candidates))] + [stem + ".txt"]
     out, _ = run([args.toposig, "evaluate-map", mesh(a), mesh(b)] + files +
                  ["--truth", vts(a), vts(b), "--sym", vts(b, True)])
     numbers = [line_re.search(l) for l in out.splitlines() if l.startswith("map ")]
-    rows = []
-    for c, n in zip(candidates, numbers):
-        rows.append({"name": c["name"], "chosen": c["chosen"] == "1",
-                     "quality": {q: float(c[q]) for q in QUALITIES},
-                     "mean": float(n.group(2)), "mean_sym": float(n.group(3)),
-                     "within005": float(n.group(4)), "within005_sym": float(n.group(5))})
-    return {"candidates": rows, "matching": float(m.group(1)) if m else None, "wall": seconds}
+
+    def errors(n):
+        return {"mean": float(n.group(2)), "mean_sym": float(n.group(3)),
+                "within005": float(n.group(4)), "within005_sym": float(n.group(5))}
+    rows = [dict(name=c["name"], chosen=c["chosen"] == "1", quality={q: float(c[q]) for q in QUALITIES}, **errors(n))
+            for c, n in zip(candidates, numbers)]
+    return {"candidates": rows, "final": errors(numbers[-1]), "matching": float(m.group(1)) if m else None,
+            "wall": seconds}
 results = []
 for a, b in chosen:
     files, timings = [], {}
@@ -197,7 +199,7 @@ for a, b in chosen:
     record["choice"] = match_candidates(a, b)
     results.append(record)
     e = record["errors"]
-    kept = [c for c in record["choice"]["candidates"] if c["chosen"]][0]
+    kept = record["choice"]["final"]
     print("%-10s %-10s sym mean: with %.4f -> %.4f, without %.4f -> %.4f; sym <= 0.05 with refined %.3f, chosen %.3f"
           % (a, b, e["with/initial"]["mean_sym"], e["with/refined"]["mean_sym"], e["without/initial"]["mean_sym"],
              e["without/refined"]["mean_sym"], e["with/refined"]["within005_sym"], kept["within005_sym"]), flush=True)
@@ -260,12 +262,13 @@ def roc(scores, failed):
 chosen_rows = [[c for c in r["choice"]["candidates"] if c["chosen"]][0] for r in results]
 picked_best = sum(c["mean_sym"] <= min(x["mean_sym"] for x in r["choice"]["candidates"]) + PICK_TOLERANCE
                   for c, r in zip(chosen_rows, results))
-worst = max(range(len(results)), key=lambda i: chosen_rows[i]["mean_sym"])
-choice = {"within005_sym": average([c["within005_sym"] for c in chosen_rows]),
-          "within005": average([c["within005"] for c in chosen_rows]),
+final_rows = [r["choice"]["final"] for r in results]
+worst = max(range(len(results)), key=lambda i: final_rows[i]["mean_sym"])
+choice = {"within005_sym": average([c["within005_sym"] for c in final_rows]),
+          "within005": average([c["within005"] for c in final_rows]),
           "best_candidate_within005_sym": average([max(x["within005_sym"] for x in r["choice"]["candidates"])
                                                    for r in results]),
-          "worst_pair": results[worst]["pair"], "worst_mean_sym": chosen_rows[worst]["mean_sym"],
+          "worst_pair": results[worst]["pair"], "worst_mean_sym": final_rows[worst]["mean_sym"],
           "picked_best": picked_best / len(results), "pick_tolerance": PICK_TOLERANCE,
           "candidates_per_pair": average([len(r["choice"]["candidates"]) for r in results]),
           "matching_seconds": average([r["choice"]["matching"] for r in results]),

@@ -335,7 +335,8 @@ py::dict quality_dict(const TS::Map_quality& q)
 
 // The map of the chosen candidate; with `return_quality`, also its quality and the candidates'.
 py::object match(const Py_mesh& source, const Py_mesh& target, bool use_signature, int basis_size,
-                 int functional_map_size, bool zoomout, bool compare_candidates, bool return_quality)
+                 int functional_map_size, bool zoomout, bool compare_candidates, bool return_quality,
+                 int candidate_basis_size)
 {
   TS::Matching_result result;
   {
@@ -344,7 +345,8 @@ py::object match(const Py_mesh& source, const Py_mesh& target, bool use_signatur
                         .basis_size(basis_size)
                         .functional_map_size(functional_map_size)
                         .use_zoomout(zoomout)
-                        .compare_candidates(compare_candidates);
+                        .compare_candidates(compare_candidates)
+                        .candidate_basis_size(candidate_basis_size);
     const TS::Matching_shape s = TS::prepare_matching_shape<CGAL::Parallel_if_available_tag>(source.mesh, np);
     const TS::Matching_shape t = TS::prepare_matching_shape<CGAL::Parallel_if_available_tag>(target.mesh, np);
     result = TS::match_prepared_shapes<CGAL::Parallel_if_available_tag>(s, t, np);
@@ -488,7 +490,7 @@ PYBIND11_MODULE(_toposig, m)
   m.def("bottleneck_matching", &bottleneck_matching, py::arg("a"), py::arg("b"));
   m.def("match", &match, py::arg("source"), py::arg("target"), py::arg("use_signature") = true,
         py::arg("basis_size") = 120, py::arg("functional_map_size") = 30, py::arg("zoomout") = true,
-        py::arg("compare_candidates") = true, py::arg("return_quality") = false);
+        py::arg("compare_candidates") = true, py::arg("return_quality") = false, py::arg("candidate_basis_size") = 0);
   py::class_<Py_labeler>(m, "Labeler")
       .def("label", &label, py::arg("mesh"))
       .def("save", &save_labeler, py::arg("path"))

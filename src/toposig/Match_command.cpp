@@ -61,6 +61,13 @@ int run_match(Match_options& o)
   if (o.zoomout_start_option->count() > 0 && p.zoomout_start > p.functional_map_size)
     throw Usage_error("--zoomout-start " + std::to_string(p.zoomout_start) + " is above --fmap-size " +
                       std::to_string(p.functional_map_size) + ": ZoomOut starts from a block of the estimated map");
+  const long long zoomout_begin = std::min(p.zoomout_start, p.functional_map_size);
+  if (p.candidate_basis_size > 0 && (p.candidate_basis_size < zoomout_begin || p.candidate_basis_size > p.basis_size))
+    throw Usage_error("--candidate-basis-size " + std::to_string(p.candidate_basis_size) +
+                      " must be 0 or between the ZoomOut start (" + std::to_string(zoomout_begin) +
+                      ") and --basis-size (" + std::to_string(p.basis_size) + ")");
+  if (p.candidate_basis_size > 0 && p.no_zoomout)
+    throw Usage_error("--candidate-basis-size stops the candidates' ZoomOut: it needs ZoomOut (not --no-zoomout)");
   if (!o.probe_weights.empty())
     p.probe_weights = read_probe_weights(o.probe_weights, probe_layout(p), probe_count(p));
 
@@ -71,6 +78,10 @@ int run_match(Match_options& o)
   if (!o.initial_output.empty()) initial_file = std::make_unique<Output_file>(o.initial_output);
   std::unique_ptr<Output_file> candidates_file;
   if (!o.candidates.empty()) candidates_file = std::make_unique<Output_file>(o.candidates);
+  // The number of candidates is known after the computation; there is always a
+  // first one, whose file tells at once whether PREFIX can be written.
+  std::vector<std::unique_ptr<Output_file>> candidate_files;
+  if (!o.candidate_maps.empty()) candidate_files.push_back(std::make_unique<Output_file>(o.candidate_maps + "0.txt"));
   // A map to refine is read before the shapes are prepared, so that a bad file
   // fails at once; refining uses the bases only, not the signatures.
   const bool refine = !o.refine_map.empty();
@@ -96,9 +107,8 @@ int run_match(Match_options& o)
     std::cerr << "warning: the map's geodesic distortion " << q.distortion << " is above " << o.warn_distortion
               << ": it may be wrong on a part of the shape (see --candidates)\n";
   // Every file opened before any is complete: one that cannot be written leaves none.
-  std::vector<std::unique_ptr<Output_file>> candidate_files;
   if (!o.candidate_maps.empty())
-    for (std::size_t i = 0; i < result.candidates.size(); ++i)
+    for (std::size_t i = 1; i < result.candidates.size(); ++i)
       candidate_files.push_back(std::make_unique<Output_file>(o.candidate_maps + std::to_string(i) + ".txt"));
   for (std::size_t i = 0; i < candidate_files.size(); ++i) write_map(*candidate_files[i], result.candidates[i].map);
   if (initial_file) write_map(*initial_file, result.initial);
@@ -138,6 +148,11 @@ Command add_match_command(CLI::App& toposig)
       ->type_name("PREFIX");
   app->add_flag("--single", o->matching.single_candidate,
                 "one candidate only, the map of the options as given (no comparison)");
+  add_integer(app, "--candidate-basis-size", o->matching.candidate_basis_size, 0, 1000,
+              "the candidates' ZoomOut stops at K functions, they are compared there, and the chosen one's goes on "
+              "to --basis-size: about half the time, a slightly less accurate choice (default 0: every candidate to "
+              "--basis-size; no effect with --single)")
+      ->type_name("K");
   add_non_negative(app, "--warn-distortion", o->warn_distortion,
                    "warn when the chosen map's geodesic distortion is above this")
       ->type_name("D");

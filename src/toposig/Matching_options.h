@@ -36,6 +36,7 @@ struct Matching_options
   long long icp_iterations = 0, zoomout_start = 20, zoomout_step = 5;
   bool no_zoomout = false;
   bool single_candidate = false;
+  long long candidate_basis_size = 0;
   std::string cache;
   bool quiet = false;
   CLI::Option *fmap_size_option = nullptr, *signature_weight_option = nullptr;
@@ -65,7 +66,8 @@ inline auto named_parameters(const Matching_options& o)
       .use_zoomout(!o.no_zoomout)
       .zoomout_start(static_cast<int>(o.zoomout_start))
       .zoomout_step(static_cast<int>(o.zoomout_step))
-      .compare_candidates(!o.single_candidate);
+      .compare_candidates(!o.single_candidate)
+      .candidate_basis_size(static_cast<int>(o.candidate_basis_size));
 }
 
 /// A triangle mesh with more vertices than the basis asks.

@@ -541,15 +541,22 @@ BOOST_AUTO_TEST_CASE(bad_named_parameters_are_refused_by_name_before_any_work)
   refused(TS::parameters::zoomout_start(0), "zoomout_start");
   refused(TS::parameters::zoomout_step(0), "zoomout_step");
   refused(TS::parameters::quality_samples(1), "quality_samples");
+  refused(TS::parameters::candidate_basis_size(-1), "candidate_basis_size");
+  refused(TS::parameters::candidate_basis_size(19), "candidate_basis_size"); // below the ZoomOut start
+  refused(TS::parameters::candidate_basis_size(121), "candidate_basis_size"); // above basis_size
   refused(TS::parameters::probe_weights(std::vector<double>(59, 1.)), "probe_weights");
   std::vector<double> weights(60, 1.);
   weights[3] = -2;
   refused(TS::parameters::probe_weights(weights), "probe_weights[3]");
   weights[3] = nan;
   refused(TS::parameters::probe_weights(std::cref(weights)), "probe_weights[3]");
-  // Without the signature there are 50 probe functions, and its parameters do not matter.
-  BOOST_CHECK_NO_THROW(TS::probe_function_counts(
-      TS::parameters::use_signature(false).signature_dimension(0).probe_weights(std::vector<double>(50, 1.))));
+  // Without the signature there are 50 probe functions, and its parameters
+  // matter only for the candidate that switches it on.
+  BOOST_CHECK_NO_THROW(TS::probe_function_counts(TS::parameters::use_signature(false)
+                                                     .compare_candidates(false)
+                                                     .signature_dimension(0)
+                                                     .probe_weights(std::vector<double>(50, 1.))));
+  refused(TS::parameters::use_signature(false).signature_dimension(0), "signature_dimension");
   const std::array<std::size_t, 3> defaults = TS::probe_function_counts();
   BOOST_CHECK(defaults == (std::array<std::size_t, 3>{25, 25, 10}));
   // The default map size is cut to a smaller basis.
@@ -758,7 +765,7 @@ BOOST_AUTO_TEST_CASE(the_candidate_of_widest_coverage_among_the_least_distorted_
   const Mesh copy = moved_reindexed_copy(m, truth, 11);
   const auto np = TS::parameters::basis_size(40).functional_map_size(20);
   const TS::Matching_shape s = TS::prepare_matching_shape(m, np), t = TS::prepare_matching_shape(copy, np);
-  auto check_choice = [&](const TS::Matching_result& r) {
+  auto check_choice = [&](const TS::Matching_result& r, const TS::Matching_shape& target, bool screened = false) {
     BOOST_REQUIRE(r.chosen < r.candidates.size());
     double least = r.candidates[0].quality.distortion;
     for (const auto& c : r.candidates) least = std::min(least, c.quality.distortion);
@@ -770,9 +777,10 @@ BOOST_AUTO_TEST_CASE(the_candidate_of_widest_coverage_among_the_least_distorted_
            r.candidates[i].quality.coverage > r.candidates[expected].quality.coverage))
         expected = i;
     BOOST_CHECK_EQUAL(r.chosen, expected);
-    BOOST_CHECK(r.final_map() == r.candidates[r.chosen].map);
+    if (!screened) BOOST_CHECK(r.final_map() == r.candidates[r.chosen].map);
     // Each candidate's quality is that of its map, as map_quality() gives it.
-    for (const auto& c : r.candidates) BOOST_CHECK_EQUAL(c.quality.coverage, TS::map_quality(s, t, c.map).coverage);
+    for (const auto& c : r.candidates)
+      BOOST_CHECK_EQUAL(c.quality.coverage, TS::map_quality(s, target, c.map).coverage);
   };
   const TS::Matching_result r = TS::match_prepared_shapes(s, t, np);
   std::vector<std::string> names;
@@ -781,7 +789,7 @@ BOOST_AUTO_TEST_CASE(the_candidate_of_widest_coverage_among_the_least_distorted_
   BOOST_REQUIRE_GE(names.size(), 2u);
   BOOST_CHECK_EQUAL(names[0], "signature");
   BOOST_CHECK_EQUAL(names[1], "no signature");
-  check_choice(r);
+  check_choice(r, t);
   std::size_t exact = 0;
   for (std::size_t i = 0; i < truth.size(); ++i) exact += r.final_map()[i] == truth[i];
   BOOST_CHECK_GE(double(exact), 0.99 * double(truth.size()));
@@ -808,10 +816,45 @@ BOOST_AUTO_TEST_CASE(the_candidate_of_widest_coverage_among_the_least_distorted_
   BOOST_CHECK_EQUAL(weighted.candidates[1].name, "no signature, given weights");
   BOOST_CHECK_EQUAL(weighted.candidates[2].name, "signature, unit weights");
   BOOST_CHECK_EQUAL(weighted.candidates[3].name, "no signature, unit weights");
-  check_choice(weighted);
+  check_choice(weighted, t);
   const TS::Matching_result without = TS::match_prepared_shapes(s, t, np.use_signature(false));
   BOOST_REQUIRE_GE(without.candidates.size(), 2u);
   BOOST_CHECK_EQUAL(without.candidates[1].name, "signature");
+  // That candidate has the signature_dimension given: it is the map of the
+  // signature of that dimension.  On a stretched copy, where the probes decide
+  // the map (a rigid copy is matched exactly by any of them).
+  Mesh stretched = copy;
+  for (const Vertex v : vertices(stretched)) {
+    const Point p = stretched.point(v);
+    stretched.point(v) = Point(1.6 * p.x(), p.y(), 0.8 * p.z());
+  }
+  const TS::Matching_shape u = TS::prepare_matching_shape(stretched, np);
+  const auto unrefined = np.use_zoomout(false);
+  const TS::Matching_result switched =
+      TS::match_prepared_shapes(s, u, unrefined.use_signature(false).signature_dimension(4));
+  BOOST_REQUIRE_GE(switched.candidates.size(), 2u);
+  const TS::Matching_result four =
+      TS::match_prepared_shapes(s, u, unrefined.signature_dimension(4).compare_candidates(false));
+  const TS::Matching_result ten = TS::match_prepared_shapes(s, u, unrefined.compare_candidates(false));
+  BOOST_CHECK(switched.candidates[1].map == four.final_map());
+  BOOST_CHECK(four.final_map() != ten.final_map());
+
+  // Candidates refined and compared on 25 functions (on the stretched copy,
+  // where the basis size changes the maps): each is the map of a basis of 25,
+  // and the chosen one's ZoomOut goes on to 40 from its map.
+  const TS::Matching_result screened = TS::match_prepared_shapes(s, u, np.candidate_basis_size(25));
+  const TS::Matching_result whole = TS::match_prepared_shapes(s, u, np);
+  BOOST_REQUIRE_EQUAL(screened.candidates.size(), whole.candidates.size());
+  check_choice(screened, u, true);
+  const TS::Point_to_point_map first_of_25 =
+      TS::match_prepared_shapes(s, u, np.basis_size(25).compare_candidates(false)).final_map();
+  BOOST_CHECK(screened.candidates[0].map == first_of_25);
+  BOOST_CHECK(first_of_25 != whole.candidates[0].map);
+  const TS::Point_to_point_map& start = screened.candidates[screened.chosen].map;
+  BOOST_CHECK(screened.final_map() ==
+              TS::zoomout_refine(s.basis, u.basis, TS::functional_map_of(s.basis, u.basis, start, 25), 25, 40, 5));
+  BOOST_CHECK_EQUAL(screened.quality.distortion, TS::map_quality(s, u, screened.final_map()).distortion);
+  BOOST_CHECK_EQUAL(screened.quality.coverage, TS::map_quality(s, u, screened.final_map()).coverage);
 
   // A refined given map carries its quality; a shape without its graph is refused.
   const TS::Matching_result refined = TS::refine_point_to_point_map(s, t, truth, np);

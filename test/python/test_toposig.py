@@ -259,6 +259,11 @@ def test_match_recovers_a_moved_renumbered_copy(hand):
     single, alone = toposig.match((V, F), (W, G), compare_candidates=False, return_quality=True)
     assert [c["name"] for c in alone["candidates"]] == ["as given"]
     assert np.mean(single == truth) > 0.9
+    # The candidates compared on 40 functions, the chosen one refined on to 120.
+    screened, compared = toposig.match((V, F), (W, G), candidate_basis_size=40, return_quality=True)
+    assert np.mean(screened == truth) > 0.9 and compared["chosen"] in names
+    with pytest.raises(ValueError, match="candidate_basis_size"):
+        toposig.match((V, F), (W, G), candidate_basis_size=5)
     # Two different shapes: a distorted map that covers less of its target.
     _, failed = toposig.match((V, F), toposig.read_mesh(ELEPHANT), return_quality=True)
     assert failed["distortion"] > 10 * quality["distortion"] and failed["coverage"] < quality["coverage"]

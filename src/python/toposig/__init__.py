@@ -123,13 +123,15 @@ def _as_mesh(mesh, name):
 
 
 def match(source, target, use_signature=True, basis_size=120, functional_map_size=30, zoomout=True,
-          compare_candidates=True, return_quality=False):
+          compare_candidates=True, return_quality=False, candidate_basis_size=0):
     """A point-to-point map from ``source`` to ``target`` (each a Mesh or a (V, F) pair, triangle
     meshes): int64 of shape (n_source,), the target vertex of each source vertex.  Functional maps
     with the signature (``use_signature``), HKS and WKS as probe functions, on ``basis_size``
     Laplace-Beltrami eigenfunctions, a ``functional_map_size`` map, refined by ZoomOut; with
     ``compare_candidates``, the best of a few candidate maps by their quality without ground truth
-    (with and without the signature, a left-right flip), at the cost of one map each.  With
+    (with and without the signature, a left-right flip), at the cost of one map each;
+    ``candidate_basis_size`` K > 0 refines and compares the candidates on K functions only and
+    then the chosen one on ``basis_size`` (about half the time, a slightly less accurate choice).  With
     ``return_quality``, returns ``(map, quality)``: a dict of the chosen map's ``distortion``
     (geodesic, over sqrt(area)), ``coverage`` (share of the target's vertices that are images, over
     its largest possible value),
@@ -137,7 +139,7 @@ def match(source, target, use_signature=True, basis_size=120, functional_map_siz
     candidate's name and the ``candidates`` (a list of such dicts with their ``name``)."""
     return _toposig.match(_as_mesh(source, "source"), _as_mesh(target, "target"), bool(use_signature),
                           int(basis_size), int(functional_map_size), bool(zoomout), bool(compare_candidates),
-                          bool(return_quality))
+                          bool(return_quality), int(candidate_basis_size))
 
 
 def train_labeler(meshes, labels, classifier="forest", use_signature=True, use_hks=True, smoothness=None,

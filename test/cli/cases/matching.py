@@ -172,6 +172,21 @@ CASES = [
                 tool("match", HAND, f"{OUT}/jitter.off", "-o", f"{OUT}/jitter.map", "--quiet",
                      stdout="^" + QUALITY + ", chosen among [0-9] candidates: [a-z ,]+\n$", stderr=EMPTY)],
          stdout=MOSTLY_WITHIN),
+    # The candidates compared on 30 functions, the chosen one refined on to 120: still near the exact map.
+    Case("match_candidate_basis_size",
+         [TOOL, "evaluate-map", HAND, f"{OUT}/screen.off", f"{OUT}/screen.map", "--truth", f"{OUT}/screen.src.vts",
+          f"{OUT}/screen.tgt.vts"], 0,
+         setup=[moved_copy("screen", HAND, "--jitter", "0.3"),
+                tool("match", HAND, f"{OUT}/screen.off", "-o", f"{OUT}/screen.map", "--quiet",
+                     "--candidate-basis-size", "30", "--candidates", f"{OUT}/screen.csv",
+                     stdout="^" + QUALITY + ", chosen among [0-9] candidates: [a-z ,]+\n$", stderr=EMPTY),
+                file_matches("screen.csv", "^" + CANDIDATES_HEADER + r'0,"signature",')],
+         stdout=MOSTLY_WITHIN),
+    Case("match_bad_candidate_basis_size", [TOOL, "match", HAND, HAND, "-o", "x.map", "--candidate-basis-size", "10"],
+         2, stderr=r"--candidate-basis-size 10 must be 0 or between the ZoomOut start \(20\) and --basis-size \(120\)"),
+    Case("match_candidate_basis_size_without_zoomout",
+         [TOOL, "match", HAND, HAND, "-o", "x.map", "--candidate-basis-size", "40", "--no-zoomout"], 2,
+         stderr=r"--candidate-basis-size stops the candidates' ZoomOut: it needs ZoomOut"),
     # Two different shapes: no good map exists, and match says so (and still writes its map).
     Case("match_warns_of_a_failed_map", [TOOL, "match", HAND, ELEPHANT, "-o", f"{OUT}/wrong.map", "--quiet"], 0,
          stdout="^" + QUALITY, stderr=WARNING, writes=["wrong.map"]),
@@ -191,11 +206,11 @@ CASES = [
     Case("match_candidates_unwritable",
          [TOOL, "match", HAND, HAND, "-o", f"{OUT}/never.map", "--candidates", f"{OUT}/no_such_folder/c.csv"], 2,
          stderr=r"cannot write .*no_such_folder/c.csv: its folder .* does not exist", leaves_no=["never.map"]),
-    # A candidate map that cannot be written: found after the matching, and no output is left.
+    # A candidate map that cannot be written: found before the matching (no quality printed), no output left.
     Case("match_candidate_maps_unwritable",
          [TOOL, "match", HAND, HAND, "-o", f"{OUT}/never.map", "--candidates", f"{OUT}/never.csv", "--quiet",
           "--candidate-maps", f"{OUT}/no_such_folder/c", "--basis-size", "20", "--without-signature"], 2,
-         stderr=r"cannot write .*no_such_folder/c0.txt", leaves_no=["never.map", "never.csv", "*.part*"]),
+         stdout=EMPTY, stderr=r"cannot write .*no_such_folder/c0.txt", leaves_no=["never.map", "never.csv", "*.part*"]),
     Case("match_bad_warning_threshold", [TOOL, "match", HAND, HAND, "-o", "x.map", "--warn-distortion", "nan"], 2,
          stderr=r"--warn-distortion must be a finite number >= 0"),
 ]

@@ -51,7 +51,9 @@ struct Matching_candidate
   /// candidate is "as given"; the refined map of `refine_point_to_point_map()`
   /// is "given map".
   std::string name;
-  Point_to_point_map map; ///< its last map (ZoomOut's, else ICP's, else the initial one)
+  /// Its last map: ZoomOut's (to `candidate_basis_size` functions when given),
+  /// else ICP's, else the initial one.
+  Point_to_point_map map;
   Map_quality quality;    ///< of `map`
 };
 
@@ -66,7 +68,9 @@ struct Matching_result
   Point_to_point_map refined;     ///< after ZoomOut (empty without ZoomOut)
   Map_quality quality;            ///< of `final_map()`
   /// The candidates compared, in the order built (the first is the map of the
-  /// named parameters as given); one without `compare_candidates`.
+  /// named parameters as given); one without `compare_candidates`.  The chosen
+  /// one's map is `final_map()`, except with `candidate_basis_size`, where
+  /// `final_map()` is its ZoomOut carried on to the whole basis.
   std::vector<Matching_candidate> candidates;
   std::size_t chosen = 0; ///< the index in `candidates` of the map returned
   /// The last map computed: ZoomOut's, else ICP's, else the initial one.
@@ -351,7 +355,13 @@ Matching_result match_prepared_shapes(const Matching_shape& source, const Matchi
                            : std::vector<std::pair<std::string, Matching_parameters>>{{"as given", p}};
   std::vector<Matching_result> results;
   std::vector<Matching_candidate> candidates;
-  auto add = [&](const std::string& name, const Matching_parameters& q, const Eigen::MatrixXd& C) {
+  // With candidate_basis_size, the candidates' ZoomOut stops there, and only the
+  // chosen one's goes on to the whole basis.
+  const Eigen::Index k_max = std::min<Eigen::Index>(p.basis_size, std::min(source.basis.size(), target.basis.size()));
+  const bool screened = p.compare_candidates && p.use_zoomout && p.candidate_basis_size > 0 &&
+                        p.candidate_basis_size < k_max;
+  auto add = [&](const std::string& name, Matching_parameters q, const Eigen::MatrixXd& C) {
+    if (screened) q.basis_size = p.candidate_basis_size;
     results.push_back(maps_of_functional_map<ConcurrencyTag>(source, target, q, C));
     candidates.push_back({name, results.back().final_map(),
                           internal::map_quality<ConcurrencyTag>(source, target, reference, results.back().final_map(),
@@ -374,6 +384,15 @@ Matching_result match_prepared_shapes(const Matching_shape& source, const Matchi
   const std::size_t chosen = chosen_candidate(candidates);
   Matching_result result = std::move(results[chosen]);
   result.quality = candidates[chosen].quality;
+  if (screened) {
+    const Eigen::Index k = p.candidate_basis_size;
+    result.refined =
+        zoomout_refine<ConcurrencyTag>(source.basis, target.basis,
+                                       functional_map_of(source.basis, target.basis, result.refined, k), k, k_max,
+                                       p.zoomout_step);
+    result.quality = internal::map_quality<ConcurrencyTag>(source, target, reference, result.refined,
+                                                           p.functional_map_size);
+  }
   result.candidates = std::move(candidates);
   result.chosen = chosen;
   return result;
@@ -494,6 +513,9 @@ Matching_shape prepare_matching_shape(const TriangleMesh& mesh,
 /// of widest coverage is chosen (see `Map_quality`).  The cost is that of one
 /// map per candidate: 2 or 3 without probe weights, 4 or 5 with them (half as
 /// many when the signature cannot be switched on: shapes prepared without it).
+/// With `candidate_basis_size`, the candidates are refined and compared on
+/// that many functions only and the chosen one is then refined on: on TOSCA,
+/// 60 functions of 120 take half the time for a slightly less accurate choice.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), or `CGAL::Parallel_tag`
 ///         (needs TBB) for the nearest-neighbour searches on all cores; the
@@ -603,6 +625,15 @@ Matching_shape prepare_matching_shape(const TriangleMesh& mesh,
 ///                           `match_prepared_shapes()`); `false`: the one map of the parameters as given}
 ///     \cgalParamType{Boolean}
 ///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{candidate_basis_size}
+///     \cgalParamDescription{with `compare_candidates` and ZoomOut: the candidates' ZoomOut stops at this many
+///                           functions, they are compared there, and only the chosen one's goes on to `basis_size`
+///                           (about half the time, a slightly less accurate choice: see matching.md); 0: every
+///                           candidate is refined to `basis_size`}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{0}
+///     \cgalParamExtra{0, or between the ZoomOut start and `basis_size`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{quality_samples}
 ///     \cgalParamDescription{the number of sampled source vertices of the geodesic distortion (see `map_quality()`)}
@@ -832,6 +863,15 @@ Matching_result refine_point_to_point_map(const Matching_shape& source, const Ma
 ///                           `match_prepared_shapes()`); `false`: the one map of the parameters as given}
 ///     \cgalParamType{Boolean}
 ///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{candidate_basis_size}
+///     \cgalParamDescription{with `compare_candidates` and ZoomOut: the candidates' ZoomOut stops at this many
+///                           functions, they are compared there, and only the chosen one's goes on to `basis_size`
+///                           (about half the time, a slightly less accurate choice: see matching.md); 0: every
+///                           candidate is refined to `basis_size`}
+///     \cgalParamType{an integer}
+///     \cgalParamDefault{0}
+///     \cgalParamExtra{0, or between the ZoomOut start and `basis_size`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{quality_samples}
 ///     \cgalParamDescription{the number of sampled source vertices of the geodesic distortion (see `map_quality()`)}

@@ -45,6 +45,7 @@ struct Matching_parameters
   int zoomout_step = 5;
   int quality_samples = 100;
   bool compare_candidates = true;
+  int candidate_basis_size = 0; // 0: the candidates are refined to basis_size
 };
 
 /// The numbers of HKS, WKS and signature probe functions of `p`, in the order
@@ -102,8 +103,10 @@ Matching_parameters matching_parameters(const NamedParameters& np)
   p.descriptor_stride = checked_integer(
       choose_parameter(get_parameter(np, internal_np::descriptor_stride), p.descriptor_stride), "descriptor_stride", 1);
   p.use_signature = choose_parameter(get_parameter(np, internal_np::use_signature), p.use_signature);
-  // Without the signature its dimension and weight do not matter: not checked.
-  if (p.use_signature) {
+  p.compare_candidates = choose_parameter(get_parameter(np, internal_np::compare_candidates), p.compare_candidates);
+  // The signature's dimension and weight matter with the signature, or for the
+  // candidate that switches it on; otherwise they are not checked.
+  if (p.use_signature || p.compare_candidates) {
     p.signature_dimension = checked_integer(
         choose_parameter(get_parameter(np, internal_np::signature_dimension), p.signature_dimension),
         "signature_dimension", 1);
@@ -134,7 +137,14 @@ Matching_parameters matching_parameters(const NamedParameters& np)
                                    "zoomout_step", 1);
   p.quality_samples = checked_integer(
       choose_parameter(get_parameter(np, internal_np::quality_samples), p.quality_samples), "quality_samples", 2);
-  p.compare_candidates = choose_parameter(get_parameter(np, internal_np::compare_candidates), p.compare_candidates);
+  p.candidate_basis_size =
+      checked_integer(choose_parameter(get_parameter(np, internal_np::candidate_basis_size), p.candidate_basis_size),
+                      "candidate_basis_size", 0);
+  const int zoomout_begin = p.zoomout_start < p.functional_map_size ? p.zoomout_start : p.functional_map_size;
+  if (p.candidate_basis_size > 0 && (p.candidate_basis_size < zoomout_begin || p.candidate_basis_size > p.basis_size))
+    throw std::invalid_argument("candidate_basis_size is " + std::to_string(p.candidate_basis_size) +
+                                ": it must be 0 or between the ZoomOut start (" + std::to_string(zoomout_begin) +
+                                ") and basis_size (" + std::to_string(p.basis_size) + ")");
 
   if constexpr (!is_default_parameter<NamedParameters, internal_np::probe_weights_t>::value) {
     const auto& weights = parameters::get_parameter_reference(np, internal_np::probe_weights);
