@@ -246,12 +246,15 @@ Map_quality map_quality(const Matching_shape& source, const Matching_shape& targ
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
+  const internal::Matching_parameters defaults; // those of the matching
   const int samples = internal::checked_integer(
-      choose_parameter(get_parameter(np, internal_np::quality_samples), 100), "quality_samples", 2);
+      choose_parameter(get_parameter(np, internal_np::quality_samples), defaults.quality_samples), "quality_samples",
+      2);
   const Eigen::Index basis = std::min(source.basis.eigenvectors.cols(), target.basis.eigenvectors.cols());
-  const int k = internal::checked_integer(choose_parameter(get_parameter(np, internal_np::functional_map_size),
-                                                           static_cast<int>(std::min<Eigen::Index>(30, basis))),
-                                          "functional_map_size", 1);
+  const int k = internal::checked_integer(
+      choose_parameter(get_parameter(np, internal_np::functional_map_size),
+                       static_cast<int>(std::min<Eigen::Index>(defaults.functional_map_size, basis))),
+      "functional_map_size", 1);
   if (k > basis)
     throw std::invalid_argument("functional_map_size is " + std::to_string(k) + ": it must be at most " +
                                 std::to_string(basis) + " (the basis size of both shapes)");
